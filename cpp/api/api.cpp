@@ -1,0 +1,222 @@
+#include "api.hpp"
+
+#include "check.hpp"
+#include "rotlab/parse.hpp"
+#include "rotlab/quaternion.hpp"
+#include "rotlab/vector.hpp"
+
+namespace rotlab::api {
+
+namespace rl = ::rotlab;
+
+Result<Mat3> matrixFromQuat(const Quat& q) {
+  Check c("matrixFromQuat");
+  if (!c.rotation(q, "q").ok()) return c.failure<Mat3>();
+  return c.result(rl::matrixFromQuat(q));
+}
+
+Result<Quat> quatFromMatrix(const Mat3& m) {
+  Check c("quatFromMatrix");
+  if (!c.rotation(m, "m").ok()) return c.failure<Quat>();
+  return c.result(rl::quatFromMatrix(m));
+}
+
+Result<Mat3> matrixFromEuler(std::string_view seq, const Vec3& angles) {
+  Check c("matrixFromEuler");
+  const auto s = c.seq(seq, "seq");
+  if (!c.finite(angles, "angles").ok()) return c.failure<Mat3>();
+  return c.result(rl::matrixFromEuler(*s, angles));
+}
+
+Result<EulerAngles> eulerFromMatrix(const Mat3& m, std::string_view seq) {
+  Check c("eulerFromMatrix");
+  c.rotation(m, "m");
+  const auto s = c.seq(seq, "seq");
+  if (!c.ok()) return c.failure<EulerAngles>();
+  return c.result(rl::eulerFromMatrix(m, *s));
+}
+
+Result<Quat> quatFromEuler(std::string_view seq, const Vec3& angles) {
+  Check c("quatFromEuler");
+  const auto s = c.seq(seq, "seq");
+  if (!c.finite(angles, "angles").ok()) return c.failure<Quat>();
+  return c.result(rl::quatFromEuler(*s, angles));
+}
+
+Result<EulerAngles> eulerFromQuat(const Quat& q, std::string_view seq) {
+  Check c("eulerFromQuat");
+  c.rotation(q, "q");
+  const auto s = c.seq(seq, "seq");
+  if (!c.ok()) return c.failure<EulerAngles>();
+  return c.result(rl::eulerFromQuat(q, *s));
+}
+
+Result<Mat3> matrixFromAxisAngle(const Vec3& axis, double angle) {
+  Check c("matrixFromAxisAngle");
+  if (!c.direction(axis, "axis").finite(angle, "angle").ok()) return c.failure<Mat3>();
+  return c.result(rl::matrixFromAxisAngle(axis, angle));
+}
+
+Result<AxisAngle> axisAngleFromMatrix(const Mat3& m) {
+  Check c("axisAngleFromMatrix");
+  if (!c.rotation(m, "m").ok()) return c.failure<AxisAngle>();
+  return c.result(rl::axisAngleFromMatrix(m));
+}
+
+Result<Quat> quatFromAxisAngle(const Vec3& axis, double angle) {
+  Check c("quatFromAxisAngle");
+  if (!c.direction(axis, "axis").finite(angle, "angle").ok()) return c.failure<Quat>();
+  return c.result(rl::quatFromAxisAngle(axis, angle));
+}
+
+Result<AxisAngle> axisAngleFromQuat(const Quat& q) {
+  Check c("axisAngleFromQuat");
+  if (!c.rotation(q, "q").ok()) return c.failure<AxisAngle>();
+  return c.result(rl::axisAngleFromQuat(q));
+}
+
+Result<Quat> quatFromRotvec(const Vec3& v) {
+  Check c("quatFromRotvec");
+  if (!c.finite(v, "v").ok()) return c.failure<Quat>();
+  return c.result(rl::quatFromRotvec(v));
+}
+
+Result<Vec3> rotvecFromQuat(const Quat& q) {
+  Check c("rotvecFromQuat");
+  if (!c.rotation(q, "q").ok()) return c.failure<Vec3>();
+  return c.result(rl::rotvecFromQuat(q));
+}
+
+Result<Mat3> matrixFromRotvec(const Vec3& v) {
+  Check c("matrixFromRotvec");
+  if (!c.finite(v, "v").ok()) return c.failure<Mat3>();
+  return c.result(rl::matrixFromRotvec(v));
+}
+
+Result<Vec3> rotvecFromMatrix(const Mat3& m) {
+  Check c("rotvecFromMatrix");
+  if (!c.rotation(m, "m").ok()) return c.failure<Vec3>();
+  return c.result(rl::rotvecFromMatrix(m));
+}
+
+Result<Vec3> rotateVector(const Quat& q, const Vec3& v) {
+  Check c("rotateVector");
+  if (!c.rotation(q, "q").finite(v, "v").ok()) return c.failure<Vec3>();
+  return c.result(rl::rotateVector(q, v));
+}
+
+Result<Quat> quatMultiply(const Quat& a, const Quat& b) {
+  Check c("quatMultiply");
+  if (!c.finite(a, "a").finite(b, "b").ok()) return c.failure<Quat>();
+  return c.result(rl::multiply(a, b));
+}
+
+Result<Quat> quatConjugate(const Quat& q) {
+  Check c("quatConjugate");
+  if (!c.finite(q, "q").ok()) return c.failure<Quat>();
+  return c.result(rl::conjugate(q));
+}
+
+Result<Quat> quatInverse(const Quat& q) {
+  Check c("quatInverse");
+  if (!c.rotation(q, "q").ok()) return c.failure<Quat>();
+  return c.result(rl::inverse(q));
+}
+
+Result<Quat> quatNormalize(const Quat& q) {
+  Check c("quatNormalize");
+  if (!c.rotation(q, "q").ok()) return c.failure<Quat>();
+  return c.result(rl::normalized(q));
+}
+
+Result<Quat> rotationBetween(const Vec3& a, const Vec3& b) {
+  Check c("rotationBetween");
+  if (!c.direction(a, "a").direction(b, "b").ok()) return c.failure<Quat>();
+  return c.result(rl::rotationBetween(a, b));
+}
+
+Result<Vec3> rodrigues(const Vec3& axis, double angle, const Vec3& v) {
+  Check c("rodrigues");
+  if (!c.direction(axis, "axis").finite(angle, "angle").finite(v, "v").ok()) return c.failure<Vec3>();
+  return c.result(rl::rodrigues(axis, angle, v));
+}
+
+Result<MatrixCheck> checkMatrix(const Mat3& m) {
+  Check c("checkMatrix");
+  if (!c.finite(m, "m").ok()) return c.failure<MatrixCheck>();
+  return c.result(rl::checkMatrix(m));
+}
+
+Result<Mat3> nearestRotation(const Mat3& m) {
+  Check c("nearestRotation");
+  if (!c.finite(m, "m").ok()) return c.failure<Mat3>();
+  return c.result(rl::nearestRotation(m));
+}
+
+Result<Quat> slerp(const Quat& q0, const Quat& q1, double t) {
+  Check c("slerp");
+  if (!c.rotation(q0, "q0").rotation(q1, "q1").finite(t, "t").ok()) return c.failure<Quat>();
+  return c.result(rl::slerp(q0, q1, t));
+}
+
+Result<Quat> nlerp(const Quat& q0, const Quat& q1, double t) {
+  Check c("nlerp");
+  if (!c.rotation(q0, "q0").rotation(q1, "q1").finite(t, "t").ok()) return c.failure<Quat>();
+  return c.result(rl::nlerp(q0, q1, t));
+}
+
+Result<Interpolated> interpolate(std::string_view method, const Quat& q0, const Quat& q1, double t,
+                                 std::string_view seq) {
+  Check c("interpolate");
+  const auto m = c.method(method, "method");
+  c.rotation(q0, "q0").rotation(q1, "q1").finite(t, "t");
+  const auto s = c.seq(seq, "seq");
+  if (!c.ok()) return c.failure<Interpolated>();
+  return c.result(rl::interpolate(*m, q0, q1, t, *s));
+}
+
+namespace {
+template <typename T>
+Result<T> prefixed(const char* function, Result<T> r) {
+  if (!r.ok()) r.error = std::string(function) + ": " + r.error;
+  return r;
+}
+}  // namespace
+
+Result<double> parseNumber(std::string_view text) { return prefixed("parseNumber", rl::parseNumber(text)); }
+Result<Vec3> parseVector(std::string_view text) { return prefixed("parseVector", rl::parseVector(text)); }
+Result<Mat3> parseMatrix(std::string_view text) { return prefixed("parseMatrix", rl::parseMatrix(text)); }
+
+Result<double> parseAngle(std::string_view text, std::string_view unit) {
+  if (unit != "deg" && unit != "rad")
+    return Result<double>::fail("parseAngle: unit must be 'deg' or 'rad'");
+  return prefixed("parseAngle", rl::parseAngle(text, unit == "deg" ? AngleUnit::Deg : AngleUnit::Rad));
+}
+
+Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::string_view report) {
+  Check c("analyze");
+  using K = RotationInput::Kind;
+  switch (in.kind) {
+    case K::Matrix:
+      c.finite(in.matrix, "input.matrix");
+      break;
+    case K::Quat:
+      c.rotation(in.quat, "input.quat");
+      break;
+    case K::Euler:
+      if (auto s = c.seq(inputSeq, "input.euler.seq")) in.seq = *s;
+      c.finite(in.vec, "input.euler.angles");
+      break;
+    case K::AxisAngle:
+      c.direction(in.vec, "input.axisAngle.axis").finite(in.angle, "input.axisAngle.angle");
+      break;
+    case K::Rotvec:
+      c.finite(in.vec, "input.rotvec");
+      break;
+  }
+  const auto r = c.seq(report, "options.seq");
+  if (!c.ok()) return c.failure<Analysis>();
+  return Result<Analysis>::of(rl::analyze(in, *r));
+}
+
+}  // namespace rotlab::api

@@ -1,0 +1,60 @@
+// The public functions of contract v1 (../shared/api.md), validated: each
+// checks its arguments, then calls the core. Names and argument names are the
+// contract's, so that a message like "quatFromMatrix: m is not a rotation
+// matrix" points at what the caller wrote.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "rotlab/analysis.hpp"
+#include "rotlab/axis_angle.hpp"
+#include "rotlab/euler.hpp"
+#include "rotlab/interpolation.hpp"
+#include "rotlab/matrix.hpp"
+#include "rotlab/result.hpp"
+
+namespace rotlab::api {
+
+Result<Mat3> matrixFromQuat(const Quat& q);
+Result<Quat> quatFromMatrix(const Mat3& m);
+Result<Mat3> matrixFromEuler(std::string_view seq, const Vec3& angles);
+Result<EulerAngles> eulerFromMatrix(const Mat3& m, std::string_view seq);
+Result<Quat> quatFromEuler(std::string_view seq, const Vec3& angles);
+Result<EulerAngles> eulerFromQuat(const Quat& q, std::string_view seq);
+Result<Mat3> matrixFromAxisAngle(const Vec3& axis, double angle);
+Result<AxisAngle> axisAngleFromMatrix(const Mat3& m);
+Result<Quat> quatFromAxisAngle(const Vec3& axis, double angle);
+Result<AxisAngle> axisAngleFromQuat(const Quat& q);
+Result<Quat> quatFromRotvec(const Vec3& v);
+Result<Vec3> rotvecFromQuat(const Quat& q);
+Result<Mat3> matrixFromRotvec(const Vec3& v);
+Result<Vec3> rotvecFromMatrix(const Mat3& m);
+
+Result<Vec3> rotateVector(const Quat& q, const Vec3& v);
+Result<Quat> quatMultiply(const Quat& a, const Quat& b);
+Result<Quat> quatConjugate(const Quat& q);
+Result<Quat> quatInverse(const Quat& q);
+Result<Quat> quatNormalize(const Quat& q);
+Result<Quat> rotationBetween(const Vec3& a, const Vec3& b);
+Result<Vec3> rodrigues(const Vec3& axis, double angle, const Vec3& v);
+
+Result<MatrixCheck> checkMatrix(const Mat3& m);
+Result<Mat3> nearestRotation(const Mat3& m);
+
+Result<Quat> slerp(const Quat& q0, const Quat& q1, double t);
+Result<Quat> nlerp(const Quat& q0, const Quat& q1, double t);
+Result<Interpolated> interpolate(std::string_view method, const Quat& q0, const Quat& q1, double t,
+                                 std::string_view seq);
+
+Result<double> parseNumber(std::string_view text);
+Result<Vec3> parseVector(std::string_view text);
+Result<Mat3> parseMatrix(std::string_view text);
+Result<double> parseAngle(std::string_view text, std::string_view unit);
+
+// input.kind says which form was given; the other fields of RotationInput are
+// ignored. seq is the input's Euler sequence (Euler input only), report the
+// sequence of the Euler angles to report.
+Result<Analysis> analyze(RotationInput input, std::string_view inputSeq, std::string_view report);
+
+}  // namespace rotlab::api

@@ -1,0 +1,245 @@
+// The thin layer between JavaScript and rotlab::api: numbers travel through
+// one shared buffer of doubles in wasm memory (js/core.cjs writes the
+// arguments there and reads the results back), strings as embind strings.
+//
+// Nothing here throws: a failed call returns 1 and leaves its message in
+// lastError(), and the JavaScript wrapper throws the Error. (In Emscripten
+// 3.1.6 every exception that crosses into JavaScript leaks wasm stack and
+// heap.)
+#include <emscripten/bind.h>
+
+#include <cstdint>
+#include <string>
+
+#include "api/api.hpp"
+
+namespace js {
+
+using rotlab::Analysis;
+using rotlab::AxisAngle;
+using rotlab::EulerAngles;
+using rotlab::Interpolated;
+using rotlab::Mat3;
+using rotlab::MatrixCheck;
+using rotlab::Quat;
+using rotlab::Result;
+using rotlab::RotationInput;
+using rotlab::Vec3;
+namespace api = rotlab::api;
+
+double io[64];
+std::string lastError;
+std::string lastWarnings;
+
+// Reads arguments in order from io; Mat3 arrives row-major.
+struct Reader {
+  const double* p = io;
+  double num() { return *p++; }
+  Vec3 vec3() {
+    Vec3 v(p[0], p[1], p[2]);
+    p += 3;
+    return v;
+  }
+  Quat quat() {
+    Quat q(p[0], p[1], p[2], p[3]);
+    p += 4;
+    return q;
+  }
+  Mat3 mat3() {
+    Mat3 m = rotlab::fromRowMajor(p);
+    p += 9;
+    return m;
+  }
+};
+
+// Writes a result into io, in the layout js/core.cjs reads.
+struct Writer {
+  double* p = io;
+  void put(double x) { *p++ = x; }
+  void put(const Vec3& v) {
+    for (int i = 0; i < 3; ++i) put(v[i]);
+  }
+  void put(const Quat& q) {
+    put(q.w);
+    put(q.x);
+    put(q.y);
+    put(q.z);
+  }
+  void put(const Mat3& m) {
+    rotlab::toRowMajor(m, p);
+    p += 9;
+  }
+  void put(const EulerAngles& e) {
+    put(e.angles);
+    put(e.gimbalLock ? 1.0 : 0.0);
+  }
+  void put(const AxisAngle& a) {
+    put(a.axis);
+    put(a.angle);
+  }
+  void put(const MatrixCheck& c) {
+    put(c.determinant);
+    put(c.orthogonalityError);
+    put(c.isRotation ? 1.0 : 0.0);
+  }
+  void put(const Interpolated& i) {
+    put(i.matrix);
+    put(i.isRotation ? 1.0 : 0.0);
+    put(i.norm);
+  }
+  void put(const Analysis& a) {
+    put(a.matrix);
+    put(a.quat);
+    put(a.euler);
+    put(a.axisAngle);
+    put(a.rotvec);
+    lastWarnings.clear();
+    for (const auto& w : a.warnings) lastWarnings += w.code + "\t" + w.message + "\n";
+  }
+};
+
+template <typename T>
+int finish(const Result<T>& r) {
+  if (!r.ok()) {
+    lastError = r.error;
+    return 1;
+  }
+  Writer().put(r.value);
+  return 0;
+}
+
+// One binding per contract function; the argument order in io is the
+// contract's.
+int matrixFromQuat() { return finish(api::matrixFromQuat(Reader().quat())); }
+int quatFromMatrix() { return finish(api::quatFromMatrix(Reader().mat3())); }
+int matrixFromEuler(std::string seq) { return finish(api::matrixFromEuler(seq, Reader().vec3())); }
+int eulerFromMatrix(std::string seq) { return finish(api::eulerFromMatrix(Reader().mat3(), seq)); }
+int quatFromEuler(std::string seq) { return finish(api::quatFromEuler(seq, Reader().vec3())); }
+int eulerFromQuat(std::string seq) { return finish(api::eulerFromQuat(Reader().quat(), seq)); }
+int matrixFromAxisAngle() {
+  Reader in;
+  const Vec3 axis = in.vec3();
+  return finish(api::matrixFromAxisAngle(axis, in.num()));
+}
+int axisAngleFromMatrix() { return finish(api::axisAngleFromMatrix(Reader().mat3())); }
+int quatFromAxisAngle() {
+  Reader in;
+  const Vec3 axis = in.vec3();
+  return finish(api::quatFromAxisAngle(axis, in.num()));
+}
+int axisAngleFromQuat() { return finish(api::axisAngleFromQuat(Reader().quat())); }
+int quatFromRotvec() { return finish(api::quatFromRotvec(Reader().vec3())); }
+int rotvecFromQuat() { return finish(api::rotvecFromQuat(Reader().quat())); }
+int matrixFromRotvec() { return finish(api::matrixFromRotvec(Reader().vec3())); }
+int rotvecFromMatrix() { return finish(api::rotvecFromMatrix(Reader().mat3())); }
+
+int rotateVector() {
+  Reader in;
+  const Quat q = in.quat();
+  return finish(api::rotateVector(q, in.vec3()));
+}
+int quatMultiply() {
+  Reader in;
+  const Quat a = in.quat();
+  return finish(api::quatMultiply(a, in.quat()));
+}
+int quatConjugate() { return finish(api::quatConjugate(Reader().quat())); }
+int quatInverse() { return finish(api::quatInverse(Reader().quat())); }
+int quatNormalize() { return finish(api::quatNormalize(Reader().quat())); }
+int rotationBetween() {
+  Reader in;
+  const Vec3 a = in.vec3();
+  return finish(api::rotationBetween(a, in.vec3()));
+}
+int rodrigues() {
+  Reader in;
+  const Vec3 axis = in.vec3();
+  const double angle = in.num();
+  return finish(api::rodrigues(axis, angle, in.vec3()));
+}
+int checkMatrix() { return finish(api::checkMatrix(Reader().mat3())); }
+int nearestRotation() { return finish(api::nearestRotation(Reader().mat3())); }
+
+int slerp() {
+  Reader in;
+  const Quat q0 = in.quat(), q1 = in.quat();
+  return finish(api::slerp(q0, q1, in.num()));
+}
+int nlerp() {
+  Reader in;
+  const Quat q0 = in.quat(), q1 = in.quat();
+  return finish(api::nlerp(q0, q1, in.num()));
+}
+int interpolate(std::string method, std::string seq) {
+  Reader in;
+  const Quat q0 = in.quat(), q1 = in.quat();
+  return finish(api::interpolate(method, q0, q1, in.num(), seq));
+}
+
+int parseNumber(std::string text) { return finish(api::parseNumber(text)); }
+int parseVector(std::string text) { return finish(api::parseVector(text)); }
+int parseMatrix(std::string text) { return finish(api::parseMatrix(text)); }
+int parseAngle(std::string text, std::string unit) { return finish(api::parseAngle(text, unit)); }
+
+// kind: 0 matrix (9 numbers), 1 quat (4), 2 euler (3, with inputSeq),
+// 3 axis-angle (3 + 1), 4 rotation vector (3).
+int analyze(int kind, std::string inputSeq, std::string report) {
+  Reader in;
+  RotationInput input{static_cast<RotationInput::Kind>(kind)};
+  switch (input.kind) {
+    case RotationInput::Kind::Matrix: input.matrix = in.mat3(); break;
+    case RotationInput::Kind::Quat: input.quat = in.quat(); break;
+    case RotationInput::Kind::AxisAngle:
+      input.vec = in.vec3();
+      input.angle = in.num();
+      break;
+    default: input.vec = in.vec3(); break;
+  }
+  return finish(api::analyze(input, inputSeq, report));
+}
+
+uintptr_t ioAddress() { return reinterpret_cast<uintptr_t>(io); }
+std::string getLastError() { return lastError; }
+std::string getLastWarnings() { return lastWarnings; }
+
+}  // namespace js
+
+EMSCRIPTEN_BINDINGS(rotlab) {
+  using emscripten::function;
+  function("ioAddress", &js::ioAddress);
+  function("lastError", &js::getLastError);
+  function("lastWarnings", &js::getLastWarnings);
+#define RL_BIND(name) function(#name, &js::name)
+  RL_BIND(matrixFromQuat);
+  RL_BIND(quatFromMatrix);
+  RL_BIND(matrixFromEuler);
+  RL_BIND(eulerFromMatrix);
+  RL_BIND(quatFromEuler);
+  RL_BIND(eulerFromQuat);
+  RL_BIND(matrixFromAxisAngle);
+  RL_BIND(axisAngleFromMatrix);
+  RL_BIND(quatFromAxisAngle);
+  RL_BIND(axisAngleFromQuat);
+  RL_BIND(quatFromRotvec);
+  RL_BIND(rotvecFromQuat);
+  RL_BIND(matrixFromRotvec);
+  RL_BIND(rotvecFromMatrix);
+  RL_BIND(rotateVector);
+  RL_BIND(quatMultiply);
+  RL_BIND(quatConjugate);
+  RL_BIND(quatInverse);
+  RL_BIND(quatNormalize);
+  RL_BIND(rotationBetween);
+  RL_BIND(rodrigues);
+  RL_BIND(checkMatrix);
+  RL_BIND(nearestRotation);
+  RL_BIND(slerp);
+  RL_BIND(nlerp);
+  RL_BIND(interpolate);
+  RL_BIND(parseNumber);
+  RL_BIND(parseVector);
+  RL_BIND(parseMatrix);
+  RL_BIND(parseAngle);
+  RL_BIND(analyze);
+#undef RL_BIND
+}

@@ -1,0 +1,48 @@
+#include "axis_angle.hpp"
+
+#include <cmath>
+
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace rotlab {
+
+Quat quatFromAxisAngle(const Vec3& axis, double angle) {
+  const Vec3 u = axis / norm(axis);
+  const double s = std::sin(0.5 * angle);
+  return canonical(Quat(std::cos(0.5 * angle), s * u.x, s * u.y, s * u.z));
+}
+
+AxisAngle axisAngleFromQuat(const Quat& q0) {
+  const Quat q = canonical(q0);
+  const Vec3 v(q.x, q.y, q.z);
+  const double s = norm(v);
+  if (s == 0) return {Vec3(1, 0, 0), 0};
+  return {v / s, 2 * std::atan2(s, q.w)};
+}
+
+Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return matrixFromQuat(quatFromAxisAngle(axis, angle)); }
+
+AxisAngle axisAngleFromMatrix(const Mat3& m) { return axisAngleFromQuat(quatFromMatrix(m)); }
+
+Quat quatFromRotvec(const Vec3& v) {
+  const double t = norm(v);
+  if (t == 0) return Quat(1, 0, 0, 0);
+  const double k = std::sin(0.5 * t) / t;
+  return canonical(Quat(std::cos(0.5 * t), k * v.x, k * v.y, k * v.z));
+}
+
+Vec3 rotvecFromQuat(const Quat& q0) {
+  const Quat q = canonical(q0);
+  const Vec3 v(q.x, q.y, q.z);
+  const double s = norm(v);
+  if (s == 0) return Vec3(0.0);
+  // Unit axis times angle, like axisAngleFromQuat, so the two agree exactly.
+  return (v / s) * (2 * std::atan2(s, q.w));
+}
+
+Mat3 matrixFromRotvec(const Vec3& v) { return matrixFromQuat(quatFromRotvec(v)); }
+
+Vec3 rotvecFromMatrix(const Mat3& m) { return rotvecFromQuat(quatFromMatrix(m)); }
+
+}  // namespace rotlab

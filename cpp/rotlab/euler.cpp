@@ -1,0 +1,156 @@
+#include "euler.hpp"
+
+#include <cmath>
+
+#include "quaternion.hpp"
+
+namespace rotlab {
+
+namespace {
+
+struct Complex {
+  double re, im;
+};
+Complex mul(Complex a, Complex b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
+Complex conj(Complex a) { return {a.re, -a.im}; }
+double arg(Complex a) { return std::atan2(a.im, a.re); }
+double abs(Complex a) { return std::hypot(a.re, a.im); }
+
+// (-pi, pi]: atan2 may return -pi, and negating an angle may make one.
+double wrap(double a) { return (a <= -kPi ? a + 2 * kPi : a) + 0.0; }
+
+// +1 when (i, j, k) is a cyclic order of (x, y, z), -1 otherwise.
+int parity(int i, int j, int k) { return (i - j) * (j - k) * (k - i) / 2; }
+
+// The axes in the order they are applied to the object's own frame.
+void intrinsicOrder(const EulerSeq& s, int out[3]) {
+  for (int n = 0; n < 3; ++n) out[n] = s.intrinsic ? s.axes[n] : s.axes[2 - n];
+}
+
+Vec3 intrinsicAngles(const EulerSeq& s, const Vec3& a) { return s.intrinsic ? a : Vec3(a.z, a.y, a.x); }
+
+Mat3 elementaryMatrix(int axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const int j = (axis + 1) % 3, k = (axis + 2) % 3;
+  Mat3 m(1.0);
+  at(m, j, j) = c;
+  at(m, k, k) = c;
+  at(m, k, j) = s;
+  at(m, j, k) = -s;
+  return m;
+}
+
+Quat elementaryQuat(int axis, double angle) {
+  double v[3] = {0, 0, 0};
+  v[axis] = std::sin(0.5 * angle);
+  return Quat(std::cos(0.5 * angle), v[0], v[1], v[2]);
+}
+
+double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ? q.y : q.z; }
+
+}  // namespace
+
+std::string EulerSeq::name() const {
+  std::string s;
+  for (int a : axes) s += static_cast<char>((intrinsic ? 'X' : 'x') + a);
+  return s;
+}
+
+std::optional<EulerSeq> parseEulerSeq(std::string_view s) {
+  if (s.size() != 3) return std::nullopt;
+  const bool upper = s[0] >= 'X' && s[0] <= 'Z';
+  const char base = upper ? 'X' : 'x';
+  EulerSeq seq{{0, 0, 0}, upper};
+  for (int n = 0; n < 3; ++n) {
+    const int a = s[n] - base;
+    if (a < 0 || a > 2) return std::nullopt;
+    seq.axes[n] = a;
+  }
+  if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2]) return std::nullopt;
+  return seq;
+}
+
+Mat3 matrixFromEuler(const EulerSeq& seq, const Vec3& angles) {
+  int ax[3];
+  intrinsicOrder(seq, ax);
+  const Vec3 a = intrinsicAngles(seq, angles);
+  return elementaryMatrix(ax[0], a.x) * elementaryMatrix(ax[1], a.y) * elementaryMatrix(ax[2], a.z);
+}
+
+Quat quatFromEuler(const EulerSeq& seq, const Vec3& angles) {
+  int ax[3];
+  intrinsicOrder(seq, ax);
+  const Vec3 a = intrinsicAngles(seq, angles);
+  return canonical(elementaryQuat(ax[0], a.x) * elementaryQuat(ax[1], a.y) * elementaryQuat(ax[2], a.z));
+}
+
+double distanceFromGimbalLock(const EulerSeq& seq, double b) {
+  return seq.proper() ? std::fmin(b, kPi - b) : 0.5 * kPi - std::fabs(b);
+}
+
+char axisLetter(const EulerSeq& seq, int index) { return seq.name()[index]; }
+
+// For q = q_i(a) q_j(b) q_k(c), let e be the parity of (i, j, k) (k the
+// remaining axis for proper sequences). Multiplying out gives two complex
+// numbers P and Q whose arguments are half the sum and half the difference of
+// a and c, and whose lengths are cos and sin of half the "proper" middle
+// angle beta (beta = b for proper sequences, b + pi/2 for Tait-Bryan):
+//   proper:      P = w + i q_i,               Q = q_j + i e q_k
+//                arg P = (a + c)/2,            arg Q = (a - c)/2
+//   Tait-Bryan:  P = (w - q_j) + i(q_i - e q_k), Q = (w + q_j) + i(q_i + e q_k)
+//                arg P = (a - e c)/2,          arg Q = (a + e c)/2
+// So a = arg(PQ) and c = arg(P conj Q) (proper) or e arg(Q conj P)
+// (Tait-Bryan): one atan2 each, already in (-pi, pi]. At gimbal lock one of P
+// and Q vanishes and only the other's argument is defined.
+EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
+  const Quat q = normalized(q0);
+  int ax[3];
+  intrinsicOrder(seq, ax);
+  const int i = ax[0], j = ax[1], k = seq.proper() ? 3 - i - j : ax[2];
+  const double e = parity(i, j, k);
+  const double w = q.w, qi = component(q, i), qj = component(q, j), qk = e * component(q, k);
+
+  Complex p, r;
+  double b;
+  if (seq.proper()) {
+    p = {w, qi};
+    r = {qj, qk};
+    b = 2 * std::atan2(abs(r), abs(p));
+  } else {
+    // Exact near gimbal lock: w and q_j are then within a factor of two of
+    // each other (Sterbenz), and so are q_i and e q_k.
+    p = {w - qj, qi - qk};
+    r = {w + qj, qi + qk};
+    // sin b = 2 (w q_j + e q_i q_k) keeps full relative precision near b = 0,
+    // and cos b = |P||Q| near b = +-pi/2.
+    b = std::atan2(2 * (w * qj + qi * qk), abs(p) * abs(r));
+  }
+
+  double a, c;
+  if (distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance) {
+    // Which of P, Q vanished: Q when beta is near 0.
+    const bool qVanished = seq.proper() ? b < 0.5 * kPi : b < 0;
+    const double pp = arg(mul(p, p)), rr = arg(mul(r, r));
+    // The sum or difference that is still defined goes into the angle that is
+    // kept; the one returned as 0 is the contract's third, which for an
+    // extrinsic sequence is the intrinsic first.
+    if (seq.intrinsic) {
+      a = qVanished ? pp : rr;
+      c = 0;
+    } else {
+      a = 0;
+      c = seq.proper() ? (qVanished ? pp : -rr) : e * (qVanished ? -pp : rr);
+    }
+  } else {
+    a = arg(mul(p, r));
+    c = seq.proper() ? arg(mul(p, conj(r))) : e * arg(mul(r, conj(p)));
+  }
+  a = wrap(a);
+  c = wrap(c);
+  b += 0.0;
+  return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance};
+}
+
+EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) { return eulerFromQuat(quatFromMatrix(m), seq); }
+
+}  // namespace rotlab

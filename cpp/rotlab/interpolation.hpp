@@ -1,0 +1,35 @@
+// Interpolation between two rotations, the good way and the instructive bad
+// ways the lecture compares.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "euler.hpp"
+#include "types.hpp"
+
+namespace rotlab {
+
+// Along the shorter arc (q1 negated when q0.q1 < 0), at constant angular
+// speed. The angle between q0 and q1 is 2 atan2(|q0 - q1|, |q0 + q1|), exact
+// when they are nearly equal (where acos(q0.q1) is the classic failure), and
+// sin(t W)/sin(W) is evaluated as it stands, which is accurate for any W > 0;
+// W = 0 is q0 itself. Exact at both ends: t = 0 gives q0 and t = 1 gives the
+// (possibly negated) q1, both normalised.
+Quat slerp(const Quat& q0, const Quat& q1, double t);
+
+// Normalised linear interpolation on the shorter arc.
+Quat nlerp(const Quat& q0, const Quat& q1, double t);
+
+enum class Method { MatrixLerp, EulerLerp, RotvecLerp, RotvecOffset, QuatLerp, Nlerp, Slerp };
+std::optional<Method> parseMethod(std::string_view name);
+
+struct Interpolated {
+  Mat3 matrix;
+  bool isRotation;  // by checkMatrix's rule
+  double norm;      // length of the un-normalised quaternion (QuatLerp only)
+};
+
+Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq);
+
+}  // namespace rotlab

@@ -1,0 +1,95 @@
+#include "matrix.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "quaternion.hpp"
+
+namespace rotlab {
+
+namespace {
+
+using Sym4 = std::array<std::array<double, 4>, 4>;
+
+// Cyclic Jacobi eigenvalue iteration for a symmetric 4x4 (Golub & Van Loan,
+// section 8.5): each rotation zeroes one off-diagonal pair; convergence is
+// quadratic and the eigenvectors come out orthonormal to working precision.
+// Returns the eigenvector of the largest eigenvalue.
+std::array<double, 4> dominantEigenvector(Sym4 a) {
+  Sym4 v{};
+  for (int i = 0; i < 4; ++i) v[i][i] = 1;
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    double off = 0, diag = 0;
+    for (int p = 0; p < 4; ++p) {
+      diag += a[p][p] * a[p][p];
+      for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+    }
+    // Off-diagonal mass below (1e-20)^2 of the diagonal no longer moves an
+    // eigenvector by a rounding error.
+    if (off <= 1e-40 * diag) break;
+    for (int p = 0; p < 4; ++p) {
+      for (int q = p + 1; q < 4; ++q) {
+        if (a[p][q] == 0) continue;
+        // The smaller root of t^2 + 2 theta t - 1 = 0, in the form that does
+        // not cancel (Rutishauser).
+        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const double t = std::copysign(1.0, theta) / (std::fabs(theta) + std::hypot(theta, 1.0));
+        const double c = 1 / std::hypot(t, 1.0), s = t * c;
+        for (int k = 0; k < 4; ++k) {
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const double vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (a[i][i] > a[best][best]) best = i;
+  return {v[0][best], v[1][best], v[2][best], v[3][best]};
+}
+
+double det(const Mat3& m) {
+  return at(m, 0, 0) * (at(m, 1, 1) * at(m, 2, 2) - at(m, 1, 2) * at(m, 2, 1)) -
+         at(m, 0, 1) * (at(m, 1, 0) * at(m, 2, 2) - at(m, 1, 2) * at(m, 2, 0)) +
+         at(m, 0, 2) * (at(m, 1, 0) * at(m, 2, 1) - at(m, 1, 1) * at(m, 2, 0));
+}
+
+}  // namespace
+
+MatrixCheck checkMatrix(const Mat3& m) {
+  const Mat3 g = glm::transpose(m) * m;
+  double sum = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double e = at(g, i, j) - (i == j ? 1.0 : 0.0);
+      sum += e * e;
+    }
+  const double d = det(m), err = std::sqrt(sum);
+  return {d, err, err <= kRotationTolerance && d > 0};
+}
+
+Mat3 nearestRotation(const Mat3& m) {
+  auto e = [&](int i, int j) { return at(m, i, j); };
+  // B in the order (x, y, z, w); see the header for where it comes from.
+  const Sym4 b = {{
+      {e(0, 0) - e(1, 1) - e(2, 2), e(0, 1) + e(1, 0), e(0, 2) + e(2, 0), e(2, 1) - e(1, 2)},
+      {e(0, 1) + e(1, 0), e(1, 1) - e(0, 0) - e(2, 2), e(1, 2) + e(2, 1), e(0, 2) - e(2, 0)},
+      {e(0, 2) + e(2, 0), e(1, 2) + e(2, 1), e(2, 2) - e(0, 0) - e(1, 1), e(1, 0) - e(0, 1)},
+      {e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1), e(0, 0) + e(1, 1) + e(2, 2)},
+  }};
+  const auto q = dominantEigenvector(b);
+  return matrixFromQuat(Quat(q[3], q[0], q[1], q[2]));
+}
+
+}  // namespace rotlab

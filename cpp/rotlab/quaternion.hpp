@@ -1,0 +1,42 @@
+// Quaternions q = w + xi + yj + zk (Hamilton), rotating p by q p q*.
+//
+// Functions that use a quaternion as a rotation normalise it themselves;
+// the algebra (multiply, conjugate, inverse) works on raw quaternions.
+#pragma once
+
+#include "types.hpp"
+
+namespace rotlab {
+
+// Length of 4 doubles without overflow or underflow (defined in vector.cpp,
+// beside the 3-vector version).
+double norm4(const double* a);
+double norm(const Quat& q);
+
+// q / |q| for any non-zero q, however large or small its entries.
+Quat normalized(const Quat& q);
+
+// The representative of q's rotation with w >= 0 (and w = +0, not -0). At an
+// exact half turn (w = 0) the sign is free; we make the first non-zero of x,
+// y, z positive so that the answer does not depend on how it was reached.
+Quat canonical(const Quat& q);
+
+Quat multiply(const Quat& a, const Quat& b);  // a b: b applied first
+Quat conjugate(const Quat& q);
+// q* / |q|^2, scaled so that it overflows only when the answer does.
+Quat inverse(const Quat& q);
+
+// The rotation matrix of q (any non-zero q). Uses s = 2 / |q|^2 of the
+// normalised q, so the residual of the normalisation is divided out too.
+Mat3 matrixFromQuat(const Quat& q);
+
+// Shepperd (1978): the largest of the trace and the three diagonal pivots
+// gives the component computed by a square root of a number >= 1; the others
+// follow by division by it, never by a small number. Then normalised and made
+// canonical. The matrix is used as given (a near-rotation stays near).
+Quat quatFromMatrix(const Mat3& m);
+
+// v rotated by q (normalised first): v + 2w (u x v) + 2 u x (u x v).
+Vec3 rotateVector(const Quat& q, const Vec3& v);
+
+}  // namespace rotlab

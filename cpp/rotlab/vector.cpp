@@ -1,0 +1,99 @@
+#include "vector.hpp"
+
+#include <cmath>
+
+#include "quaternion.hpp"
+
+namespace rotlab {
+
+namespace {
+
+// Scale by a power of two (exact) so that squares neither overflow nor
+// underflow, as LAPACK's dnrm2 does.
+double scaledNorm(const double* x, int n) {
+  double big = 0;
+  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
+  if (big == 0) return 0;
+  if (big > 1e-150 && big < 1e150) {
+    double s = 0;
+    for (int i = 0; i < n; ++i) s += x[i] * x[i];
+    return std::sqrt(s);
+  }
+  const int e = std::ilogb(big);
+  double s = 0;
+  for (int i = 0; i < n; ++i) {
+    const double y = std::ldexp(x[i], -e);
+    s += y * y;
+  }
+  return std::ldexp(std::sqrt(s), e);
+}
+
+// a*d - b*c with one rounding error in all (Kahan; Jeannerod, Louvet & Muller
+// 2013 bound it by 2 ulp).
+double diffOfProducts(double a, double d, double b, double c) {
+  const double bc = b * c;
+  const double err = std::fma(-b, c, bc);
+  const double dop = std::fma(a, d, -bc);
+  return dop + err;
+}
+
+// The largest component of v scaled to [1, 2) by a power of two (exact), so
+// that products of components cannot overflow or underflow.
+Vec3 scaledToUnitRange(const Vec3& v) {
+  const double big = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+  if (big == 0) return v;
+  const int e = std::ilogb(big);
+  return {std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+}
+
+}  // namespace
+
+double norm(const Vec3& v) {
+  const double a[3] = {v.x, v.y, v.z};
+  return scaledNorm(a, 3);
+}
+
+double norm4(const double* a) { return scaledNorm(a, 4); }
+
+Vec3 crossAccurate(const Vec3& a, const Vec3& b) {
+  return {diffOfProducts(a.y, b.z, a.z, b.y), diffOfProducts(a.z, b.x, a.x, b.z),
+          diffOfProducts(a.x, b.y, a.y, b.x)};
+}
+
+Vec3 perpendicular(const Vec3& a) {
+  const Vec3 m = glm::abs(a);
+  Vec3 e(0.0);
+  if (m.x <= m.y && m.x <= m.z)
+    e.x = 1;
+  else if (m.y <= m.z)
+    e.y = 1;
+  else
+    e.z = 1;
+  const Vec3 p = glm::cross(a, e);
+  return p / norm(p);
+}
+
+Quat rotationBetween(const Vec3& a0, const Vec3& b0) {
+  const Vec3 a = scaledToUnitRange(a0), b = scaledToUnitRange(b0);
+  const Vec3 c = crossAccurate(a, b);
+  const double s = norm(c), d = glm::dot(a, b);
+  if (s == 0) {
+    if (d > 0) return Quat(1, 0, 0, 0);
+    const Vec3 u = perpendicular(a);
+    return Quat(0, u.x, u.y, u.z);
+  }
+  // Half the angle between a and b; the quaternion is (cos h, sin h * c/|c|).
+  const double h = 0.5 * std::atan2(s, d);
+  const Vec3 u = c * (std::sin(h) / s);
+  return Quat(std::cos(h), u.x, u.y, u.z);
+}
+
+Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v) {
+  const Vec3 k = axis / norm(axis);
+  const double sh = std::sin(0.5 * angle);
+  const double oneMinusCos = 2 * sh * sh;
+  return v * std::cos(angle) + glm::cross(k, v) * std::sin(angle) +
+         k * (glm::dot(k, v) * oneMinusCos);
+}
+
+}  // namespace rotlab

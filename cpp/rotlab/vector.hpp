@@ -1,0 +1,33 @@
+// Vectors: robust length, an accurate cross product, the rotation between two
+// directions and Rodrigues' formula.
+#pragma once
+
+#include "types.hpp"
+
+namespace rotlab {
+
+// Euclidean length without overflow or underflow: a vector of 1e-200 or 1e200
+// entries has a finite, non-zero length.
+double norm(const Vec3& v);
+
+// a x b with every component from Kahan's fma-based a*d - b*c, so each one is
+// nearly correctly rounded even when it is tiny next to the products: that is
+// what keeps the axis of nearly parallel or opposite vectors accurate.
+Vec3 crossAccurate(const Vec3& a, const Vec3& b);
+
+// A unit vector perpendicular to a (a non-zero): a x e_k with e_k the basis
+// vector least aligned with a, so the cross product never cancels.
+Vec3 perpendicular(const Vec3& a);
+
+// The minimal rotation taking direction a to direction b (both non-zero, any
+// length). Axis a x b, angle atan2(|a x b|, a.b): no acos of a dot product, so
+// the angle keeps full precision near 0 and near pi. For exactly opposite
+// directions, a half turn about perpendicular(a).
+Quat rotationBetween(const Vec3& a, const Vec3& b);
+
+// v rotated about axis (non-zero, normalised here) by angle, by Rodrigues'
+// formula v cos t + (k x v) sin t + k (k.v)(1 - cos t), with 1 - cos t written
+// as 2 sin^2(t/2) so that small angles do not cancel.
+Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v);
+
+}  // namespace rotlab

@@ -1,0 +1,207 @@
+'use strict';
+// The JavaScript face of contract v1 (../shared/api.md) over the wasm core.
+//
+// This layer only translates shapes: it checks that each argument has the
+// contract's JavaScript shape (an object {w, x, y, z}, an array of 3 numbers,
+// ...), writes the numbers into the core's shared buffer, calls the core and
+// turns its answer back into objects, or its message into an Error. Values
+// (finiteness, zero quaternions, rotation-ness, sequences) are checked in
+// C++, once, for every caller.
+
+function describe(v) {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return `an array of length ${v.length}`;
+  if (ArrayBuffer.isView(v)) return `a typed array of length ${v.length}`;
+  const t = typeof v;
+  if (t === 'object') return 'an object';
+  if (t === 'undefined') return 'nothing (undefined)';
+  return `a ${t}`;
+}
+
+function shapeError(fn, name, expected, v) {
+  return new Error(`${fn}: ${name} must be ${expected}, got ${describe(v)}`);
+}
+
+function number(fn, name, v) {
+  if (typeof v !== 'number') throw shapeError(fn, name, 'a number', v);
+  return v;
+}
+
+function isList(v, n) {
+  return (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
+}
+
+// Argument kinds: how to check one and where its numbers go.
+const WRITE = {
+  num(fn, name, v, put) {
+    put(number(fn, name, v));
+  },
+  vec3(fn, name, v, put) {
+    if (!isList(v, 3)) throw shapeError(fn, name, 'a vector [x, y, z]', v);
+    for (let i = 0; i < 3; i++) put(number(fn, `${name}[${i}]`, v[i]));
+  },
+  quat(fn, name, v, put) {
+    if (v === null || typeof v !== 'object' || Array.isArray(v) || ArrayBuffer.isView(v))
+      throw shapeError(fn, name, 'a quaternion {w, x, y, z}', v);
+    for (const k of ['w', 'x', 'y', 'z']) put(number(fn, `${name}.${k}`, v[k]));
+  },
+  mat3(fn, name, v, put) {
+    if (!isList(v, 3)) throw shapeError(fn, name, 'a 3x3 matrix [[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]]', v);
+    for (let i = 0; i < 3; i++) {
+      if (!isList(v[i], 3)) throw shapeError(fn, `${name}[${i}]`, 'a row of 3 numbers', v[i]);
+      for (let j = 0; j < 3; j++) put(number(fn, `${name}[${i}][${j}]`, v[i][j]));
+    }
+  },
+};
+
+function string(fn, name, v) {
+  if (typeof v !== 'string') throw shapeError(fn, name, 'a string', v);
+  return v;
+}
+
+// Result kinds: how to read one back from the buffer at position p.
+const READ = {
+  num: (r) => r.next(),
+  vec3: (r) => [r.next(), r.next(), r.next()],
+  quat: (r) => ({ w: r.next(), x: r.next(), y: r.next(), z: r.next() }),
+  mat3: (r) => [READ.vec3(r), READ.vec3(r), READ.vec3(r)],
+  euler: (r) => ({ angles: READ.vec3(r), gimbalLock: r.next() !== 0 }),
+  axisAngle: (r) => ({ axis: READ.vec3(r), angle: r.next() }),
+  check: (r) => ({ determinant: r.next(), orthogonalityError: r.next(), isRotation: r.next() !== 0 }),
+};
+
+// name: [[argument, kind]..., result]. Kind 'str' arguments travel as
+// strings; 'str?' has the default given after it.
+const FUNCTIONS = {
+  matrixFromQuat: [['q', 'quat'], 'mat3'],
+  quatFromMatrix: [['m', 'mat3'], 'quat'],
+  matrixFromEuler: [['seq', 'str'], ['angles', 'vec3'], 'mat3'],
+  eulerFromMatrix: [['m', 'mat3'], ['seq', 'str'], 'euler'],
+  quatFromEuler: [['seq', 'str'], ['angles', 'vec3'], 'quat'],
+  eulerFromQuat: [['q', 'quat'], ['seq', 'str'], 'euler'],
+  matrixFromAxisAngle: [['axis', 'vec3'], ['angle', 'num'], 'mat3'],
+  axisAngleFromMatrix: [['m', 'mat3'], 'axisAngle'],
+  quatFromAxisAngle: [['axis', 'vec3'], ['angle', 'num'], 'quat'],
+  axisAngleFromQuat: [['q', 'quat'], 'axisAngle'],
+  quatFromRotvec: [['v', 'vec3'], 'quat'],
+  rotvecFromQuat: [['q', 'quat'], 'vec3'],
+  matrixFromRotvec: [['v', 'vec3'], 'mat3'],
+  rotvecFromMatrix: [['m', 'mat3'], 'vec3'],
+  rotateVector: [['q', 'quat'], ['v', 'vec3'], 'vec3'],
+  quatMultiply: [['a', 'quat'], ['b', 'quat'], 'quat'],
+  quatConjugate: [['q', 'quat'], 'quat'],
+  quatInverse: [['q', 'quat'], 'quat'],
+  quatNormalize: [['q', 'quat'], 'quat'],
+  rotationBetween: [['a', 'vec3'], ['b', 'vec3'], 'quat'],
+  rodrigues: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3'], 'vec3'],
+  checkMatrix: [['m', 'mat3'], 'check'],
+  nearestRotation: [['m', 'mat3'], 'mat3'],
+  slerp: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num'], 'quat'],
+  nlerp: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num'], 'quat'],
+  parseNumber: [['text', 'str'], 'num'],
+  parseVector: [['text', 'str'], 'vec3'],
+  parseMatrix: [['text', 'str'], 'mat3'],
+  parseAngle: [['text', 'str'], ['unit', 'str'], 'num'],
+};
+
+const ANALYZE_KINDS = ['matrix', 'quat', 'euler', 'axisAngle', 'rotvec'];
+
+function makeApi(core) {
+  const base = core.ioAddress() / 8;
+  // core.HEAPF64 is read on every access: the view is replaced when memory grows.
+  const writer = () => {
+    let p = base;
+    return (x) => {
+      core.HEAPF64[p++] = x;
+    };
+  };
+  const reader = () => {
+    let p = base;
+    return { next: () => core.HEAPF64[p++] };
+  };
+  const call = (name, strings) => {
+    if (core[name](...strings) !== 0) throw new Error(core.lastError());
+  };
+
+  const api = {};
+  for (const [name, spec] of Object.entries(FUNCTIONS)) {
+    const params = spec.slice(0, -1);
+    const result = READ[spec[spec.length - 1]];
+    api[name] = function (...args) {
+      const put = writer();
+      const strings = [];
+      params.forEach(([arg, kind], i) => {
+        if (kind === 'str') strings.push(string(name, arg, args[i]));
+        else WRITE[kind](name, arg, args[i], put);
+      });
+      call(name, strings);
+      return result(reader());
+    };
+  }
+
+  api.interpolate = function interpolate(method, q0, q1, t, seq = 'XYZ') {
+    const fn = 'interpolate';
+    const put = writer();
+    string(fn, 'method', method);
+    WRITE.quat(fn, 'q0', q0, put);
+    WRITE.quat(fn, 'q1', q1, put);
+    WRITE.num(fn, 't', t, put);
+    call(fn, [method, string(fn, 'seq', seq)]);
+    const r = reader();
+    const out = { matrix: READ.mat3(r), isRotation: r.next() !== 0 };
+    const norm = r.next();
+    if (method === 'quat-lerp') out.norm = norm;
+    return out;
+  };
+
+  api.analyze = function analyze(input, options = {}) {
+    const fn = 'analyze';
+    if (input === null || typeof input !== 'object' || Array.isArray(input))
+      throw shapeError(fn, 'input', `an object with one of the keys ${ANALYZE_KINDS.join(', ')}`, input);
+    const keys = Object.keys(input);
+    const unknown = keys.filter((k) => !ANALYZE_KINDS.includes(k));
+    if (unknown.length) throw new Error(`${fn}: input has an unknown key '${unknown[0]}'; use one of ${ANALYZE_KINDS.join(', ')}`);
+    if (keys.length !== 1)
+      throw new Error(`${fn}: input must have exactly one of the keys ${ANALYZE_KINDS.join(', ')}, it has ${keys.length}`);
+    if (options === null || typeof options !== 'object') throw shapeError(fn, 'options', 'an object {seq}', options);
+    const report = options.seq === undefined ? 'XYZ' : string(fn, 'options.seq', options.seq);
+
+    const kind = keys[0];
+    const value = input[kind];
+    const put = writer();
+    let inputSeq = '';
+    if (kind === 'matrix') WRITE.mat3(fn, 'input.matrix', value, put);
+    else if (kind === 'quat') WRITE.quat(fn, 'input.quat', value, put);
+    else if (kind === 'rotvec') WRITE.vec3(fn, 'input.rotvec', value, put);
+    else {
+      if (value === null || typeof value !== 'object') throw shapeError(fn, `input.${kind}`, 'an object', value);
+      if (kind === 'euler') {
+        inputSeq = string(fn, 'input.euler.seq', value.seq);
+        WRITE.vec3(fn, 'input.euler.angles', value.angles, put);
+      } else {
+        WRITE.vec3(fn, 'input.axisAngle.axis', value.axis, put);
+        WRITE.num(fn, 'input.axisAngle.angle', value.angle, put);
+      }
+    }
+    if (core.analyze(ANALYZE_KINDS.indexOf(kind), inputSeq, report) !== 0) throw new Error(core.lastError());
+    const r = reader();
+    const matrix = READ.mat3(r);
+    const quat = READ.quat(r);
+    const euler = READ.euler(r);
+    const axisAngle = READ.axisAngle(r);
+    const rotvec = READ.vec3(r);
+    const warnings = core
+      .lastWarnings()
+      .split('\n')
+      .filter(Boolean)
+      .map((line) => {
+        const tab = line.indexOf('\t');
+        return { code: line.slice(0, tab), message: line.slice(tab + 1) };
+      });
+    return { matrix, quat, euler: { seq: report, ...euler }, axisAngle, rotvec, warnings };
+  };
+
+  return Object.freeze(api);
+}
+
+module.exports = { makeApi };
