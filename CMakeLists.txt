@@ -60,9 +60,9 @@ if(EMSCRIPTEN)
     -sENVIRONMENT=web,worker,node
     -sALLOW_MEMORY_GROWTH=1
     -sFILESYSTEM=0
-    -sINCOMING_MODULE_JS_API=wasmBinary,locateFile,print,printErr
-    --pre-js ${CMAKE_SOURCE_DIR}/cpp/bindings/pre.js)
-  set_property(TARGET rotlab_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/bindings/pre.js)
+    # No eval: the site runs under script-src 'self' 'wasm-unsafe-eval'.
+    -sDYNAMIC_EXECUTION=0
+    -sINCOMING_MODULE_JS_API=wasmBinary,locateFile,print,printErr)
   return()
 endif()
 

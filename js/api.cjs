@@ -201,6 +201,63 @@ function makeApi(core) {
     return { matrix, quat, euler: { seq: report, ...euler }, axisAngle, rotvec, warnings };
   };
 
+  // Beyond contract v1: what the playground's widgets need from the core.
+  const transform = (fn) =>
+    function (r, t, p) {
+      const put = writer();
+      WRITE.quat(fn, 'r', r, put);
+      WRITE.vec3(fn, 't', t, put);
+      WRITE.vec3(fn, 'p', p, put);
+      call(fn, []);
+      return READ.vec3(reader());
+    };
+  api.playground = Object.freeze({
+    objectToWorld: transform('objectToWorld'),
+    worldToObject: transform('worldToObject'),
+    interpolationCurve(method, q0, q1, options = {}) {
+      const fn = 'interpolationCurve';
+      const { samples = 121, seq = 'XYZ', longerArc = false, point = [1, 0, 0] } = options;
+      const put = writer();
+      string(fn, 'method', method);
+      WRITE.quat(fn, 'q0', q0, put);
+      WRITE.quat(fn, 'q1', q1, put);
+      WRITE.vec3(fn, 'options.point', point, put);
+      if (!Number.isInteger(samples)) throw shapeError(fn, 'options.samples', 'an integer', samples);
+      if (typeof longerArc !== 'boolean') throw shapeError(fn, 'options.longerArc', 'a boolean', longerArc);
+      call(fn, [method, string(fn, 'options.seq', seq), samples, longerArc]);
+      const head = reader();
+      const start = head.next() / 8;
+      const n = head.next();
+      let p = start;
+      const r = { next: () => core.HEAPF64[p++] };
+      const out = [];
+      for (let i = 0; i < n; i++) {
+        out.push({
+          t: r.next(),
+          matrix: READ.mat3(r),
+          isRotation: r.next() !== 0,
+          norm: r.next(),
+          determinant: r.next(),
+          orthogonalityError: r.next(),
+          angularSpeed: r.next(),
+          point: READ.vec3(r),
+        });
+      }
+      return out;
+    },
+    rodriguesSteps(axis, angle, v) {
+      const fn = 'rodriguesSteps';
+      const put = writer();
+      WRITE.vec3(fn, 'axis', axis, put);
+      WRITE.num(fn, 'angle', angle, put);
+      WRITE.vec3(fn, 'v', v, put);
+      call(fn, []);
+      const r = reader();
+      const [k, parallel, perpendicular, kCrossV, turned, result] = Array.from({ length: 6 }, () => READ.vec3(r));
+      return { axis: k, parallel, perpendicular, kCrossV, turned, result };
+    },
+  });
+
   return Object.freeze(api);
 }
 

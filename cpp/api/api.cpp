@@ -219,4 +219,34 @@ Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::strin
   return Result<Analysis>::of(rl::analyze(in, *r));
 }
 
+Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
+                                                   int samples, std::string_view seq, bool longerArc,
+                                                   const Vec3& point) {
+  Check c("interpolationCurve");
+  const auto m = c.method(method, "method");
+  c.rotation(q0, "q0").rotation(q1, "q1").finite(point, "point");
+  const auto s = c.seq(seq, "seq");
+  if (c.ok() && (samples < 2 || samples > 100000)) c.fail("samples must be between 2 and 100000");
+  if (!c.ok()) return c.failure<std::vector<CurveSample>>();
+  return c.result(rl::interpolationCurve(*m, q0, q1, samples, *s, longerArc, point));
+}
+
+Result<RodriguesSteps> rodriguesSteps(const Vec3& axis, double angle, const Vec3& v) {
+  Check c("rodriguesSteps");
+  if (!c.direction(axis, "axis").finite(angle, "angle").finite(v, "v").ok()) return c.failure<RodriguesSteps>();
+  return c.result(rl::rodriguesSteps(axis, angle, v));
+}
+
+Result<Vec3> objectToWorld(const Quat& r, const Vec3& t, const Vec3& p) {
+  Check c("objectToWorld");
+  if (!c.rotation(r, "r").finite(t, "t").finite(p, "p").ok()) return c.failure<Vec3>();
+  return c.result(rl::objectToWorld(r, t, p));
+}
+
+Result<Vec3> worldToObject(const Quat& r, const Vec3& t, const Vec3& p) {
+  Check c("worldToObject");
+  if (!c.rotation(r, "r").finite(t, "t").finite(p, "p").ok()) return c.failure<Vec3>();
+  return c.result(rl::worldToObject(r, t, p));
+}
+
 }  // namespace rotlab::api

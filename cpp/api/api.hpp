@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rotlab/analysis.hpp"
 #include "rotlab/axis_angle.hpp"
@@ -13,6 +14,7 @@
 #include "rotlab/interpolation.hpp"
 #include "rotlab/matrix.hpp"
 #include "rotlab/result.hpp"
+#include "rotlab/vector.hpp"
 
 namespace rotlab::api {
 
@@ -56,5 +58,14 @@ Result<double> parseAngle(std::string_view text, std::string_view unit);
 // ignored. seq is the input's Euler sequence (Euler input only), report the
 // sequence of the Euler angles to report.
 Result<Analysis> analyze(RotationInput input, std::string_view inputSeq, std::string_view report);
+
+// Beyond contract v1: what the playground's widgets need, so that the page
+// does no rotation math (exposed in JavaScript as rl.playground).
+Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
+                                                   int samples, std::string_view seq, bool longerArc,
+                                                   const Vec3& point);
+Result<RodriguesSteps> rodriguesSteps(const Vec3& axis, double angle, const Vec3& v);
+Result<Vec3> objectToWorld(const Quat& r, const Vec3& t, const Vec3& p);
+Result<Vec3> worldToObject(const Quat& r, const Vec3& t, const Vec3& p);
 
 }  // namespace rotlab::api

@@ -6,12 +6,14 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rotlab/axis_angle.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/interpolation.hpp"
 #include "rotlab/matrix.hpp"
 #include "rotlab/result.hpp"
+#include "rotlab/vector.hpp"
 
 namespace rotlab::api {
 
@@ -53,6 +55,16 @@ class Check {
   static bool allFinite(const AxisAngle& a) { return allFinite(a.axis) && allFinite(a.angle); }
   static bool allFinite(const MatrixCheck& c) { return allFinite(c.determinant) && allFinite(c.orthogonalityError); }
   static bool allFinite(const Interpolated& i) { return allFinite(i.matrix) && allFinite(i.norm); }
+  static bool allFinite(const RodriguesSteps& s) { return allFinite(s.parallel) && allFinite(s.turned) && allFinite(s.result); }
+  template <typename T>
+  static bool allFinite(const std::vector<T>& v) {
+    for (const auto& x : v)
+      if (!allFinite(x)) return false;
+    return true;
+  }
+  static bool allFinite(const CurveSample& s) {
+    return allFinite(s.at) && allFinite(s.point) && allFinite(s.angularSpeed) && allFinite(s.determinant);
+  }
 
   const char* function_;
   std::string error_;

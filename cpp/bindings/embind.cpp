@@ -10,12 +10,15 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "api/api.hpp"
 
 namespace js {
 
 using rotlab::Analysis;
+using rotlab::CurveSample;
+using rotlab::RodriguesSteps;
 using rotlab::AxisAngle;
 using rotlab::EulerAngles;
 using rotlab::Interpolated;
@@ -28,6 +31,8 @@ using rotlab::Vec3;
 namespace api = rotlab::api;
 
 double io[64];
+// Results of variable length (the playground's curves) go here instead.
+std::vector<double> big;
 std::string lastError;
 std::string lastWarnings;
 
@@ -86,6 +91,33 @@ struct Writer {
     put(i.matrix);
     put(i.isRotation ? 1.0 : 0.0);
     put(i.norm);
+  }
+  void put(const RodriguesSteps& s) {
+    put(s.axis);
+    put(s.parallel);
+    put(s.perpendicular);
+    put(s.kCrossV);
+    put(s.turned);
+    put(s.result);
+  }
+  // 18 numbers a sample: t, matrix (9), isRotation, norm, determinant,
+  // orthogonalityError, angularSpeed, point (3).
+  void put(const std::vector<CurveSample>& curve) {
+    big.resize(18 * curve.size());
+    p = big.data();
+    for (const auto& s : curve) {
+      put(s.t);
+      put(s.at.matrix);
+      put(s.at.isRotation ? 1.0 : 0.0);
+      put(s.at.norm);
+      put(s.determinant);
+      put(s.orthogonalityError);
+      put(s.angularSpeed);
+      put(s.point);
+    }
+    p = io;
+    put(static_cast<double>(reinterpret_cast<uintptr_t>(big.data())));
+    put(static_cast<double>(curve.size()));
   }
   void put(const Analysis& a) {
     put(a.matrix);
@@ -198,6 +230,31 @@ int analyze(int kind, std::string inputSeq, std::string report) {
   return finish(api::analyze(input, inputSeq, report));
 }
 
+int interpolationCurve(std::string method, std::string seq, int samples, bool longerArc) {
+  Reader in;
+  const Quat q0 = in.quat(), q1 = in.quat();
+  return finish(api::interpolationCurve(method, q0, q1, samples, seq, longerArc, in.vec3()));
+}
+int rodriguesSteps() {
+  Reader in;
+  const Vec3 axis = in.vec3();
+  const double angle = in.num();
+  return finish(api::rodriguesSteps(axis, angle, in.vec3()));
+}
+
+int objectToWorld() {
+  Reader in;
+  const Quat r = in.quat();
+  const Vec3 t = in.vec3();
+  return finish(api::objectToWorld(r, t, in.vec3()));
+}
+int worldToObject() {
+  Reader in;
+  const Quat r = in.quat();
+  const Vec3 t = in.vec3();
+  return finish(api::worldToObject(r, t, in.vec3()));
+}
+
 uintptr_t ioAddress() { return reinterpret_cast<uintptr_t>(io); }
 std::string getLastError() { return lastError; }
 std::string getLastWarnings() { return lastWarnings; }
@@ -241,5 +298,9 @@ EMSCRIPTEN_BINDINGS(rotlab) {
   RL_BIND(parseMatrix);
   RL_BIND(parseAngle);
   RL_BIND(analyze);
+  RL_BIND(interpolationCurve);
+  RL_BIND(rodriguesSteps);
+  RL_BIND(objectToWorld);
+  RL_BIND(worldToObject);
 #undef RL_BIND
 }

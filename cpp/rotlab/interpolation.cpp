@@ -10,11 +10,24 @@ namespace rotlab {
 
 namespace {
 
-// q1 flipped onto q0's hemisphere; both normalised.
-void shorterArc(const Quat& q0, const Quat& q1, Quat& a, Quat& b) {
+enum class Arc { Shorter, Longer };
+
+// q1 flipped onto q0's hemisphere (the other one for the longer arc); both
+// normalised.
+void chooseArc(const Quat& q0, const Quat& q1, Quat& a, Quat& b, Arc arc = Arc::Shorter) {
   a = normalized(q0);
   b = normalized(q1);
-  if (glm::dot(a, b) < 0) b = -b;
+  if ((glm::dot(a, b) < 0) == (arc == Arc::Shorter)) b = -b;
+}
+
+Quat slerpArc(const Quat& q0, const Quat& q1, double t, Arc arc) {
+  Quat a, b;
+  chooseArc(q0, q1, a, b, arc);
+  const double omega = 2 * std::atan2(norm(a - b), norm(a + b));
+  if (omega == 0) return a;
+  const double s = std::sin(omega);
+  const double ka = std::sin((1 - t) * omega) / s, kb = std::sin(t * omega) / s;
+  return Quat(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z);
 }
 
 Quat lerp(const Quat& a, const Quat& b, double t) {
@@ -24,19 +37,11 @@ Quat lerp(const Quat& a, const Quat& b, double t) {
 
 }  // namespace
 
-Quat slerp(const Quat& q0, const Quat& q1, double t) {
-  Quat a, b;
-  shorterArc(q0, q1, a, b);
-  const double omega = 2 * std::atan2(norm(a - b), norm(a + b));
-  if (omega == 0) return a;
-  const double s = std::sin(omega);
-  const double ka = std::sin((1 - t) * omega) / s, kb = std::sin(t * omega) / s;
-  return Quat(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z);
-}
+Quat slerp(const Quat& q0, const Quat& q1, double t) { return slerpArc(q0, q1, t, Arc::Shorter); }
 
 Quat nlerp(const Quat& q0, const Quat& q1, double t) {
   Quat a, b;
-  shorterArc(q0, q1, a, b);
+  chooseArc(q0, q1, a, b);
   return normalized(lerp(a, b, t));
 }
 
@@ -51,7 +56,9 @@ std::optional<Method> parseMethod(std::string_view n) {
   return std::nullopt;
 }
 
-Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq) {
+namespace {
+
+Interpolated interpolateArc(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq, Arc arc) {
   Mat3 m(1.0);
   double length = 1;
   switch (method) {
@@ -70,26 +77,66 @@ Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t
       // R0 exp(t log(R0^T R1)), in quaternions; log is the principal one
       // (angle <= pi), so the offset takes the shorter way.
       const Quat a = normalized(q0);
-      const Quat offset = quatFromRotvec(t * rotvecFromQuat(conjugate(a) * normalized(q1)));
-      m = matrixFromQuat(a * offset);
+      Vec3 r = rotvecFromQuat(conjugate(a) * normalized(q1));
+      // The long way: the same axis, turned by angle - 2 pi.
+      const double angle = norm(r);
+      if (arc == Arc::Longer && angle > 0) r *= (angle - 2 * kPi) / angle;
+      m = matrixFromQuat(a * quatFromRotvec(t * r));
       break;
     }
     case Method::QuatLerp: {
       Quat a, b;
-      shorterArc(q0, q1, a, b);
+      chooseArc(q0, q1, a, b, arc);
       const Quat p = lerp(a, b, t);
       length = norm(p);
       if (length > 0) m = matrixFromQuat(p);
       break;
     }
-    case Method::Nlerp:
-      m = matrixFromQuat(nlerp(q0, q1, t));
+    case Method::Nlerp: {
+      Quat a, b;
+      chooseArc(q0, q1, a, b, arc);
+      m = matrixFromQuat(lerp(a, b, t));
       break;
+    }
     case Method::Slerp:
-      m = matrixFromQuat(slerp(q0, q1, t));
+      m = matrixFromQuat(slerpArc(q0, q1, t, arc));
       break;
   }
   return {m, checkMatrix(m).isRotation, length};
+}
+
+// The rotation a sample stands for: itself, or the nearest one.
+Quat asRotation(const Interpolated& i) { return quatFromMatrix(i.isRotation ? i.matrix : nearestRotation(i.matrix)); }
+
+double angleBetween(const Quat& a, const Quat& b) { return axisAngleFromQuat(conjugate(a) * b).angle; }
+
+}  // namespace
+
+Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq) {
+  return interpolateArc(method, q0, q1, t, seq, Arc::Shorter);
+}
+
+std::vector<CurveSample> interpolationCurve(Method method, const Quat& q0, const Quat& q1, int samples,
+                                            const EulerSeq& seq, bool longerArc, const Vec3& point) {
+  const Arc arc = longerArc ? Arc::Longer : Arc::Shorter;
+  std::vector<CurveSample> out(samples);
+  std::vector<Quat> rotations(samples);
+  for (int i = 0; i < samples; ++i) {
+    CurveSample& s = out[i];
+    s.t = static_cast<double>(i) / (samples - 1);
+    s.at = interpolateArc(method, q0, q1, s.t, seq, arc);
+    const MatrixCheck c = checkMatrix(s.at.matrix);
+    s.determinant = c.determinant;
+    s.orthogonalityError = c.orthogonalityError;
+    s.point = s.at.matrix * point;
+    rotations[i] = asRotation(s.at);
+  }
+  // Central differences inside, one-sided at the ends.
+  for (int i = 0; i < samples; ++i) {
+    const int lo = i > 0 ? i - 1 : i, hi = i + 1 < samples ? i + 1 : i;
+    out[i].angularSpeed = angleBetween(rotations[lo], rotations[hi]) / (out[hi].t - out[lo].t);
+  }
+  return out;
 }
 
 }  // namespace rotlab

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "euler.hpp"
 #include "types.hpp"
@@ -31,5 +32,24 @@ struct Interpolated {
 };
 
 Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq);
+
+// The playground's plots, computed here so the page does no rotation math.
+// One sample of a method's path from q0 (t = 0) to q1 (t = 1).
+struct CurveSample {
+  double t;
+  Interpolated at;
+  double determinant, orthogonalityError;
+  // |dR/dt| as an angle per unit t: the angle between the rotations (the
+  // nearest ones, for matrix lerp) of the neighbouring samples over their t
+  // distance. Flat for slerp.
+  double angularSpeed;
+  Vec3 point;  // R(t) p: the path a point of the object traces
+};
+
+// samples >= 2, evenly spaced in [0, 1]. longerArc makes the quaternion
+// methods and the rotation-vector offset go the long way round (the other
+// methods do not depend on the sign of q1).
+std::vector<CurveSample> interpolationCurve(Method method, const Quat& q0, const Quat& q1, int samples,
+                                            const EulerSeq& seq, bool longerArc, const Vec3& point);
 
 }  // namespace rotlab

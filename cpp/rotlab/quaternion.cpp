@@ -92,4 +92,8 @@ Vec3 rotateVector(const Quat& q0, const Vec3& v) {
   return v + q.w * t + glm::cross(u, t);
 }
 
+Vec3 objectToWorld(const Quat& r, const Vec3& t, const Vec3& p) { return rotateVector(r, p) + t; }
+
+Vec3 worldToObject(const Quat& r, const Vec3& t, const Vec3& p) { return rotateVector(conjugate(r), p - t); }
+
 }  // namespace rotlab

@@ -39,4 +39,9 @@ Quat quatFromMatrix(const Mat3& m);
 // v rotated by q (normalised first): v + 2w (u x v) + 2 u x (u x v).
 Vec3 rotateVector(const Quat& q, const Vec3& v);
 
+// A rigid transformation (R, t) from object to world coordinates:
+// p_world = R p_object + t, and back, p_object = R^T (p_world - t).
+Vec3 objectToWorld(const Quat& r, const Vec3& t, const Vec3& p);
+Vec3 worldToObject(const Quat& r, const Vec3& t, const Vec3& p);
+
 }  // namespace rotlab

@@ -88,12 +88,17 @@ Quat rotationBetween(const Vec3& a0, const Vec3& b0) {
   return Quat(std::cos(h), u.x, u.y, u.z);
 }
 
-Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v) {
-  const Vec3 k = axis / norm(axis);
-  const double sh = std::sin(0.5 * angle);
-  const double oneMinusCos = 2 * sh * sh;
-  return v * std::cos(angle) + glm::cross(k, v) * std::sin(angle) +
-         k * (glm::dot(k, v) * oneMinusCos);
+RodriguesSteps rodriguesSteps(const Vec3& axis, double angle, const Vec3& v) {
+  RodriguesSteps s;
+  s.axis = axis / norm(axis);
+  s.parallel = glm::dot(s.axis, v) * s.axis;
+  s.perpendicular = v - s.parallel;
+  s.kCrossV = glm::cross(s.axis, v);
+  s.turned = s.perpendicular * std::cos(angle) + s.kCrossV * std::sin(angle);
+  s.result = s.parallel + s.turned;
+  return s;
 }
+
+Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v) { return rodriguesSteps(axis, angle, v).result; }
 
 }  // namespace rotlab

@@ -25,9 +25,22 @@ Vec3 perpendicular(const Vec3& a);
 // directions, a half turn about perpendicular(a).
 Quat rotationBetween(const Vec3& a, const Vec3& b);
 
-// v rotated about axis (non-zero, normalised here) by angle, by Rodrigues'
-// formula v cos t + (k x v) sin t + k (k.v)(1 - cos t), with 1 - cos t written
-// as 2 sin^2(t/2) so that small angles do not cancel.
+// Rodrigues' formula as the lecture derives it: split v into its part along
+// the unit axis k, which the rotation keeps, and the part perpendicular to k,
+// which turns in the plane spanned by it and k x v.
+struct RodriguesSteps {
+  Vec3 axis;           // k = axis / |axis|
+  Vec3 parallel;       // (k.v) k
+  Vec3 perpendicular;  // v - (k.v) k
+  Vec3 kCrossV;        // k x v, the perpendicular part turned by 90 degrees
+  Vec3 turned;         // perpendicular cos t + (k x v) sin t
+  Vec3 result;         // parallel + turned
+};
+RodriguesSteps rodriguesSteps(const Vec3& axis, double angle, const Vec3& v);
+
+// v rotated about axis (non-zero, normalised here) by angle: the result of
+// rodriguesSteps, v_par + v_perp cos t + (k x v) sin t, which is the same as
+// v cos t + (k x v) sin t + k (k.v)(1 - cos t) with no 1 - cos t to cancel.
 Vec3 rodrigues(const Vec3& axis, double angle, const Vec3& v);
 
 }  // namespace rotlab

@@ -1,0 +1,31 @@
+// Bundles the playground (web/) with esbuild into build/site: the page, its
+// stylesheet, one JavaScript bundle (three.js included) and the .wasm, all
+// from the page's own origin.
+import { build } from 'esbuild';
+import { copyFileSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+// node scripts/build-site.mjs [out-dir]   (default build/site)
+const out = process.argv[2] ? resolve(process.argv[2]) : join(root, 'build', 'site');
+mkdirSync(out, { recursive: true });
+
+await build({
+  entryPoints: [join(root, 'web', 'main.js')],
+  bundle: true,
+  format: 'esm',
+  target: 'es2020',
+  minify: true,
+  sourcemap: true,
+  outfile: join(out, 'main.js'),
+  // Emscripten's Node branch requires these; it never runs in a browser.
+  external: ['fs', 'path', 'crypto'],
+  logLevel: 'warning',
+});
+copyFileSync(join(root, 'web', 'index.html'), join(out, 'index.html'));
+// One stylesheet: the page's, then each widget's from web/css/.
+const css = [join(root, 'web', 'style.css'), ...readdirSync(join(root, 'web', 'css')).sort().map((f) => join(root, 'web', 'css', f))];
+writeFileSync(join(out, 'style.css'), css.map((f) => readFileSync(f, 'utf8')).join('\n'));
+copyFileSync(join(root, 'build', 'wasm', 'rotlab_core.wasm'), join(out, 'rotlab_core.wasm'));
+console.log(`site: ${out}`);

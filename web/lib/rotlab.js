@@ -1,0 +1,14 @@
+// loadRotLab for browsers: the same API object as in Node, with the .wasm
+// found next to this bundle, wherever the site is served from.
+import createRotLabCore from '../../build/wasm/rotlab_core.js';
+import { makeApi } from '../../js/api.cjs';
+
+let loading = null;
+
+export function loadRotLab() {
+  if (!loading) {
+    const base = import.meta.url;
+    loading = createRotLabCore({ locateFile: (file) => new URL(file, base).href }).then(makeApi);
+  }
+  return loading;
+}

@@ -1,0 +1,70 @@
+// The playground page: loads the core and mounts every widget. Each widget is
+// its own module, mountable on any element; this file only wires them.
+import { loadRotLab } from './lib/rotlab.js';
+import { h } from './lib/dom.js';
+import { mountConverter } from './widgets/converter.js';
+import { mountViewer } from './widgets/viewer.js';
+import { mountGimbal } from './widgets/gimbal.js';
+import { mountInterpolation } from './widgets/interpolation.js';
+import { mountBetween } from './widgets/between.js';
+import { mountRodrigues } from './widgets/rodrigues.js';
+import { mountQuatCalc } from './widgets/quatcalc.js';
+import { mountTransform } from './widgets/transform.js';
+
+function section(id, title, blurb) {
+  const body = h('div', { class: 'section-body' });
+  const el = h('section', { id, class: 'page-section' }, h('h2', { text: title }), blurb ? h('p', { class: 'blurb', text: blurb }) : null, body);
+  return { el, body };
+}
+
+function setupTheme() {
+  const button = document.getElementById('theme');
+  const saved = localStorage.getItem('rotlab-theme');
+  if (saved) document.documentElement.dataset.theme = saved;
+  button.addEventListener('click', () => {
+    const dark = document.documentElement.dataset.theme
+      ? document.documentElement.dataset.theme === 'dark'
+      : matchMedia('(prefers-color-scheme: dark)').matches;
+    document.documentElement.dataset.theme = dark ? 'light' : 'dark';
+    localStorage.setItem('rotlab-theme', document.documentElement.dataset.theme);
+  });
+}
+
+async function main() {
+  setupTheme();
+  const app = document.getElementById('app');
+  const rl = await loadRotLab();
+  app.replaceChildren();
+
+  const conv = section('converter', 'Converter', 'Edit any form; the others follow. Fields take expressions: pi/2, 90°, sqrt(2)/2, 45 deg.');
+  app.append(conv.el);
+  const listeners = [];
+  const converter = mountConverter(conv.body, rl, { onChange: (a) => listeners.forEach((f) => f(a)) });
+
+  const others = [
+    [mountViewer, 'view3d', '3D view', 'Drag to orbit. The object turns by the rotation; the arrow is its axis and the arc its angle.'],
+    [mountGimbal, 'gimbal', 'Gimbal', 'Three nested rings for the current Euler sequence. When two line up, one degree of freedom is lost: gimbal lock.'],
+    [mountInterpolation, 'interpolation', 'Interpolation', 'Every method from the same start to the same end, in sync.'],
+    [mountBetween, 'between', 'Rotation between two vectors', null],
+    [mountRodrigues, 'rodrigues', "Rodrigues' formula, step by step", null],
+    [mountQuatCalc, 'quatcalc', 'Quaternion calculator', null],
+    [mountTransform, 'transform', 'Object ↔ world coordinates', null],
+  ];
+  // For the browser tests and the console: the mounted widgets.
+  window.rotlabWidgets = { converter };
+  for (const [mount, id, title, blurb] of others) {
+    const s = section(id, title, blurb);
+    app.append(s.el);
+    const w = mount(s.body, rl, { converter });
+    window.rotlabWidgets[id] = w;
+    if (w && w.show) {
+      listeners.push((a) => w.show(a));
+      w.show(converter.analysis);
+    }
+  }
+  document.body.dataset.ready = 'true';
+}
+
+main().catch((e) => {
+  document.getElementById('app').replaceChildren(h('p', { class: 'fatal', text: `RotLab could not start: ${e.message}` }));
+});
