@@ -40,7 +40,8 @@ add_library(rotlab_core STATIC
   cpp/rotlab/parse.cpp
   cpp/rotlab/analysis.cpp
   cpp/api/check.cpp
-  cpp/api/api.cpp)
+  cpp/api/api.cpp
+  cpp/api/batch.cpp)
 target_include_directories(rotlab_core PUBLIC cpp)
 target_link_libraries(rotlab_core PUBLIC glm_headers)
 # The core never throws (see cpp/rotlab/result.hpp); GLM's double types must

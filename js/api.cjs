@@ -8,6 +8,8 @@
 // (finiteness, zero quaternions, rotation-ness, sequences) are checked in
 // C++, once, for every caller.
 
+const { makeBatch } = require('./batch.cjs');
+
 function describe(v) {
   if (v === null) return 'null';
   if (Array.isArray(v)) return `an array of length ${v.length}`;
@@ -257,6 +259,8 @@ function makeApi(core) {
       return { axis: k, parallel, perpendicular, kCrossV, turned, result };
     },
   });
+
+  api.batch = makeBatch(core);
 
   return Object.freeze(api);
 }

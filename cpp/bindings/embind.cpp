@@ -9,10 +9,12 @@
 #include <emscripten/bind.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "api/api.hpp"
+#include "api/batch.hpp"
 
 namespace js {
 
@@ -255,6 +257,32 @@ int worldToObject() {
   return finish(api::worldToObject(r, t, in.vec3()));
 }
 
+// rl.batch: pointers into wasm memory and item counts; js/batch.cjs copies
+// plain arrays in and out, zero-copy buffers are used where they lie.
+const double* in(uintptr_t p) { return reinterpret_cast<const double*>(p); }
+double* out(uintptr_t p) { return reinterpret_cast<double*>(p); }
+int status(const std::string& error) {
+  if (error.empty()) return 0;
+  lastError = error;
+  return 1;
+}
+int batchQuatFromEuler(std::string seq, uintptr_t a, uintptr_t q, double n) {
+  return status(api::batch::quatFromEuler(seq, in(a), out(q), n));
+}
+int batchEulerFromQuat(uintptr_t q, std::string seq, uintptr_t a, double n) {
+  return status(api::batch::eulerFromQuat(in(q), seq, out(a), n));
+}
+int batchMatrixFromQuat(uintptr_t q, uintptr_t m, double n) { return status(api::batch::matrixFromQuat(in(q), out(m), n)); }
+int batchQuatFromMatrix(uintptr_t m, uintptr_t q, double n) { return status(api::batch::quatFromMatrix(in(m), out(q), n)); }
+int batchSlerp(uintptr_t q0, uintptr_t q1, uintptr_t ts, double t, uintptr_t q, double n) {
+  return status(api::batch::slerp(in(q0), in(q1), ts ? in(ts) : nullptr, t, out(q), n));
+}
+int batchRotateVectors(uintptr_t q, uintptr_t v, uintptr_t o, double n) {
+  return status(api::batch::rotateVectors(in(q), in(v), out(o), n));
+}
+uintptr_t allocDoubles(double n) { return reinterpret_cast<uintptr_t>(std::malloc(static_cast<std::size_t>(n) * sizeof(double))); }
+void freeDoubles(uintptr_t p) { std::free(reinterpret_cast<void*>(p)); }
+
 uintptr_t ioAddress() { return reinterpret_cast<uintptr_t>(io); }
 std::string getLastError() { return lastError; }
 std::string getLastWarnings() { return lastWarnings; }
@@ -301,6 +329,14 @@ EMSCRIPTEN_BINDINGS(rotlab) {
   RL_BIND(interpolationCurve);
   RL_BIND(rodriguesSteps);
   RL_BIND(objectToWorld);
+  RL_BIND(batchQuatFromEuler);
+  RL_BIND(batchEulerFromQuat);
+  RL_BIND(batchMatrixFromQuat);
+  RL_BIND(batchQuatFromMatrix);
+  RL_BIND(batchSlerp);
+  RL_BIND(batchRotateVectors);
+  RL_BIND(allocDoubles);
+  RL_BIND(freeDoubles);
   RL_BIND(worldToObject);
 #undef RL_BIND
 }

@@ -8,17 +8,17 @@ namespace rotlab {
 
 namespace {
 
-// Scale by a power of two (exact) so that squares neither overflow nor
-// underflow, as LAPACK's dnrm2 does.
+// The sum of squares as it stands when it is safely inside the normal range
+// (a square lost to underflow is then below a rounding error of the sum);
+// otherwise scaled by a power of two (exact) so that squares neither overflow
+// nor underflow, as LAPACK's dnrm2 does.
 double scaledNorm(const double* x, int n) {
+  double sum = 0;
+  for (int i = 0; i < n; ++i) sum += x[i] * x[i];
+  if (sum > 1e-280 && sum < 1e280) return std::sqrt(sum);
   double big = 0;
   for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
   if (big == 0) return 0;
-  if (big > 1e-150 && big < 1e150) {
-    double s = 0;
-    for (int i = 0; i < n; ++i) s += x[i] * x[i];
-    return std::sqrt(s);
-  }
   const int e = std::ilogb(big);
   double s = 0;
   for (int i = 0; i < n; ++i) {
