@@ -69,6 +69,58 @@ export interface Analysis {
   warnings: Warning[];
 }
 
+/** A zero-copy buffer of doubles in the module's memory (contract v1.1). */
+export interface BatchBuffer {
+  readonly length: number;
+  /** A view of the buffer; read it again after any call, it is replaced when memory grows. */
+  readonly array: Float64Array;
+  /** Using the buffer afterwards throws. */
+  free(): void;
+}
+export type BatchArray = Float64Array | BatchBuffer;
+
+/**
+ * Flat arrays of n items: quaternions w,x,y,z (4 numbers), matrices row-major (9),
+ * Euler angles and vectors (3). `out`, when given, is written into and returned.
+ * Bad input throws an Error naming the index of the first bad item.
+ */
+export interface RotLabBatch {
+  alloc(length: number): BatchBuffer;
+  quatFromEuler<O extends BatchArray = Float64Array>(seq: Seq, angles: BatchArray, out?: O): O;
+  eulerFromQuat<O extends BatchArray = Float64Array>(quats: BatchArray, seq: Seq, out?: O): O;
+  matrixFromQuat<O extends BatchArray = Float64Array>(quats: BatchArray, out?: O): O;
+  quatFromMatrix<O extends BatchArray = Float64Array>(matrices: BatchArray, out?: O): O;
+  slerp<O extends BatchArray = Float64Array>(q0s: BatchArray, q1s: BatchArray, t: number | BatchArray, out?: O): O;
+  rotateVectors<O extends BatchArray = Float64Array>(quats: BatchArray, vectors: BatchArray, out?: O): O;
+}
+
+/** What the playground's widgets need beyond contract v1 (not part of the contract). */
+export interface CurveSample {
+  t: number;
+  matrix: Mat3;
+  isRotation: boolean;
+  norm: number;
+  determinant: number;
+  orthogonalityError: number;
+  angularSpeed: number;
+  point: Vec3;
+}
+export interface RotLabPlayground {
+  interpolationCurve(
+    method: Method,
+    q0: Quat,
+    q1: Quat,
+    options?: { samples?: number; seq?: Seq; longerArc?: boolean; point?: Vec3 },
+  ): CurveSample[];
+  rodriguesSteps(
+    axis: Vec3,
+    angle: number,
+    v: Vec3,
+  ): { axis: Vec3; parallel: Vec3; perpendicular: Vec3; kCrossV: Vec3; turned: Vec3; result: Vec3 };
+  objectToWorld(r: Quat, t: Vec3, p: Vec3): Vec3;
+  worldToObject(r: Quat, t: Vec3, p: Vec3): Vec3;
+}
+
 /** Every function validates its arguments and throws an Error naming the argument and the problem. */
 export interface RotLab {
   matrixFromQuat(q: Quat): Mat3;
@@ -116,6 +168,9 @@ export interface RotLab {
   parseAngle(text: string, unit: AngleUnit): number;
 
   analyze(input: AnalysisInput, options?: { seq?: Seq }): Analysis;
+
+  batch: RotLabBatch;
+  playground: RotLabPlayground;
 }
 
 /** Loads the wasm module once; later calls resolve to the same API object. */
