@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds RotLab. Usage: scripts/build.sh [native|wasm|fuzz|all] (default all).
+# Builds RotLab. Usage: scripts/build.sh [native|wasm|site|fuzz|all] (default all).
 #   native: the core and its GoogleTest suites (build/native)
 #   wasm:   the WebAssembly module (build/wasm/rotlab_core.{js,wasm})
+#   site:   the wasm module, then the playground bundled into build/site
 #   fuzz:   the libFuzzer target for the parser, with ASan and UBSan (build/fuzz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,7 +32,8 @@ fuzz() {
 case "$what" in
   native) native ;;
   wasm) wasm ;;
+  site) wasm && node scripts/build-site.mjs ;;
   fuzz) fuzz ;;
-  all) native && wasm ;;
-  *) echo "usage: $0 [native|wasm|fuzz|all]" >&2; exit 2 ;;
+  all) native && wasm && node scripts/build-site.mjs ;;
+  *) echo "usage: $0 [native|wasm|site|fuzz|all]" >&2; exit 2 ;;
 esac
