@@ -47,7 +47,9 @@ target_link_libraries(rotlab_core PUBLIC glm_headers)
 # The core never throws (see cpp/rotlab/result.hpp); GLM's double types must
 # stay double, and exact IEEE semantics matter for the numerics.
 target_compile_options(rotlab_core PUBLIC -fno-exceptions -Wall -Wextra -fno-fast-math -ffp-contract=off)
-target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_CTOR_INIT)
+# GLM_FORCE_EXPLICIT_CTOR: without it a dvec3 silently converts to a quaternion
+# (read as Euler angles), so a call with the wrong overload still compiles.
+target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_FORCE_EXPLICIT_CTOR)
 
 if(EMSCRIPTEN)
   add_executable(rotlab_wasm cpp/bindings/embind.cpp)

@@ -5,6 +5,7 @@
 #include "axis_angle.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "vector.hpp"
 
 namespace rotlab {
 

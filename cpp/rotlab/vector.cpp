@@ -80,7 +80,7 @@ Quat rotationBetween(const Vec3& a0, const Vec3& b0) {
   if (s == 0) {
     if (d > 0) return Quat(1, 0, 0, 0);
     const Vec3 u = perpendicular(a);
-    return Quat(0, u.x, u.y, u.z);
+    return canonical(Quat(0, u.x, u.y, u.z));
   }
   // Half the angle between a and b; the quaternion is (cos h, sin h * c/|c|).
   const double h = 0.5 * std::atan2(s, d);
