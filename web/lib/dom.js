@@ -29,7 +29,8 @@ export function h(tag, attrs = {}, ...children) {
 export function fmt(x, digits = 6) {
   if (typeof x !== 'number' || !Number.isFinite(x)) return '—';
   if (Math.abs(x) < 0.5 * 10 ** -digits) return '0';
-  const s = x.toFixed(digits).replace(/\.?0+$/, '');
+  let s = x.toFixed(digits);
+  if (s.includes('.')) s = s.replace(/0+$/, '').replace(/\.$/, '');
   return s === '-0' ? '0' : s;
 }
 
@@ -80,3 +81,34 @@ export function errorText(e) {
   const m = e && e.message ? String(e.message) : String(e);
   return m.replace(/^[a-zA-Z]+: /, '');
 }
+
+// The parsed values of fields, or null after marking every field that does
+// not parse with the core's message.
+export function readFields(fields, parse) {
+  let ok = true;
+  const values = fields.map((f) => {
+    try {
+      const v = parse(f.value);
+      f.setError('');
+      return v;
+    } catch (e) {
+      f.setError(errorText(e));
+      ok = false;
+      return 0;
+    }
+  });
+  return ok ? values : null;
+}
+
+// A row of component fields (laid out by css/tools.css): labels, then
+// inputs, then any error message across the whole row.
+export function componentRow(fields, comps) {
+  return h(
+    'div',
+    { class: `vec cols-${fields.length}` },
+    fields.map((f, i) => h('label', { class: `cell col-${i + 1}` }, h('span', { class: 'comp', text: comps[i] }), f.el)),
+  );
+}
+
+// (x, y, z) for display.
+export const fmtVec = (v, digits = 4) => `(${v.map((x) => fmt(x, digits)).join(', ')})`;

@@ -1,7 +1,7 @@
 // The converter: five editable forms of one rotation, kept in sync as you
 // type, with the warnings of analyze(). Every number comes from the core;
 // this module only reads fields, calls rl, and writes fields.
-import { errorText, field, fmt, h, RAD_TO_DEG, uniqueId } from '../lib/dom.js';
+import { errorText, field, fmt, h, RAD_TO_DEG, readFields, uniqueId } from '../lib/dom.js';
 
 export const SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 const IDENTITY = { w: 1, x: 0, y: 0, z: 0 };
@@ -89,22 +89,7 @@ export function mountConverter(root, rl, { onChange = () => {}, initial = IDENTI
   );
   root.append(el);
 
-  // Reading fields. Each returns the values or marks the first bad field.
-  const read = (fields, parse) => {
-    let ok = true;
-    const values = fields.map((f) => {
-      try {
-        const v = parse(f.value);
-        f.setError('');
-        return v;
-      } catch (e) {
-        f.setError(errorText(e));
-        ok = false;
-        return 0;
-      }
-    });
-    return ok ? values : null;
-  };
+  const read = readFields;
   const number = (t) => rl.parseNumber(t);
   const angleOf = (t) => rl.parseAngle(t, unit());
 
