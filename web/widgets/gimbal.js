@@ -1,0 +1,183 @@
+// The gimbal: three nested rings for the converter's Euler sequence, the
+// airplane in the inner one. Each ring's orientation is the core's matrix for
+// the Euler angles applied so far (rl.matrixFromEuler), so the rings show how
+// the sequence builds the rotation, and the lock the core reports.
+//
+// A ring is pivoted on its own axis, on the ring outside it: its plane holds its
+// own axis and the axis of the next ring in (the pivots of that ring), as in a
+// real gimbal. When the outer and inner axes line up (second angle ±90° for
+// Tait-Bryan, 0 or 180° for proper Euler sequences), the middle ring's plane
+// holds both, so it lies in the outer ring's plane: two rings in one plane, and
+// one degree of freedom lost. At rest the rings of a Tait-Bryan sequence are
+// perpendicular; a proper Euler sequence is locked at rest (second angle 0).
+import * as THREE from 'three';
+import { fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
+
+const RADII = [1.2, 1.0, 0.8];
+const TUBE = 0.03;
+const STAND = 0.2; // how far the outer ring's pivots reach out to the fixed frame
+const LETTERS = ['X', 'Y', 'Z'];
+const UNIT = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+const NAMES = ['outer', 'middle', 'inner'];
+
+const other = (p, q) => LETTERS.find((l) => l !== p && l !== q);
+
+// The rings of one sequence, outer to inner: each ring's axis letter, the
+// index of its angle, the Euler angles that turn it (those applied so far, the
+// others 0) and the normal of its plane. Intrinsic 'XYZ' [a, b, c] =
+// Rx(a) Ry(b) Rz(c): the outer ring turns by a about X. Extrinsic 'xyz'
+// [a, b, c] = Rz(c) Ry(b) Rx(a): the outer ring turns by c about the world's Z.
+export function ringPlan(seq) {
+  const intrinsic = seq === seq.toUpperCase();
+  const order = intrinsic ? [0, 1, 2] : [2, 1, 0];
+  const letters = order.map((i) => seq[i].toUpperCase());
+  return order.map((index, k) => ({
+    axis: letters[k],
+    index,
+    applied: order.slice(0, k + 1),
+    // Outer and middle: the plane of this axis and the next ring's. Inner:
+    // the plane of its axis perpendicular to the middle ring's plane, which
+    // holds the middle axis.
+    normal: k < 2 ? other(letters[k], letters[k + 1]) : letters[1],
+  }));
+}
+
+const lockState = (a) => {
+  if (a.euler.gimbalLock || a.warnings.some((w) => w.code === 'GIMBAL_LOCK')) return 'locked';
+  if (a.warnings.some((w) => w.code === 'NEAR_GIMBAL_LOCK')) return 'near';
+  return 'free';
+};
+
+const degrees = (x) => `${fmt(x * RAD_TO_DEG, 1)}°`;
+
+export function mountGimbal(root, rl) {
+  const status = h('p', { class: 'gimbal-status', role: 'status', 'aria-live': 'polite' });
+  const lockNote = h('p', { class: 'gimbal-lock', hidden: true });
+  const el = h('div', { class: 'widget gimbal', 'data-lock': 'free' });
+  root.append(el);
+
+  const ringMaterials = RADII.map(() => new THREE.MeshStandardMaterial({ roughness: 0.4, metalness: 0.15 }));
+  const pinMaterial = new THREE.MeshStandardMaterial({ roughness: 0.5, metalness: 0.3 });
+  const worldMaterials = Object.fromEntries(['x', 'y', 'z'].map((c) => [c, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.6 })]));
+  const objectMaterials = airplaneMaterials();
+  let colors = null;
+  let lit = [false, false, false];
+  let plan = null;
+
+  const paint = () => {
+    if (!colors) return;
+    ringMaterials.forEach((m, k) => {
+      const axisColor = plan ? colors[plan[k].axis.toLowerCase()] : colors.muted;
+      m.color.set(lit[k] ? colors.lock : axisColor);
+      m.emissive.set(lit[k] ? colors.lock : 0x000000);
+      m.emissiveIntensity = lit[k] ? 0.45 : 0;
+    });
+  };
+
+  const stage = createStage(el, {
+    ariaLabel: 'A gimbal: three nested rings for the Euler angles, the airplane in the inner ring',
+    colors: ['lock'],
+    onTheme(c) {
+      colors = c;
+      pinMaterial.color.set(c.muted);
+      for (const k of ['x', 'y', 'z']) worldMaterials[k].color.set(c[k]);
+      paint();
+    },
+  });
+  el.append(lockNote, status);
+
+  stage.scene.add(axes(rl, worldMaterials, { length: 1.6, radius: 0.005, head: 0.07, headRadius: 0.02, className: 'world' }));
+
+  // One frame per ring, each with the absolute orientation from the core.
+  const frames = RADII.map(() => {
+    const f = new THREE.Group();
+    f.matrixAutoUpdate = false;
+    stage.scene.add(f);
+    return f;
+  });
+  const object = airplane(rl, objectMaterials);
+  object.scale.setScalar(0.6);
+  frames[2].add(object);
+  const tags = RADII.map(() => label('', 'ring'));
+
+  // A ring, its two pivots (reaching out to the ring around it, or to the
+  // fixed frame for the outer ring) and its label, in its own frame.
+  function buildRing(ring, k) {
+    const group = new THREE.Group();
+    const r = RADII[k];
+    const torus = new THREE.TorusGeometry(r, TUBE, 16, 96).applyMatrix4(turning(rl, [0, 0, 1], UNIT[ring.normal]));
+    group.add(new THREE.Mesh(torus, ringMaterials[k]));
+    const reach = (k === 0 ? r + STAND : RADII[k - 1]) - r + TUBE;
+    for (const sign of [1, -1]) {
+      const dir = UNIT[ring.axis].map((d) => sign * d);
+      const pin = arrow(rl, dir, { length: reach, radius: 0.019, head: 0, material: pinMaterial });
+      const at = dir.map((d) => d * (r - TUBE));
+      pin.matrix.setPosition(...at);
+      group.add(pin);
+    }
+    // The label sits by the ring's pivot on the + side of its axis, in the gap
+    // to the ring outside it; in gimbal lock the inner label lines up with the
+    // outer one.
+    tags[k].position.set(...UNIT[ring.axis].map((d) => d * (r + 0.12)));
+    tags[k].element.className = `label3d ring axis-${ring.axis.toLowerCase()}`;
+    group.add(tags[k]);
+    return group;
+  }
+
+  let built = '';
+  const rings = [null, null, null];
+  function rebuild(seq) {
+    if (seq === built) return;
+    built = seq;
+    plan = ringPlan(seq);
+    plan.forEach((ring, k) => {
+      if (rings[k]) {
+        frames[k].remove(rings[k]);
+        rings[k].traverse((o) => o.geometry && o.geometry.dispose());
+      }
+      rings[k] = buildRing(ring, k);
+      frames[k].add(rings[k]);
+    });
+    paint();
+  }
+
+  function describeLock(state, angles) {
+    const [outer, middle, inner] = plan;
+    const pair = `the outer ${outer.axis} ring and the middle ${middle.axis} ring`;
+    if (state === 'locked')
+      return `Gimbal lock: ${pair} are in one plane. The inner ${inner.axis} axis lines up with the outer ${outer.axis} axis, so turning either ring does the same: one degree of freedom is lost.`;
+    return `Close to gimbal lock: ${pair} are nearly in one plane (θ2 = ${degrees(angles[1])}).`;
+  }
+
+  function show(a) {
+    if (!a) return;
+    const seq = a.euler.seq;
+    rebuild(seq);
+    const angles = a.euler.angles;
+    plan.forEach((ring, k) => {
+      const turned = [0, 1, 2].map((i) => (ring.applied.includes(i) ? angles[i] : 0));
+      setOrientation(frames[k], rl.matrixFromEuler(seq, turned));
+      tags[k].element.textContent = `${ring.axis} ${degrees(angles[ring.index])}`;
+    });
+    const state = lockState(a);
+    el.dataset.lock = state;
+    lit = state === 'free' ? [false, false, false] : [true, true, false];
+    paint();
+    lockNote.hidden = state === 'free';
+    lockNote.textContent = state === 'free' ? '' : describeLock(state, angles);
+    const kind = seq === seq.toUpperCase() ? 'Intrinsic' : 'Extrinsic';
+    status.textContent = `${kind} ${seq}: ${plan.map((ring, k) => `${NAMES[k]} ring ${ring.axis} θ${ring.index + 1} = ${degrees(angles[ring.index])}`).join(', ')}.`;
+    stage.render();
+  }
+
+  stage.start();
+  return {
+    el,
+    show,
+    destroy() {
+      stage.destroy();
+      el.remove();
+    },
+  };
+}

@@ -1,0 +1,108 @@
+// The 3D view: the airplane turned by the converter's rotation, its body axes
+// moving with it, the world axes fixed, and the rotation as an axis arrow with
+// an arc for the angle. The orientation is the core's matrix as it is; the
+// arrow and the arc are turned by matrices the core computes.
+import * as THREE from 'three';
+import { fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
+
+const ARC_RADIUS = 0.5;
+const ARC_HEIGHT = 0.9; // along the axis, clear of the airplane
+const ARC_TUBE = 0.018;
+
+// Below this angle the axis is a placeholder (the core's AXIS_UNDEFINED).
+const hasAxis = (a) => a.axisAngle.angle > 1e-7 && !a.warnings.some((w) => w.code === 'AXIS_UNDEFINED');
+
+export function mountViewer(root, rl) {
+  const caption = h('p', { class: 'viewer-caption', 'aria-live': 'polite' });
+  const legend = h('p', {
+    class: 'viewer-legend',
+    text: 'Thin lines: the world axes x, y, z. Arrows on the airplane: its body axes x′, y′, z′, which turn with it.',
+  });
+  const el = h('div', { class: 'widget viewer' });
+  root.append(el);
+
+  const basic = () => new THREE.MeshBasicMaterial({ color: 0x888888 });
+  const worldMaterials = { x: basic(), y: basic(), z: basic() };
+  const bodyMaterials = { x: basic(), y: basic(), z: basic() };
+  const airplaneColors = airplaneMaterials();
+  const axisMaterial = new THREE.MeshBasicMaterial({ color: 0x888888 });
+  const backMaterial = new THREE.MeshBasicMaterial({ color: 0x888888, transparent: true, opacity: 0.35 });
+
+  const stage = createStage(el, {
+    ariaLabel: 'The rotation in 3D: an airplane, its body axes, the world axes and the rotation axis',
+    colors: ['rot-axis'],
+    onTheme(c) {
+      for (const k of ['x', 'y', 'z']) {
+        worldMaterials[k].color.set(c[k]);
+        bodyMaterials[k].color.set(c[k]);
+      }
+      axisMaterial.color.set(c['rot-axis']);
+      backMaterial.color.set(c['rot-axis']);
+    },
+  });
+  el.append(caption, legend);
+
+  stage.scene.add(axes(rl, worldMaterials, { length: 1.5, radius: 0.006, head: 0.08, headRadius: 0.025, className: 'world' }));
+
+  // The object and its body axes share one orientation: the core's matrix.
+  const body = new THREE.Group();
+  body.add(airplane(rl, airplaneColors), axes(rl, bodyMaterials, { length: 1.0, radius: 0.016, names: ['x′', 'y′', 'z′'], className: 'body' }));
+  stage.scene.add(body);
+
+  // The rotation axis, built along +z and turned by the core onto the axis.
+  const axisGroup = new THREE.Group();
+  axisGroup.matrixAutoUpdate = false;
+  axisGroup.add(
+    arrow(rl, [0, 0, 1], { length: 1.6, radius: 0.02, head: 0.16, headRadius: 0.055, material: axisMaterial }),
+    arrow(rl, [0, 0, -1], { length: 1.3, radius: 0.009, head: 0, material: backMaterial }),
+  );
+  const arc = new THREE.Mesh(new THREE.BufferGeometry(), axisMaterial);
+  const arcHead = new THREE.Mesh(new THREE.ConeGeometry(0.05, 0.13, 16), axisMaterial);
+  arcHead.matrixAutoUpdate = false;
+  const angleTag = label('', 'angle');
+  axisGroup.add(arc, arcHead, angleTag);
+  stage.scene.add(axisGroup);
+
+  // The arc from 0 to the angle in the plane z = ARC_HEIGHT, counter-clockwise
+  // seen from the arrow's tip (right-hand rule); its head is placed and turned
+  // along the arc's end by the core's rodrigues.
+  function drawArc(angle) {
+    arc.geometry.dispose();
+    arc.geometry = new THREE.TorusGeometry(ARC_RADIUS, ARC_TUBE, 8, Math.max(8, Math.ceil(angle * 24)), angle).translate(0, 0, ARC_HEIGHT);
+    const end = rl.rodrigues([0, 0, 1], angle, [ARC_RADIUS, 0, 0]);
+    const along = rl.rodrigues([0, 0, 1], angle, [0, 1, 0]);
+    arcHead.matrix.copy(turning(rl, [0, 1, 0], along)).setPosition(end[0], end[1], ARC_HEIGHT);
+    arcHead.matrixWorldNeedsUpdate = true;
+    const mid = rl.rodrigues([0, 0, 1], angle / 2, [ARC_RADIUS + 0.17, 0, 0]);
+    angleTag.position.set(mid[0], mid[1], ARC_HEIGHT);
+    angleTag.element.textContent = `${fmt(angle * RAD_TO_DEG, 1)}°`;
+  }
+
+  function show(a) {
+    if (!a) return;
+    setOrientation(body, a.matrix);
+    const { axis, angle } = a.axisAngle;
+    const defined = hasAxis(a);
+    axisGroup.visible = defined;
+    if (defined) {
+      axisGroup.matrix.copy(turning(rl, [0, 0, 1], axis));
+      axisGroup.matrixWorldNeedsUpdate = true;
+      drawArc(angle);
+      caption.textContent = `axis (${axis.map((x) => fmt(x, 3)).join(', ')}), angle ${fmt(angle * RAD_TO_DEG, 2)}° (${fmt(angle, 4)} rad)`;
+    } else {
+      caption.textContent = 'angle 0°: no rotation, so no axis';
+    }
+    stage.render();
+  }
+
+  stage.start();
+  return {
+    el,
+    show,
+    destroy() {
+      stage.destroy();
+      el.remove();
+    },
+  };
+}
