@@ -65,21 +65,57 @@ double det(const Mat3& m) {
          at(m, 0, 2) * (at(m, 1, 0) * at(m, 2, 1) - at(m, 1, 1) * at(m, 2, 0));
 }
 
+// m = 2^e m' with the largest entry of m' in [1, 2): exact, and m' can be
+// squared and cubed without overflow or underflow whatever m is.
+int scaleExponent(const Mat3& m) {
+  double big = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) big = std::fmax(big, std::fabs(m[j][i]));
+  return big == 0 ? 0 : std::ilogb(big);
+}
+
+Mat3 scaled(const Mat3& m, int e) {
+  Mat3 r;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) r[j][i] = std::ldexp(m[j][i], -e);
+  return r;
+}
+
 }  // namespace
 
-MatrixCheck checkMatrix(const Mat3& m) {
-  const Mat3 g = glm::transpose(m) * m;
+namespace {
+
+// ||m^T m - I||_F for m = 2^e s.
+double orthogonalityError(const Mat3& s, int e) {
+  const Mat3 g = glm::transpose(s) * s;
   double sum = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double e = at(g, i, j) - (i == j ? 1.0 : 0.0);
-      sum += e * e;
+      const double d = std::ldexp(at(g, i, j), 2 * e) - (i == j ? 1.0 : 0.0);
+      sum += d * d;
     }
-  const double d = det(m), err = std::sqrt(sum);
+  return std::sqrt(sum);
+}
+
+}  // namespace
+
+MatrixCheck checkMatrix(const Mat3& m) {
+  double d = det(m), err = orthogonalityError(m, 0);
+  // Entries near the ends of the double range overflow or underflow on the
+  // way (inf - inf = NaN); then again on the matrix scaled by a power of two
+  // (exact), which gives the true value or +-infinity when it is beyond range.
+  if (!std::isfinite(d) || !std::isfinite(err)) {
+    const int e = scaleExponent(m);
+    const Mat3 s = scaled(m, e);
+    if (!std::isfinite(d)) d = std::ldexp(det(s), 3 * e);
+    if (!std::isfinite(err)) err = orthogonalityError(s, e);
+  }
   return {d, err, err <= kRotationTolerance && d > 0};
 }
 
-Mat3 nearestRotation(const Mat3& m) {
+Mat3 nearestRotation(const Mat3& m0) {
+  // A positive scale does not change which rotation is nearest.
+  const Mat3 m = scaled(m0, scaleExponent(m0));
   auto e = [&](int i, int j) { return at(m, i, j); };
   // B in the order (x, y, z, w); see the header for where it comes from.
   const Sym4 b = {{

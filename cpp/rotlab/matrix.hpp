@@ -16,6 +16,7 @@ struct MatrixCheck {
   bool isRotation;
 };
 
+// Any finite m; a determinant or error beyond the double range is infinite.
 MatrixCheck checkMatrix(const Mat3& m);
 
 // The rotation closest to m in the Frobenius norm, for any m (det <= 0 too).
