@@ -81,7 +81,7 @@ std::string quatFromMatrix(const double* matrices, double* quats, std::size_t n)
     if (!allFinite<9>(matrices)) return item("quatFromMatrix", "matrices", i, "has a value that is not a finite number");
     const Mat3 m = fromRowMajor(matrices);
     if (!checkMatrix(m).isRotation)
-      return item("quatFromMatrix", "matrices", i, "is not a rotation matrix (it needs ||m^T m - I|| <= 1e-6 and det > 0)");
+      return item("quatFromMatrix", "matrices", i, "is not a rotation matrix (it needs ‖mᵀm − I‖ ≤ 1e-6 and det > 0)");
     write(rotlab::quatFromMatrix(m), quats);
   }
   return "";

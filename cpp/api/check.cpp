@@ -74,7 +74,7 @@ Check& Check::rotation(const Mat3& m, const char* name) {
   if (!ok()) return *this;
   const MatrixCheck c = checkMatrix(m);
   if (!std::isfinite(c.orthogonalityError) || c.orthogonalityError > kRotationTolerance)
-    fail(std::string(name) + " is not a rotation matrix: ||m^T m - I|| = " +
+    fail(std::string(name) + " is not a rotation matrix: ‖mᵀm − I‖ = " +
          (std::isfinite(c.orthogonalityError) ? num(c.orthogonalityError) : std::string("a huge value")) +
          ", but a rotation has at most 1e-6 (use nearestRotation to repair it)");
   else if (!(c.determinant > 0))

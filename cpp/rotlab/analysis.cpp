@@ -73,7 +73,7 @@ void axisWarnings(double angle, std::vector<Warning>& out) {
                    "is undefined and the one shown is only a placeholder. The rotation vector is zero."});
   if (angle >= kPi - kAxisTolerance)
     out.push_back({"AXIS_SIGN_AMBIGUOUS",
-                   "The rotation angle is 180\u00b0: a half turn about the axis u and a half turn about -u "
+                   "The rotation angle is 180\u00b0: a half turn about the axis u and a half turn about −u "
                    "are the same rotation, so the sign of the axis (and of the rotation vector) is a free "
                    "choice."});
 }
@@ -86,7 +86,7 @@ Mat3 matrixWarnings(const Mat3& m, std::vector<Warning>& out) {
   if (c.orthogonalityError > kRotationTolerance)
     out.push_back({"NOT_ORTHOGONAL",
                    "This matrix is not a rotation: its columns are not perpendicular unit vectors "
-                   "(||R^T R - I|| = " + num(c.orthogonalityError) +
+                   "(‖RᵀR − I‖ = " + num(c.orthogonalityError) +
                        ", a rotation has at most 1e-6). The other forms show the nearest rotation instead."});
   // An orthogonal matrix that fails has det = -1: a reflection, possibly
   // without any NOT_ORTHOGONAL.

@@ -32,7 +32,7 @@ afterEach(async () => {
 });
 
 test('the lecture example: intrinsic ZYX [72°, 45°, 60°] is 81.11° about (0.275, 0.830, 0.485)', async () => {
-  await page.getByLabel('Euler sequence').selectOption('ZYX');
+  await page.getByLabel('Euler sequence', { exact: true }).selectOption('ZYX');
   await type('Euler angle 1', '72');
   await type('Euler angle 2', '45');
   await type('Euler angle 3', '60');
@@ -69,7 +69,7 @@ test('a quaternion typed is normalised, with NOT_UNIT, and x,y,z,w order is offe
   await type('Quaternion z', '2');
   expect(await warningCodes()).toContain('NOT_UNIT');
   expectClose(await num('Angle'), 90, 1e-4);
-  await page.getByLabel('Quaternion order').selectOption('xyzw');
+  await page.getByLabel('Quaternion order', { exact: true }).selectOption('xyzw');
   // Same fields, reordered: w is now last.
   const order = await page.$$eval('.quat-row input', (els) => els.map((e) => e.getAttribute('aria-label')));
   expect(order).toEqual(['Quaternion x', 'Quaternion y', 'Quaternion z', 'Quaternion w']);
@@ -81,7 +81,7 @@ test('rotation vector in degrees (scipy degrees=True) and radians', async () => 
   await type('Rotation vector z', '0');
   expectClose(await num('Angle'), 90, 1e-4);
   expectClose(await num('Axis y'), 1, 1e-9);
-  await page.getByLabel('Degrees').uncheck();
+  await page.getByLabel('Degrees', { exact: true }).uncheck();
   expectClose(await num('Rotation vector y'), Math.PI / 2, 1e-5);
   expectClose(await num('Angle'), Math.PI / 2, 1e-5);
 });
@@ -114,19 +114,19 @@ test('gimbal lock appears for intrinsic XYZ [0, 90°, 0] and disappears at [0, 4
 });
 
 test('changing the sequence or intrinsic/extrinsic keeps the rotation', async () => {
-  await page.getByLabel('Euler sequence').selectOption('ZYX');
+  await page.getByLabel('Euler sequence', { exact: true }).selectOption('ZYX');
   await type('Euler angle 1', '72');
   await type('Euler angle 2', '45');
   await type('Euler angle 3', '60');
   const q = await value('Quaternion w');
-  await page.getByLabel('Euler sequence').selectOption('XYZ');
+  await page.getByLabel('Euler sequence', { exact: true }).selectOption('XYZ');
   expect(await value('Quaternion w')).toBe(q);
   expect(await num('Euler angle 1')).not.toBeCloseTo(72, 3);
-  await page.getByLabel('Extrinsic').check();
+  await page.getByLabel('Extrinsic', { exact: true }).check();
   expect(await page.textContent('.scipy')).toBe("'xyz'");
   expect(await value('Quaternion w')).toBe(q);
   // Intrinsic ZYX [72, 45, 60] = Rz(72) Ry(45) Rx(60) = extrinsic xyz [60, 45, 72].
-  await page.getByLabel('Euler sequence').selectOption('XYZ');
+  await page.getByLabel('Euler sequence', { exact: true }).selectOption('XYZ');
   expectClose(await num('Euler angle 1'), 60, 1e-3);
   expectClose(await num('Euler angle 2'), 45, 1e-3);
   expectClose(await num('Euler angle 3'), 72, 1e-3);

@@ -18,7 +18,7 @@ export function mountBetween(root, rl) {
   const state = { degrees: true, last: null };
   const a = XYZ.map((c, i) => field(`Between a ${c}`, { value: ['1', '0', '0'][i] }));
   const b = XYZ.map((c, i) => field(`Between b ${c}`, { value: ['0', '1', '0'][i] }));
-  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Between degrees' });
+  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Between angles in deg' });
 
   const out = {
     quat: h('code'),

@@ -361,7 +361,7 @@ export function mountInterpolation(root, rl, { converter } = {}) {
   const longer = h('input', { type: 'radio', name: arcName, value: 'longer', 'aria-label': 'Longer arc' });
   const seqSelect = h(
     'select',
-    { 'aria-label': 'Euler sequence for euler-lerp' },
+    { 'aria-label': 'Euler-lerp axis order' },
     SEQUENCES.map((s) => h('option', { value: s, text: `${s} (intrinsic)` })),
     SEQUENCES.map((s) => h('option', { value: s.toLowerCase(), text: `${s.toLowerCase()} (extrinsic)` })),
   );

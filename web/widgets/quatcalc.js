@@ -28,7 +28,7 @@ export function mountQuatCalc(root, rl) {
   const q1Row = h('div');
   const q2Row = h('div');
 
-  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Quaternion calculator degrees' });
+  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Quaternion calculator angles in deg' });
   const order = h(
     'select',
     { 'aria-label': 'Quaternion calculator order' },

@@ -27,7 +27,7 @@ export function mountRodrigues(root, rl) {
   const axis = XYZ.map((c, i) => field(`Rodrigues axis ${c}`, { value: ['0', '0', '1'][i] }));
   const angle = field('Rodrigues angle', { value: '60' });
   const v = XYZ.map((c, i) => field(`Rodrigues v ${c}`, { value: ['1', '0', '1'][i] }));
-  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Rodrigues degrees' });
+  const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': 'Rodrigues angles in deg' });
   const angleUnit = h('span', { class: 'unit' });
 
   const out = Object.fromEntries(['axis', 'parallel', 'perpendicular', 'kCrossV', 'turned', 'result', 'check'].map((k) => [k, h('code')]));
