@@ -62,7 +62,9 @@ struct Reader {
 // Writes a result into io, in the layout js/core.cjs reads.
 struct Writer {
   double* p = io;
-  void put(double x) { *p++ = x; }
+  // + 0.0 turns -0 into +0 (and changes nothing else): JavaScript tells them
+  // apart (Object.is, Jest's toEqual), and -0 means nothing for a rotation.
+  void put(double x) { *p++ = x + 0.0; }
   void put(const Vec3& v) {
     for (int i = 0; i < 3; ++i) put(v[i]);
   }
@@ -73,8 +75,8 @@ struct Writer {
     put(q.z);
   }
   void put(const Mat3& m) {
-    rotlab::toRowMajor(m, p);
-    p += 9;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) put(rotlab::at(m, i, j));
   }
   void put(const EulerAngles& e) {
     put(e.angles);

@@ -8,7 +8,7 @@
 namespace rotlab {
 
 Quat quatFromAxisAngle(const Vec3& axis, double angle) {
-  const Vec3 u = axis / norm(axis);
+  const Vec3 u = unit(axis);
   const double s = std::sin(0.5 * angle);
   return canonical(Quat(std::cos(0.5 * angle), s * u.x, s * u.y, s * u.z));
 }
@@ -18,7 +18,7 @@ AxisAngle axisAngleFromQuat(const Quat& q0) {
   const Vec3 v(q.x, q.y, q.z);
   const double s = norm(v);
   if (s == 0) return {Vec3(1, 0, 0), 0};
-  return {v / s, 2 * std::atan2(s, q.w)};
+  return {unit(v), 2 * std::atan2(s, q.w)};
 }
 
 Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return matrixFromQuat(quatFromAxisAngle(axis, angle)); }
@@ -37,8 +37,14 @@ Vec3 rotvecFromQuat(const Quat& q0) {
   const Vec3 v(q.x, q.y, q.z);
   const double s = norm(v);
   if (s == 0) return Vec3(0.0);
-  // Unit axis times angle, like axisAngleFromQuat, so the two agree exactly.
-  return (v / s) * (2 * std::atan2(s, q.w));
+  // Unit axis times angle, like axisAngleFromQuat, so the two agree. At a
+  // half turn (angle rounded to the double pi) a unit axis an ulp too long
+  // would make the length exceed pi; shorten it by half-ulps until neither
+  // way of measuring it (sqrt of the dot product, hypot) says more than pi.
+  Vec3 r = unit(v) * (2 * std::atan2(s, q.w));
+  for (int n = 0; n < 8 && (std::sqrt(glm::dot(r, r)) > kPi || std::hypot(r.x, std::hypot(r.y, r.z)) > kPi); ++n)
+    r *= 1 - 0x1p-53;
+  return r;
 }
 
 Mat3 matrixFromRotvec(const Vec3& v) { return matrixFromQuat(quatFromRotvec(v)); }

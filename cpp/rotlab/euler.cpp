@@ -48,6 +48,24 @@ Quat elementaryQuat(int axis, double angle) {
 
 double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ? q.y : q.z; }
 
+// Every formula below is invariant under a positive scale of q, so q is not
+// normalised (rounding its components would be amplified near gimbal lock);
+// it is only scaled by a power of two (exact) against overflow and underflow.
+Quat scaledToUnitRange(const Quat& q) {
+  const double big = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+  const int e = std::ilogb(big);
+  return Quat(std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e));
+}
+
+// The contract's result from intrinsic angles (a, b, c): wrapped into
+// (-pi, pi], reversed for an extrinsic sequence, with the lock flag.
+EulerAngles result(const EulerSeq& seq, double a, double b, double c) {
+  a = wrap(a);
+  c = wrap(c);
+  b += 0.0;
+  return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance};
+}
+
 }  // namespace
 
 std::string EulerSeq::name() const {
@@ -103,7 +121,7 @@ char axisLetter(const EulerSeq& seq, int index) { return seq.name()[index]; }
 // (Tait-Bryan): one atan2 each, already in (-pi, pi]. At gimbal lock one of P
 // and Q vanishes and only the other's argument is defined.
 EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
-  const Quat q = normalized(q0);
+  const Quat q = scaledToUnitRange(q0);
   int ax[3];
   intrinsicOrder(seq, ax);
   const int i = ax[0], j = ax[1], k = seq.proper() ? 3 - i - j : ax[2];
@@ -145,12 +163,48 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
     a = arg(mul(p, r));
     c = seq.proper() ? arg(mul(p, conj(r))) : e * arg(mul(r, conj(p)));
   }
-  a = wrap(a);
-  c = wrap(c);
-  b += 0.0;
-  return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance};
+  return result(seq, a, b, c);
 }
 
-EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) { return eulerFromQuat(quatFromMatrix(m), seq); }
+// Straight from the entries, one atan2 each (the general form of Shoemake's
+// Graphics Gems IV extraction): each angle's sine and cosine parts are matrix
+// entries as given, so nothing computed on the way (such as a quaternion's
+// w - q_j, which cancels near gimbal lock) can be amplified. With intrinsic
+// axes (i, j, k) of parity e:
+//   Tait-Bryan  R_ik = e sin b;  R_jk = -e sin a cos b, R_kk = cos a cos b;
+//               R_ij = -e cos b sin c, R_ii = cos b cos c
+//   proper      R_ii = cos b;  R_ji = sin a sin b, R_ki = -e cos a sin b;
+//               R_ij = sin b sin c, R_ik = e sin b cos c
+// At gimbal lock the rotation is R_i(a') R_j(b) (intrinsic, third angle 0),
+// whose column j is cos a' e_j + e sin a' e_k; or R_j(b) R_k(c') (extrinsic:
+// the intrinsic first angle is 0), whose row j gives c'.
+EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
+  int ax[3];
+  intrinsicOrder(seq, ax);
+  const int i = ax[0], j = ax[1], k = seq.proper() ? 3 - i - j : ax[2];
+  const double e = parity(i, j, k);
+  auto r = [&](int row, int col) { return at(m, row, col); };
+
+  double a, b, c;
+  if (seq.proper()) {
+    b = std::atan2(std::hypot(r(j, i), r(k, i)), r(i, i));
+    a = std::atan2(r(j, i), -e * r(k, i));
+    c = std::atan2(r(i, j), e * r(i, k));
+  } else {
+    b = std::atan2(e * r(i, k), std::hypot(r(i, i), r(i, j)));
+    a = std::atan2(-e * r(j, k), r(k, k));
+    c = std::atan2(-e * r(i, j), r(i, i));
+  }
+  if (distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance) {
+    if (seq.intrinsic) {
+      a = std::atan2(e * r(k, j), r(j, j));
+      c = 0;
+    } else {
+      a = 0;
+      c = seq.proper() ? std::atan2(-e * r(j, k), r(j, j)) : std::atan2(e * r(j, i), r(j, j));
+    }
+  }
+  return result(seq, a, b, c);
+}
 
 }  // namespace rotlab

@@ -47,6 +47,8 @@ Quat quatFromEuler(const EulerSeq& seq, const Vec3& angles);  // w >= 0
 // loses precision near 0, pi or gimbal lock the way asin/acos of a matrix
 // entry does.
 EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq);
+// Straight from the matrix entries, by atan2 (see euler.cpp): going through
+// the quaternion would amplify its rounding near gimbal lock.
 EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq);
 
 // How far the second angle is from its nearest singular value (pi/2 for

@@ -96,7 +96,7 @@ Interpolated interpolateArc(Method method, const Quat& q0, const Quat& q1, doubl
     case Method::Nlerp: {
       Quat a, b;
       chooseArc(q0, q1, a, b, arc);
-      m = matrixFromQuat(lerp(a, b, t));
+      m = matrixFromQuat(normalized(lerp(a, b, t)));  // as nlerp() does
       break;
     }
     case Method::Slerp:

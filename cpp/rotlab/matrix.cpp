@@ -113,11 +113,12 @@ MatrixCheck checkMatrix(const Mat3& m) {
   return {d, err, err <= kRotationTolerance && d > 0};
 }
 
-Mat3 nearestRotation(const Mat3& m0) {
-  // A positive scale does not change which rotation is nearest.
-  const Mat3 m = scaled(m0, scaleExponent(m0));
+namespace {
+
+// The rotation (as a quaternion) of B's dominant eigenvector; see the header.
+Quat dominantRotation(const Mat3& m) {
   auto e = [&](int i, int j) { return at(m, i, j); };
-  // B in the order (x, y, z, w); see the header for where it comes from.
+  // B in the order (x, y, z, w).
   const Sym4 b = {{
       {e(0, 0) - e(1, 1) - e(2, 2), e(0, 1) + e(1, 0), e(0, 2) + e(2, 0), e(2, 1) - e(1, 2)},
       {e(0, 1) + e(1, 0), e(1, 1) - e(0, 0) - e(2, 2), e(1, 2) + e(2, 1), e(0, 2) - e(2, 0)},
@@ -125,7 +126,21 @@ Mat3 nearestRotation(const Mat3& m0) {
       {e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1), e(0, 0) + e(1, 1) + e(2, 2)},
   }};
   const auto q = dominantEigenvector(b);
-  return matrixFromQuat(Quat(q[3], q[0], q[1], q[2]));
+  return Quat(q[3], q[0], q[1], q[2]);
+}
+
+}  // namespace
+
+Mat3 nearestRotation(const Mat3& m0) {
+  // A positive scale does not change which rotation is nearest.
+  const Mat3 m = scaled(m0, scaleExponent(m0));
+  // Jacobi's eigenvector is accurate to a few ulps of its largest component;
+  // a second pass on R1^T M, whose nearest rotation is close to the identity,
+  // finds the small remaining turn with full relative precision (iterative
+  // refinement), so a rotation comes back as itself to about an ulp.
+  const Quat q1 = dominantRotation(m);
+  const Quat q2 = dominantRotation(glm::transpose(matrixFromQuat(q1)) * m);
+  return matrixFromQuat(q1 * q2);
 }
 
 }  // namespace rotlab

@@ -10,8 +10,9 @@ double norm(const Quat& q) {
 }
 
 Quat normalized(const Quat& q) {
-  const double n = norm(q);
-  return Quat(q.w / n, q.x / n, q.y / n, q.z / n);
+  double a[4] = {q.w, q.x, q.y, q.z};
+  unitInPlace(a, 4);
+  return Quat(a[0], a[1], a[2], a[3]);
 }
 
 Quat canonical(const Quat& q) {
@@ -27,15 +28,21 @@ Quat multiply(const Quat& a, const Quat& b) { return a * b; }
 Quat conjugate(const Quat& q) { return Quat(q.w, -q.x, -q.y, -q.z); }
 
 Quat inverse(const Quat& q) {
-  // q* / |q|^2 = (q* / |q|) / |q|: two divisions by a length, never by a
-  // square that could overflow or underflow on its own.
-  const double n = norm(q);
-  const Quat c = conjugate(q);
-  return Quat(c.w / n / n, c.x / n / n, c.y / n / n, c.z / n / n);
+  // With q = 2^e p (exact), q* / |q|^2 = 2^-e p* / |p|^2, and |p|^2 is near 1:
+  // it overflows only when the answer does.
+  const double big = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+  const int e = std::ilogb(big);
+  const Quat p(std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e));
+  const double k = std::ldexp(1 / (p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z), -e);
+  return Quat(p.w * k, -p.x * k, -p.y * k, -p.z * k);
 }
 
 Mat3 matrixFromQuat(const Quat& q0) {
-  const Quat q = normalized(q0);
+  // R = I + s (...) with s = 2 / |q|^2 needs no normalised q: dividing q by
+  // its length first would only add a rounding to every component. Outside
+  // the normal range of |q|^2, normalise first.
+  const double n2 = q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z;
+  const Quat q = (n2 > 1e-280 && n2 < 1e280) ? q0 : normalized(q0);
   const double s = 2 / (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -85,11 +92,11 @@ Quat quatFromMatrix(const Mat3& m) {
   return canonical(normalized(Quat(w, x, y, z)));
 }
 
-Vec3 rotateVector(const Quat& q0, const Vec3& v) {
-  const Quat q = normalized(q0);
-  const Vec3 u(q.x, q.y, q.z);
-  const Vec3 t = 2.0 * glm::cross(u, v);
-  return v + q.w * t + glm::cross(u, t);
+Vec3 rotateVector(const Quat& q, const Vec3& v) {
+  // Through the matrix: each component is then one dot product of v with a
+  // row that is accurate to an ulp or two, about half the error of the
+  // nested cross products v + 2w (u x v) + 2 u x (u x v).
+  return matrixFromQuat(q) * v;
 }
 
 Vec3 objectToWorld(const Quat& r, const Vec3& t, const Vec3& p) { return rotateVector(r, p) + t; }

@@ -11,6 +11,9 @@ namespace rotlab {
 // Length of 4 doubles without overflow or underflow (defined in vector.cpp,
 // beside the 3-vector version).
 double norm4(const double* a);
+// x / |x| in place for n numbers not all zero, safe for subnormal lengths
+// (vector.cpp, beside unit()).
+void unitInPlace(double* x, int n);
 double norm(const Quat& q);
 
 // q / |q| for any non-zero q, however large or small its entries.
@@ -26,8 +29,8 @@ Quat conjugate(const Quat& q);
 // q* / |q|^2, scaled so that it overflows only when the answer does.
 Quat inverse(const Quat& q);
 
-// The rotation matrix of q (any non-zero q). Uses s = 2 / |q|^2 of the
-// normalised q, so the residual of the normalisation is divided out too.
+// The rotation matrix of q (any non-zero q), as I + s(...) with s = 2/|q|^2,
+// so q needs no normalisation.
 Mat3 matrixFromQuat(const Quat& q);
 
 // Shepperd (1978): the largest of the trace and the three diagonal pivots
@@ -36,7 +39,7 @@ Mat3 matrixFromQuat(const Quat& q);
 // canonical. The matrix is used as given (a near-rotation stays near).
 Quat quatFromMatrix(const Mat3& m);
 
-// v rotated by q (normalised first): v + 2w (u x v) + 2 u x (u x v).
+// v rotated by q (any non-zero q): R(q) v.
 Vec3 rotateVector(const Quat& q, const Vec3& v);
 
 // A rigid transformation (R, t) from object to world coordinates:

@@ -8,6 +8,12 @@ namespace rotlab {
 
 namespace {
 
+double maxAbs(const double* x, int n) {
+  double big = 0;
+  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
+  return big;
+}
+
 // The sum of squares as it stands when it is safely inside the normal range
 // (a square lost to underflow is then below a rounding error of the sum);
 // otherwise scaled by a power of two (exact) so that squares neither overflow
@@ -16,8 +22,7 @@ double scaledNorm(const double* x, int n) {
   double sum = 0;
   for (int i = 0; i < n; ++i) sum += x[i] * x[i];
   if (sum > 1e-280 && sum < 1e280) return std::sqrt(sum);
-  double big = 0;
-  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
+  const double big = maxAbs(x, n);
   if (big == 0) return 0;
   const int e = std::ilogb(big);
   double s = 0;
@@ -48,6 +53,28 @@ Vec3 scaledToUnitRange(const Vec3& v) {
 
 }  // namespace
 
+// x / |x| in place, for n numbers not all zero.
+void unitInPlace(double* x, int n) {
+  double sum = 0;
+  for (int i = 0; i < n; ++i) sum += x[i] * x[i];
+  if (!(sum > 1e-280 && sum < 1e280)) {
+    const int e = std::ilogb(maxAbs(x, n));
+    sum = 0;
+    for (int i = 0; i < n; ++i) {
+      x[i] = std::ldexp(x[i], -e);
+      sum += x[i] * x[i];
+    }
+  }
+  const double len = std::sqrt(sum);
+  for (int i = 0; i < n; ++i) x[i] /= len;
+}
+
+Vec3 unit(const Vec3& v) {
+  double a[3] = {v.x, v.y, v.z};
+  unitInPlace(a, 3);
+  return {a[0], a[1], a[2]};
+}
+
 double norm(const Vec3& v) {
   const double a[3] = {v.x, v.y, v.z};
   return scaledNorm(a, 3);
@@ -69,8 +96,7 @@ Vec3 perpendicular(const Vec3& a) {
     e.y = 1;
   else
     e.z = 1;
-  const Vec3 p = glm::cross(a, e);
-  return p / norm(p);
+  return unit(glm::cross(a, e));
 }
 
 Quat rotationBetween(const Vec3& a0, const Vec3& b0) {
@@ -84,13 +110,13 @@ Quat rotationBetween(const Vec3& a0, const Vec3& b0) {
   }
   // Half the angle between a and b; the quaternion is (cos h, sin h * c/|c|).
   const double h = 0.5 * std::atan2(s, d);
-  const Vec3 u = c * (std::sin(h) / s);
+  const Vec3 u = std::sin(h) * unit(c);
   return Quat(std::cos(h), u.x, u.y, u.z);
 }
 
 RodriguesSteps rodriguesSteps(const Vec3& axis, double angle, const Vec3& v) {
   RodriguesSteps s;
-  s.axis = axis / norm(axis);
+  s.axis = unit(axis);
   s.parallel = glm::dot(s.axis, v) * s.axis;
   s.perpendicular = v - s.parallel;
   s.kCrossV = glm::cross(s.axis, v);

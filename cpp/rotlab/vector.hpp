@@ -10,6 +10,11 @@ namespace rotlab {
 // entries has a finite, non-zero length.
 double norm(const Vec3& v);
 
+// v / |v| for any non-zero v. Scaled by a power of two first (exact) when
+// |v|^2 is outside the normal range, so that a subnormal length cannot round
+// away the direction's digits.
+Vec3 unit(const Vec3& v);
+
 // a x b with every component from Kahan's fma-based a*d - b*c, so each one is
 // nearly correctly rounded even when it is tiny next to the products: that is
 // what keeps the axis of nearly parallel or opposite vectors accurate.

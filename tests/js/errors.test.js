@@ -341,7 +341,8 @@ describe('the valid side of each boundary does not throw', () => {
 
   test('quatMultiply and quatConjugate work on raw quaternions, non-unit included', () => {
     expect(rl.quatMultiply(Q(2, 0, 0, 0), Q(0, 3, 0, 0))).toEqual(Q(0, 6, 0, 0));
-    expect(rl.quatConjugate(Q(5, 1, 0, 0))).toEqual(Q(5, -1, -0, -0));
+    // Results never carry -0 (Jest and Object.is tell it from 0).
+    expect(rl.quatConjugate(Q(5, 1, 0, 0))).toEqual(Q(5, -1, 0, 0));
   });
 
   test.each([

@@ -1,0 +1,211 @@
+// rotlab/axis_angle.hpp: axis-angle and rotation vectors, their ranges, the
+// singular cases (angle 0, angle pi), and accuracy against the quad reference.
+#include "rotlab/axis_angle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "expect.hpp"
+#include "rotlab/euler.hpp"
+#include "rotlab/quaternion.hpp"
+#include "rotlab/vector.hpp"
+
+namespace {
+
+using acc::Regime;
+using expect::maxDiff;
+using expect::rows;
+using expect::sameBits;
+using rotlab::Mat3;
+using rotlab::Quat;
+using rotlab::Vec3;
+
+constexpr double kPi = rotlab::kPi;
+constexpr double kDeg = kPi / 180;
+
+// ---- ranges and conventions --------------------------------------------------------
+
+TEST(AxisAngle, ResultsHaveAUnitAxisAndAnAngleInZeroToPi) {
+  std::vector<Quat> in;
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Quat& q : acc::quats(r, 1)) in.push_back(q), in.push_back(-q);
+  for (const Quat& q : in) {
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(q);
+    EXPECT_GE(a.angle, 0) << acc::fmt(q);
+    EXPECT_LE(a.angle, kPi) << acc::fmt(q);
+    EXPECT_NEAR(rotlab::norm(a.axis), 1, acc::kUnitTarget) << acc::fmt(q);
+    const rotlab::AxisAngle b = rotlab::axisAngleFromMatrix(rotlab::matrixFromQuat(q));
+    EXPECT_GE(b.angle, 0) << acc::fmt(q);
+    EXPECT_LE(b.angle, kPi) << acc::fmt(q);
+    EXPECT_NEAR(rotlab::norm(b.axis), 1, acc::kUnitTarget) << acc::fmt(q);
+  }
+}
+
+TEST(RotationVector, ResultsHaveLengthAtMostPi) {
+  // As a caller measures it (the length of the returned doubles), also at
+  // exact half turns, where the angle is exactly pi.
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Quat& q : acc::quats(r, 1))
+      for (const Quat& p : {q, -q}) {
+        const Vec3 v = rotlab::rotvecFromQuat(p);
+        EXPECT_LE(rotlab::norm(v), kPi) << acc::fmt(p) << " gives " << acc::fmt(v);
+        EXPECT_LE(rotlab::norm(rotlab::rotvecFromMatrix(rotlab::matrixFromQuat(p))), kPi) << acc::fmt(p);
+      }
+}
+
+TEST(AxisAngle, IsRightHanded) {
+  // A quarter turn about z takes x to y: row 1, column 0 of the row-major
+  // matrix is 1, row 0, column 1 is -1.
+  const Mat3 m = rotlab::matrixFromAxisAngle(Vec3(0, 0, 1), kPi / 2);
+  EXPECT_LE(maxDiff(m, rows({{0, -1, 0}, {1, 0, 0}, {0, 0, 1}})), acc::kUnitTarget);
+  const double c = std::sqrt(0.5);
+  EXPECT_LE(maxDiff(rotlab::quatFromAxisAngle(Vec3(0, 0, 1), kPi / 2), Quat(c, 0, 0, c)), acc::kUnitTarget);
+  EXPECT_LE(maxDiff(rotlab::matrixFromRotvec(Vec3(0, 0, kPi / 2)), m), acc::kUnitTarget);
+}
+
+TEST(AxisAngle, AcceptsAnyAxisLengthAndAnyFiniteAngle) {
+  ref::Rng rng(2);
+  for (int n = 0; n < 1000; ++n) {
+    const Vec3 k = ref::round(rng.unitVector());
+    const double t = rng.uniform(-kPi, kPi);
+    const Quat q = rotlab::quatFromAxisAngle(k, t);
+    EXPECT_GE(q.w, 0);
+    for (double s : {1e-300, 0.01, 7.0, 1e300})
+      EXPECT_LE(maxDiff(rotlab::quatFromAxisAngle(s * k, t), q), acc::kUnitTarget);
+    // The same rotation: -t about -k, t + 4 pi about k, t + 2 pi (q -> -q).
+    EXPECT_LE(maxDiff(rotlab::quatFromAxisAngle(-k, -t), q), acc::kUnitTarget);
+    EXPECT_LE(maxDiff(rotlab::quatFromAxisAngle(k, t + 4 * kPi), q), 4e-15);
+    EXPECT_LE(maxDiff(rotlab::quatFromAxisAngle(k, t + 2 * kPi), q), 4e-15);
+    EXPECT_LE(maxDiff(rotlab::matrixFromAxisAngle(k, t + 2 * kPi), rotlab::matrixFromAxisAngle(k, t)), 4e-15);
+  }
+}
+
+TEST(AxisAngle, QuaternionsFromConversionsHaveWNonNegative) {
+  for (Regime r : {Regime::Random, Regime::NearSingular}) {
+    for (const auto& c : acc::axisAngleArgs(r, 9)) {
+      EXPECT_GE(rotlab::quatFromAxisAngle(c.axis, c.angle).w, 0) << acc::fmt(c.axis) << " " << c.angle;
+      EXPECT_GE(rotlab::quatFromRotvec(c.angle * c.axis).w, 0) << acc::fmt(c.axis) << " " << c.angle;
+    }
+  }
+}
+
+TEST(AxisAngle, MatrixAndQuaternionFormsAgree) {
+  for (const auto& c : acc::axisAngleArgs(Regime::Random, 3)) {
+    EXPECT_LE(maxDiff(rotlab::matrixFromAxisAngle(c.axis, c.angle),
+                      rotlab::matrixFromQuat(rotlab::quatFromAxisAngle(c.axis, c.angle))),
+              1e-15);
+  }
+}
+
+// ---- the singular cases ------------------------------------------------------------
+
+TEST(AxisAngle, TheIdentityHasAngleZeroAndThePlaceholderAxisX) {
+  for (const Quat& q : {Quat(1, 0, 0, 0), Quat(-1, 0, 0, 0), Quat(3, 0, 0, 0), Quat(1e-300, 0, 0, 0)}) {
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(q);
+    EXPECT_EQ(a.angle, 0) << acc::fmt(q);
+    EXPECT_EQ(a.axis, Vec3(1, 0, 0)) << acc::fmt(q);
+    EXPECT_EQ(rotlab::rotvecFromQuat(q), Vec3(0.0)) << acc::fmt(q);
+  }
+  const rotlab::AxisAngle m = rotlab::axisAngleFromMatrix(Mat3(1.0));
+  EXPECT_EQ(m.angle, 0);
+  EXPECT_EQ(m.axis, Vec3(1, 0, 0));
+  EXPECT_TRUE(sameBits(rotlab::quatFromRotvec(Vec3(0.0)), Quat(1, 0, 0, 0)));
+  EXPECT_EQ(rotlab::matrixFromRotvec(Vec3(0.0)), Mat3(1.0));
+}
+
+TEST(AxisAngle, TinyAnglesKeepFullPrecision) {
+  // 2 acos(w) would give 0 or 2.1e-8 here; atan2 of the sine and cosine parts
+  // gives the angle to the last bit.
+  for (double t : {1e-300, 1e-100, 1e-12, 1e-8}) {
+    const Vec3 k(0.6, 0, -0.8);
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(rotlab::quatFromAxisAngle(k, t));
+    EXPECT_NEAR(a.angle / t, 1, acc::kUnitTarget) << t;
+    EXPECT_LE(maxDiff(a.axis, k), acc::kUnitTarget) << t;
+    const Vec3 v = rotlab::rotvecFromQuat(rotlab::quatFromRotvec(t * k));
+    EXPECT_LE(maxDiff(v / t, k), acc::kUnitTarget) << t;
+  }
+}
+
+TEST(AxisAngle, HalfTurnsHaveAngleExactlyPiAndEitherAxisSign) {
+  for (const Vec3& k : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(0.6, 0, -0.8), Vec3(0, -0.8, 0.6)}) {
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(Quat(0, k.x, k.y, k.z));
+    EXPECT_EQ(a.angle, kPi);
+    EXPECT_LE(std::fmin(maxDiff(a.axis, k), maxDiff(a.axis, -k)), acc::kUnitTarget);
+    // Matrix 2 k k^T - I, written by hand: the axis from R - R^T would vanish.
+    Mat3 m(0.0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rotlab::at(m, i, j) = 2 * k[i] * k[j] - (i == j);
+    const rotlab::AxisAngle b = rotlab::axisAngleFromMatrix(m);
+    EXPECT_NEAR(b.angle, kPi, acc::kUnitTarget);
+    EXPECT_LE(std::fmin(maxDiff(b.axis, k), maxDiff(b.axis, -k)), acc::kUnitTarget);
+    EXPECT_NEAR(rotlab::norm(rotlab::rotvecFromMatrix(m)), kPi, acc::kUnitTarget);
+  }
+}
+
+// ---- rotation vectors ----------------------------------------------------------------
+
+TEST(RotationVector, IsTheAxisTimesTheAngle) {
+  for (const Quat& q : acc::quats(Regime::Random, 4)) {
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(q);
+    EXPECT_LE(maxDiff(rotlab::rotvecFromQuat(q), a.angle * a.axis), 1e-15);
+  }
+}
+
+TEST(RotationVector, ExpAndLogInvertEachOther) {
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Vec3& v : acc::rotvecs(r, 5)) {
+      const Vec3 back = rotlab::rotvecFromQuat(rotlab::quatFromRotvec(v));
+      if (rotlab::norm(v) > kPi - 1e-7) continue;  // the sign is free at pi
+      EXPECT_LE(maxDiff(back, v), 2e-15) << acc::fmt(v);
+      EXPECT_LE(maxDiff(rotlab::rotvecFromMatrix(rotlab::matrixFromRotvec(v)), v), 4e-15) << acc::fmt(v);
+    }
+}
+
+TEST(RotationVector, ALongArgumentIsTheSameRotationAsItsShortEquivalent) {
+  // |v| > pi is allowed; the result has length in [0, pi]: v (1 - 2 pi / |v|).
+  ref::Rng rng(6);
+  for (int n = 0; n < 1000; ++n) {
+    const Vec3 k = ref::round(rng.unitVector());
+    const double t = rng.uniform(kPi + 0.01, 2 * kPi - 0.01);
+    const Vec3 v = rotlab::rotvecFromQuat(rotlab::quatFromRotvec(t * k));
+    EXPECT_LE(maxDiff(v, (t - 2 * kPi) * k), 4e-15) << t;
+    EXPECT_LE(rotlab::norm(v), kPi);
+  }
+}
+
+// ---- the lecture's example -------------------------------------------------------------
+
+TEST(AxisAngle, LectureExampleIntrinsicZYX) {
+  // Intrinsic ZYX [72, 45, 60] degrees is 81.11 degrees about
+  // (0.275, 0.830, 0.485).
+  const Quat q = rotlab::quatFromEuler(*rotlab::parseEulerSeq("ZYX"), Vec3(72 * kDeg, 45 * kDeg, 60 * kDeg));
+  const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(q);
+  EXPECT_NEAR(a.angle / kDeg, 81.11, 0.005);
+  EXPECT_LE(maxDiff(a.axis, Vec3(0.275, 0.830, 0.485)), 0.0005);
+}
+
+// ---- accuracy against the quad reference ----------------------------------------------
+
+TEST(QuatFromAxisAngle, AccurateOnRandomArguments) { expect::accurate("quatFromAxisAngle", Regime::Random); }
+TEST(QuatFromAxisAngle, AccurateNextToZeroAndHalfTurns) { expect::accurate("quatFromAxisAngle", Regime::NearSingular); }
+TEST(MatrixFromAxisAngle, AccurateOnRandomArguments) { expect::accurate("matrixFromAxisAngle", Regime::Random); }
+TEST(MatrixFromAxisAngle, AccurateNextToZeroAndHalfTurns) {
+  expect::accurate("matrixFromAxisAngle", Regime::NearSingular);
+}
+TEST(AxisAngleFromQuat, AccurateOnRandomRotations) { expect::accurate("axisAngleFromQuat", Regime::Random); }
+TEST(AxisAngleFromQuat, AccurateNextToZeroAndHalfTurns) { expect::accurate("axisAngleFromQuat", Regime::NearSingular); }
+TEST(AxisAngleFromMatrix, AccurateOnRandomRotations) { expect::accurate("axisAngleFromMatrix", Regime::Random); }
+TEST(AxisAngleFromMatrix, AccurateNextToZeroAndHalfTurns) {
+  expect::accurate("axisAngleFromMatrix", Regime::NearSingular);
+}
+TEST(QuatFromRotvec, AccurateOnRandomRotations) { expect::accurate("quatFromRotvec", Regime::Random); }
+TEST(QuatFromRotvec, AccurateNextToZeroAndHalfTurns) { expect::accurate("quatFromRotvec", Regime::NearSingular); }
+TEST(MatrixFromRotvec, AccurateOnRandomRotations) { expect::accurate("matrixFromRotvec", Regime::Random); }
+TEST(MatrixFromRotvec, AccurateNextToZeroAndHalfTurns) { expect::accurate("matrixFromRotvec", Regime::NearSingular); }
+TEST(RotvecFromQuat, AccurateOnRandomRotations) { expect::accurate("rotvecFromQuat", Regime::Random); }
+TEST(RotvecFromQuat, AccurateNextToZeroAndHalfTurns) { expect::accurate("rotvecFromQuat", Regime::NearSingular); }
+TEST(RotvecFromMatrix, AccurateOnRandomRotations) { expect::accurate("rotvecFromMatrix", Regime::Random); }
+TEST(RotvecFromMatrix, AccurateNextToZeroAndHalfTurns) { expect::accurate("rotvecFromMatrix", Regime::NearSingular); }
+
+}  // namespace
