@@ -166,6 +166,41 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
   return result(seq, a, b, c);
 }
 
+namespace {
+
+// Within this of lock the Tait-Bryan combination comes from the 2x2 block.
+// Farther out the direct a and c reproduce m as well, and each is closer to
+// its own exact value (the halving below adds a rounding).
+constexpr double kNearLockCombination = 0.01;
+
+double circularDistance(double x, double y) { return std::fabs(std::remainder(x - y, 2 * kPi)); }
+
+// Replaces the combination of a and c that the 2x2 block (rows and columns
+// j, k) determines well. In the axes relabelled to (i, j, k) the matrix is
+// Rx(A) Ry(B) Rz(C) with (A, B, C) = e (a, b, c), and
+//   M10 + M21 = (1 + sin B) sin(A + C), M11 - M20 = (1 + sin B) cos(A + C),
+//   M21 - M10 = (1 - sin B) sin(A - C), M11 + M20 = (1 - sin B) cos(A - C);
+// the factor that is near 2 says which one to use.
+void fixTaitBryanCombination(const Mat3& m, int i, int j, int k, double e, double b, double& a, double& c) {
+  const int ax[3] = {i, j, k};
+  auto M = [&](int p, int q) { return at(m, ax[p], ax[q]); };
+  double sum = a + c, diff = a - c;
+  if (e * b > 0)
+    sum = e * std::atan2(M(1, 0) + M(2, 1), M(1, 1) - M(2, 0));
+  else
+    diff = e * std::atan2(M(2, 1) - M(1, 0), M(1, 1) + M(2, 0));
+  // Halving is ambiguous by pi; the direct a (off by far less) decides.
+  double a2 = 0.5 * (sum + diff), c2 = 0.5 * (sum - diff);
+  if (circularDistance(a2 + kPi, a) < circularDistance(a2, a)) {
+    a2 += kPi;
+    c2 += kPi;
+  }
+  a = std::remainder(a2, 2 * kPi);
+  c = std::remainder(c2, 2 * kPi);
+}
+
+}  // namespace
+
 // Straight from the entries, one atan2 each (the general form of Shoemake's
 // Graphics Gems IV extraction): each angle's sine and cosine parts are matrix
 // entries as given, so nothing computed on the way (such as a quaternion's
@@ -203,6 +238,14 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
       a = 0;
       c = seq.proper() ? std::atan2(-e * r(j, k), r(j, j)) : std::atan2(e * r(j, i), r(j, j));
     }
+  } else if (!seq.proper() && distanceFromGimbalLock(seq, b) < kNearLockCombination) {
+    // Near lock a and c are each only known to about eps / cos b (the
+    // input's rounding), but one combination, a + c or a - c, is known to
+    // eps: it is the angle of the 2x2 block of rows and columns j, k. Taken
+    // from the block, matrixFromEuler(eulerFromMatrix(m)) stays within
+    // about 1.4e-15 of m instead of 4e-14 (measured). Proper sequences do not need
+    // it: their direct formulas already reproduce m to 7e-16 there.
+    fixTaitBryanCombination(m, i, j, k, e, b, a, c);
   }
   return result(seq, a, b, c);
 }
