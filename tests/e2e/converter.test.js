@@ -218,3 +218,14 @@ test('narrow screen and dark theme render without overflow', async () => {
   await page.evaluate(() => (document.documentElement.dataset.theme = 'dark'));
   await screenshot(page, 'converter-dark');
 });
+
+test('huge and tiny matrix entries: a clear warning, never NaN or Infinity', async () => {
+  for (const v of ['1e200', '1e-200', '1.7e308']) {
+    await type('Matrix row 1 column 1', v);
+    expect(await page.getByLabel('Matrix row 1 column 1', { exact: true }).getAttribute('aria-invalid')).toBeNull();
+    expect(await warningCodes()).toContain('NOT_ORTHOGONAL');
+    expect(await allText(page)).not.toMatch(/NaN|Infinity/);
+  }
+  await type('Matrix row 1 column 1', '1');
+  expect(await warningCodes()).not.toContain('NOT_ORTHOGONAL');
+});
