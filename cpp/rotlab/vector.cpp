@@ -57,6 +57,9 @@ Vec3 scaledToUnitRange(const Vec3& v) {
 void unitInPlace(double* x, int n) {
   double sum = 0;
   for (int i = 0; i < n; ++i) sum += x[i] * x[i];
+  // Unit to working precision (|x|^2 within 2^-51 of 1, as a rounded unit
+  // vector is): dividing by the computed length would only round once more.
+  if (std::fabs(sum - 1) <= 0x1p-51) return;
   if (!(sum > 1e-280 && sum < 1e280)) {
     const int e = std::ilogb(maxAbs(x, n));
     sum = 0;
