@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Installs what RotLab needs on Debian 12 and is missing: the Debian packages
 # (as root; otherwise prints the exact apt line) and the npm packages.
-# Usage: scripts/setup.sh [browser]   ("browser" adds Chromium for page tests)
+# Usage: scripts/setup.sh [browser] [package ...]
+#   "browser" adds Chromium for the page tests; other words are further Debian
+#   packages (npm run bench and accuracy ask for theirs this way).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libgtest-dev libglm-dev emscripten clang libclang-rt-14-dev)
-if [[ "${1:-}" == browser ]]; then packages+=(chromium); fi
+for extra in "$@"; do
+  if [[ $extra == browser ]]; then packages+=(chromium); else packages+=("$extra"); fi
+done
 
 missing=()
 for p in "${packages[@]}"; do
