@@ -1,0 +1,81 @@
+'use strict';
+// Writes docs/benchmarks.md and docs/benchmarks.png from one bench/run.cjs result.
+const fs = require('fs');
+const path = require('path');
+const { execFileSync } = require('child_process');
+
+const fmt = (x) => (x >= 100 ? x.toFixed(0) : x >= 10 ? x.toFixed(1) : x.toFixed(2));
+
+function write(result, root) {
+  const docs = path.join(root, 'docs');
+  fs.mkdirSync(docs, { recursive: true });
+  const m = result.machine;
+  const ops = result.ops;
+  const L = [];
+  L.push('# Benchmarks');
+  L.push('');
+  L.push('Written by `npm run bench` (bench/run.cjs); do not edit by hand.');
+  L.push(`Last run: ${m.date.slice(0, 16).replace('T', ' ')} UTC, ${m.seconds.toFixed(0)} s.`);
+  L.push('');
+  L.push(`n = ${result.n.toLocaleString('en')} random rotations per operation (${result.perItemN.toLocaleString('en')} for "one call per item"), `
+    + `median of ${result.reps} repetitions, run interleaved: each repetition times every (operation, implementation) pair once in a shuffled order and runs the native program once.`);
+  L.push('Numbers are **ns per item** (CPU time of the process, see the noise note); in brackets, the time relative to RotLab batch with zero-copy buffers (above 1 = slower than RotLab zero-copy).');
+  L.push('');
+  L.push(`| implementation | ${ops.map(([, l]) => l).join(' | ')} |`);
+  L.push(`| --- | ${ops.map(() => '---:').join(' | ')} |`);
+  for (const r of result.rows) L.push(`| ${r.name} | ${ops.map(([op]) => `${fmt(r.median[op])} (${r.ratio[op].toFixed(2)}×)`).join(' | ')} |`);
+  L.push('');
+  L.push('![ns per item, log scale](benchmarks.png)');
+  L.push('');
+  L.push('## Goals (issue 4)');
+  L.push('');
+  L.push('| goal | measured | target | |');
+  L.push('| --- | ---: | ---: | --- |');
+  for (const g of result.goals) L.push(`| ${g.goal} | ${g.value.toFixed(2)} | ${g.target} | ${g.ok ? 'met' : '**not met**'} |`);
+  L.push('');
+  L.push('Speed-ups are the faster peer\'s time divided by RotLab\'s; "within 1.3× of native" is RotLab zero-copy time divided by native time.');
+  L.push('');
+  L.push('## What is timed');
+  L.push('');
+  L.push('- Inputs: Euler angles uniform in (−π, π]³ (sequence `XYZ`, intrinsic: Rx(a) Ry(b) Rz(c)); unit quaternions from normalised Gaussian 4-vectors; matrices made from them; slerp between two independent random quaternions with t uniform in [0, 1) per item; Gaussian vectors rotated by one quaternion each. Every implementation reads flat `Float64Array`s and writes a preallocated flat `Float64Array`; inputs in each peer\'s own layout (x,y,z,w quaternions; gl-matrix matrices column-major; gl-matrix Euler angles in degrees) are prepared before timing.');
+  L.push('- **RotLab batch, zero-copy**: `rl.batch.*` with every input and `out` a buffer from `rl.batch.alloc` (no copies).');
+  L.push('- **RotLab batch, Float64Array (copies)**: the same with plain `Float64Array`s and a preallocated `out`: one copy into wasm memory and one out.');
+  L.push('- **RotLab one call per item**: the contract v1 functions (`rl.quatFromEuler`, `rl.matrixFromQuat`, `rl.quatFromMatrix`, `rl.slerp`, `rl.rotateVector`), building their argument shapes in the loop.');
+  L.push('- **three.js**: one `Euler`, `Quaternion`, `Matrix4`, `Vector3` reused: `Quaternion.setFromEuler`, `Matrix4.makeRotationFromQuaternion`, `Quaternion.setFromRotationMatrix`, `Quaternion.slerpFlat` (on the flat arrays directly; faster than `slerpQuaternions`), `Vector3.applyQuaternion`.');
+  L.push('- **gl-matrix**: `quat.fromEuler(out, x°, y°, z°, \'xyz\')` (its `\'xyz\'` is q = qx qy qz, our intrinsic XYZ), `mat3.fromQuat`, `quat.fromMat3`, `quat.slerp`, `vec3.transformQuat`, each item copied into and out of reused `Float64Array` scratch arrays.');
+  L.push('- **native C++**: the same core sources (cpp/rotlab/*.cpp, cpp/api/*.cpp) and flags as the wasm build (`-std=c++17 -O3 -fno-exceptions -fno-fast-math -ffp-contract=off`), calling `rotlab::api::batch::*` (bench/native_bench.cpp).');
+  L.push('- Before timing, every implementation\'s output is checked against RotLab\'s (modulo q vs −q), so all rows compute the same thing.');
+  L.push('');
+  L.push('## Machine and noise');
+  L.push('');
+  L.push(`${m.cpu}, ${m.cpus} CPUs; Node ${m.node} (V8 ${m.v8}); ${m.emcc}; ${m.gxx}; three.js ${m.three}; gl-matrix ${m.glMatrix}.`);
+  L.push(`Load average ${m.loadBefore.map((x) => x.toFixed(1)).join(' / ')} at the start and ${m.loadAfter.map((x) => x.toFixed(1)).join(' / ')} at the end (1 / 5 / 15 min).`);
+  L.push('');
+  L.push('The time per call is the CPU time this process used (user + system, `process.cpuUsage` in Node, `CLOCK_PROCESS_CPUTIME_ID` natively), not wall time: on a shared machine other processes take turns on the same cores and wall time then mostly measures them. CPU time still varies with cache and core sharing, so compare rows of the same run rather than absolute numbers across machines; on an idle machine CPU and wall time agree. Spread of the repetitions (min – max, ns per item):');
+  L.push('');
+  L.push(`| implementation | ${ops.map(([, l]) => l).join(' | ')} |`);
+  L.push(`| --- | ${ops.map(() => '---:').join(' | ')} |`);
+  for (const r of result.rows) L.push(`| ${r.name} | ${ops.map(([op]) => `${fmt(r.min[op])} – ${fmt(r.max[op])}`).join(' | ')} |`);
+  L.push('');
+  L.push('Median wall time (ns per item), for comparison:');
+  L.push('');
+  L.push(`| implementation | ${ops.map(([, l]) => l).join(' | ')} |`);
+  L.push(`| --- | ${ops.map(() => '---:').join(' | ')} |`);
+  for (const r of result.rows) L.push(`| ${r.name} | ${ops.map(([op]) => fmt(r.wall[op])).join(' | ')} |`);
+  L.push('');
+  L.push('## Rerun');
+  L.push('');
+  L.push('```sh');
+  L.push('npm run bench                       # installs what is missing, builds, runs, writes this page');
+  L.push('node bench/run.cjs --n 200000 --reps 3 --no-docs          # a quick look, docs untouched');
+  L.push('node bench/run.cjs --module build/bench-simd --only rotlab  # another build of the module');
+  L.push('```');
+  L.push('');
+  L.push('`npm run bench` runs bench/setup.sh (scripts/setup.sh, `scripts/build.sh wasm`, and g++ -O3 for build/bench/native_bench), then bench/run.cjs; the raw numbers go to build/bench/results.json and the chart is drawn by bench/chart.py (python3-matplotlib).');
+  L.push('');
+  fs.writeFileSync(path.join(docs, 'benchmarks.md'), L.join('\n'));
+  const json = path.join(root, 'build', 'bench', 'results.json');
+  execFileSync('/usr/bin/python3', [path.join(__dirname, 'chart.py'), json, path.join(docs, 'benchmarks.png')], { stdio: 'inherit' });
+}
+
+module.exports = { write };
