@@ -52,12 +52,17 @@ target_compile_options(rotlab_core PUBLIC -fno-exceptions -Wall -Wextra -fno-fas
 target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_FORCE_EXPLICIT_CTOR)
 
 if(EMSCRIPTEN)
+  # -flto lets the batch loops inline the core across files: 13-18% faster
+  # on matrix -> quaternion, slerp and rotate (bench/variants/README.md).
+  # Not with -msimd128: in Emscripten 3.1.6 that pair miscompiles slerp.
+  target_compile_options(rotlab_core PRIVATE -flto)
   add_executable(rotlab_wasm cpp/bindings/embind.cpp)
   target_link_libraries(rotlab_wasm PRIVATE rotlab_core)
   set_target_properties(rotlab_wasm PROPERTIES OUTPUT_NAME rotlab_core SUFFIX ".js")
   target_link_options(rotlab_wasm PRIVATE
     --bind
     -O3
+    -flto
     -sMODULARIZE=1
     -sEXPORT_NAME=createRotLabCore
     -sENVIRONMENT=web,worker,node

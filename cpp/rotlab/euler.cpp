@@ -50,8 +50,11 @@ double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ?
 
 // Every formula below is invariant under a positive scale of q, so q is not
 // normalised (rounding its components would be amplified near gimbal lock);
-// it is only scaled by a power of two (exact) against overflow and underflow.
+// outside the normal range it is scaled by a power of two (exact) against
+// overflow and underflow.
 Quat scaledToUnitRange(const Quat& q) {
+  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  if (n2 > 1e-280 && n2 < 1e280) return q;
   const double big = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
   const int e = std::ilogb(big);
   return Quat(std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e));

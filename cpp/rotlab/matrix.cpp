@@ -91,7 +91,8 @@ double orthogonalityError(const Mat3& s, int e) {
   double sum = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double d = std::ldexp(at(g, i, j), 2 * e) - (i == j ? 1.0 : 0.0);
+      const double gij = e == 0 ? at(g, i, j) : std::ldexp(at(g, i, j), 2 * e);
+      const double d = gij - (i == j ? 1.0 : 0.0);
       sum += d * d;
     }
   return std::sqrt(sum);
