@@ -70,6 +70,10 @@ if(EMSCRIPTEN)
     -sFILESYSTEM=0
     # No eval: the site runs under script-src 'self' 'wasm-unsafe-eval'.
     -sDYNAMIC_EXECUTION=0
+    # A library must not install process-wide handlers: they would report a
+    # user's own uncaught errors as the module's.
+    -sNODEJS_CATCH_EXIT=0
+    -sNODEJS_CATCH_REJECTION=0
     -sINCOMING_MODULE_JS_API=wasmBinary,locateFile,print,printErr)
   return()
 endif()

@@ -8,25 +8,37 @@
 function makeBatch(core) {
   const live = new Set();
 
+  // {length, array, free()}; the pointer and the cached view are private, so
+  // nothing a caller sets can make the core read or write out of bounds.
   class Buffer {
+    #length;
+    #ptr;
+    #view = null;
     constructor(length) {
-      this.length = length;
-      this.ptr = core.allocDoubles(length);
-      if (!this.ptr && length > 0) throw new Error(`batch.alloc: out of memory for ${length} numbers`);
-      this.view = null;
+      // wasm32 memory is at most 4 GiB; malloc also refuses what it cannot give.
+      const ptr = length * 8 < 2 ** 32 ? core.allocDoubles(length) : 0;
+      if (!ptr && length > 0) throw new Error(`batch.alloc: out of memory for ${length} numbers`);
+      this.#length = length;
+      this.#ptr = ptr;
       live.add(this);
+    }
+    get length() {
+      return this.#length;
+    }
+    get ptr() {
+      return this.#ptr;
     }
     // Made again when memory has grown (the old ArrayBuffer is then detached).
     get array() {
       if (!live.has(this)) throw new Error('batch: this buffer has been freed');
-      if (!this.view || this.view.buffer !== core.HEAPF64.buffer) this.view = new Float64Array(core.HEAPF64.buffer, this.ptr, this.length);
-      return this.view;
+      if (!this.#view || this.#view.buffer !== core.HEAPF64.buffer) this.#view = new Float64Array(core.HEAPF64.buffer, this.#ptr, this.#length);
+      return this.#view;
     }
     free() {
       if (!live.has(this)) throw new Error('batch: this buffer has already been freed');
       live.delete(this);
-      core.freeDoubles(this.ptr);
-      this.view = null;
+      core.freeDoubles(this.#ptr);
+      this.#view = null;
     }
   }
 
@@ -118,6 +130,7 @@ function makeBatch(core) {
       const b = input(fn, 'q1s', q1s, 4, 1);
       sameCount(fn, [a, b], ['q1s', 'q0s'].reverse());
       if (typeof t === 'number') return run(fn, [a, b], a.n, 4, out, (p0, p1, po) => core.batchSlerp(p0, p1, 0, t, po, a.n));
+      if (!(t instanceof Buffer) && !isArray(t)) throw new Error(`batch.${fn}: t must be a number, a Float64Array or a buffer from rl.batch.alloc`);
       const ts = input(fn, 't', t, 1, 2);
       sameCount(fn, [a, ts], ['q0s', 't']);
       return run(fn, [a, b, ts], a.n, 4, out, (p0, p1, pt, po) => core.batchSlerp(p0, p1, pt, 0, po, a.n));

@@ -11,18 +11,27 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const out = process.argv[2] ? resolve(process.argv[2]) : join(root, 'build', 'site');
 mkdirSync(out, { recursive: true });
 
-await build({
-  entryPoints: [join(root, 'web', 'main.js')],
+const common = {
   bundle: true,
   format: 'esm',
   target: 'es2020',
   minify: true,
   sourcemap: true,
-  outfile: join(out, 'main.js'),
   // Emscripten's Node branch requires these; it never runs in a browser.
   external: ['fs', 'path', 'crypto'],
   logLevel: 'warning',
-});
+};
+// rotlab.js: the browser's ES module exporting loadRotLab (contract v1), the
+// core and its wasm glue inside.
+await build({ ...common, entryPoints: [join(root, 'web', 'rotlab.js')], outfile: join(out, 'rotlab.js') });
+// main.js: the page, importing ./rotlab.js at run time rather than a copy.
+const rotlabExternal = {
+  name: 'rotlab-external',
+  setup(b) {
+    b.onResolve({ filter: /^\.\/rotlab\.js$/ }, () => ({ path: './rotlab.js', external: true }));
+  },
+};
+await build({ ...common, entryPoints: [join(root, 'web', 'main.js')], outfile: join(out, 'main.js'), plugins: [rotlabExternal] });
 copyFileSync(join(root, 'web', 'index.html'), join(out, 'index.html'));
 // One stylesheet: the page's, then each widget's from web/css/.
 const css = [join(root, 'web', 'style.css'), ...readdirSync(join(root, 'web', 'css')).sort().map((f) => join(root, 'web', 'css', f))];

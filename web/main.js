@@ -1,6 +1,6 @@
 // The playground page: loads the core and mounts every widget. Each widget is
 // its own module, mountable on any element; this file only wires them.
-import { loadRotLab } from './lib/rotlab.js';
+import { loadRotLab } from './rotlab.js';
 import { h } from './lib/dom.js';
 import { mountConverter } from './widgets/converter.js';
 import { mountViewer } from './widgets/viewer.js';

@@ -18,9 +18,10 @@ std::string quoted(std::string_view s) {
   return out + "'";
 }
 
+// Six digits: just over the tolerance must not print as 1e-06.
 std::string num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
+  std::snprintf(buf, sizeof buf, "%.6g", x);
   return buf;
 }
 

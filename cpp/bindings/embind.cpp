@@ -282,7 +282,11 @@ int batchSlerp(uintptr_t q0, uintptr_t q1, uintptr_t ts, double t, uintptr_t q, 
 int batchRotateVectors(uintptr_t q, uintptr_t v, uintptr_t o, double n) {
   return status(api::batch::rotateVectors(in(q), in(v), out(o), n));
 }
-uintptr_t allocDoubles(double n) { return reinterpret_cast<uintptr_t>(std::malloc(static_cast<std::size_t>(n) * sizeof(double))); }
+// 0 when n doubles do not fit in wasm32's address space (n * 8 would wrap).
+uintptr_t allocDoubles(double n) {
+  if (!(n >= 0 && n <= static_cast<double>(SIZE_MAX / sizeof(double)))) return 0;
+  return reinterpret_cast<uintptr_t>(std::malloc(static_cast<std::size_t>(n) * sizeof(double)));
+}
 void freeDoubles(uintptr_t p) { std::free(reinterpret_cast<void*>(p)); }
 
 uintptr_t ioAddress() { return reinterpret_cast<uintptr_t>(io); }

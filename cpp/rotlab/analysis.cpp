@@ -67,15 +67,20 @@ void eulerWarnings(const EulerSeq& seq, const EulerAngles& e, std::vector<Warnin
 }
 
 void axisWarnings(double angle, std::vector<Warning>& out) {
-  if (angle <= kAxisTolerance)
+  if (angle == 0)
     out.push_back({"AXIS_UNDEFINED",
                    "The rotation angle is 0\u00b0 (no rotation at all): every axis describes it, so the axis "
                    "is undefined and the one shown is only a placeholder. The rotation vector is zero."});
+  else if (angle <= kAxisTolerance)
+    out.push_back({"AXIS_UNDEFINED", "The rotation angle is only " + num(angle) +
+                                         " rad, practically no rotation: its axis is then decided by rounding "
+                                         "errors and means almost nothing."});
   if (angle >= kPi - kAxisTolerance)
     out.push_back({"AXIS_SIGN_AMBIGUOUS",
-                   "The rotation angle is 180\u00b0: a half turn about the axis u and a half turn about −u "
-                   "are the same rotation, so the sign of the axis (and of the rotation vector) is a free "
-                   "choice."});
+                   std::string(angle == kPi ? "The rotation angle is 180\u00b0"
+                                            : "The rotation angle is within 1e-7 rad of 180\u00b0") +
+                       ": a half turn about the axis u and a half turn about \u2212u are the same rotation, so "
+                       "the sign of the axis (and of the rotation vector) is a free choice."});
 }
 
 // A matrix as typed: kept when it is a rotation, else its nearest rotation,
@@ -86,7 +91,7 @@ Mat3 matrixWarnings(const Mat3& m, std::vector<Warning>& out) {
   if (c.orthogonalityError > kRotationTolerance)
     out.push_back({"NOT_ORTHOGONAL",
                    "This matrix is not a rotation: its columns are not perpendicular unit vectors "
-                   "(‖RᵀR − I‖ = " + num(c.orthogonalityError) +
+                   "(‖RᵀR − I‖ = " + num(c.orthogonalityError, 6) +
                        ", a rotation has at most 1e-6). The other forms show the nearest rotation instead."});
   // An orthogonal matrix that fails has det = -1: a reflection, possibly
   // without any NOT_ORTHOGONAL.

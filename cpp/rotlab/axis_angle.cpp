@@ -1,11 +1,37 @@
 #include "axis_angle.hpp"
 
 #include <cmath>
+#include <initializer_list>
 
 #include "quaternion.hpp"
 #include "vector.hpp"
 
 namespace rotlab {
+
+namespace {
+
+// |v| as JavaScript's Math.hypot computes it in V8 (scaled by the largest
+// component, squares summed with Kahan's compensation), so that a caller's
+// Math.hypot(...v) <= Math.PI holds too.
+double hypotAsV8(const Vec3& v) {
+  const double big = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+  if (big == 0) return 0;
+  double sum = 0, compensation = 0;
+  for (double x : {v.x, v.y, v.z}) {
+    const double n = std::fabs(x) / big;
+    const double summand = n * n - compensation;
+    const double preliminary = sum + summand;
+    compensation = (preliminary - sum) - summand;
+    sum = preliminary;
+  }
+  return std::sqrt(sum) * big;
+}
+
+bool longerThanPi(const Vec3& r) {
+  return std::sqrt(glm::dot(r, r)) > kPi || std::hypot(r.x, std::hypot(r.y, r.z)) > kPi || hypotAsV8(r) > kPi;
+}
+
+}  // namespace
 
 Quat quatFromAxisAngle(const Vec3& axis, double angle) {
   const Vec3 u = unit(axis);
@@ -40,10 +66,10 @@ Vec3 rotvecFromQuat(const Quat& q0) {
   // Unit axis times angle, like axisAngleFromQuat, so the two agree. At a
   // half turn (angle rounded to the double pi) a unit axis an ulp too long
   // would make the length exceed pi; shorten it by half-ulps until neither
-  // way of measuring it (sqrt of the dot product, hypot) says more than pi.
+  // way of measuring it (sqrt of the dot product, C's hypot, JavaScript's
+  // Math.hypot) says more than pi.
   Vec3 r = unit(v) * (2 * std::atan2(s, q.w));
-  for (int n = 0; n < 8 && (std::sqrt(glm::dot(r, r)) > kPi || std::hypot(r.x, std::hypot(r.y, r.z)) > kPi); ++n)
-    r *= 1 - 0x1p-53;
+  for (int n = 0; n < 8 && longerThanPi(r); ++n) r *= 1 - 0x1p-53;
   return r;
 }
 

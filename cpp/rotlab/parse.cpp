@@ -386,6 +386,10 @@ class Parser {
   bool matrix(Mat3& out, bool enclosed);
 
   bool sawUnit() const { return sawUnit_; }
+  // parseAngle in degrees: a sum that mixes terms with a unit and terms
+  // without one reads the plain terms in degrees ("45 + 45deg" is 90
+  // degrees), as a person means it.
+  void plainTermsInDegrees() { plainDegrees_ = true; }
   const std::string& error() const { return error_; }
   size_t errorOffset() const { return errorOffset_; }
 
@@ -443,6 +447,8 @@ class Parser {
   bool multiline_ = false;
   bool empty_ = true;
   bool sawUnit_ = false;
+  bool plainDegrees_ = false;
+  int unitsSeen_ = 0;
   int depth_ = 0;       // recursion, bounded by kMaxDepth
   int groupDepth_ = 0;  // open parentheses and row brackets
   std::string error_;
@@ -647,21 +653,37 @@ bool Parser::number(double& out) {
 }
 
 bool Parser::expression(double& out, bool rowEntry) {
+  // Terms with a unit and plain terms are summed apart, so that a mixed sum
+  // can read its plain terms in degrees (plainTermsInDegrees).
+  double withUnit = 0, plain = 0;
+  bool mixed[2] = {false, false};  // some term with a unit / some plain term
+  auto add = [&](double v, int unitsBefore, bool plus) {
+    const bool hasUnit = unitsSeen_ > unitsBefore;
+    double& sum = hasUnit ? withUnit : plain;
+    sum = plus ? sum + v : sum - v;
+    mixed[hasUnit ? 0 : 1] = true;
+  };
+  int before = unitsSeen_;
   if (!term(out)) return false;
+  add(out, before, true);
   for (;;) {
     const Token& op = peek();
-    if (op.kind != Tok::Plus && op.kind != Tok::Minus) return true;
+    if (op.kind != Tok::Plus && op.kind != Tok::Minus) break;
     // In a row "0 -1 0" is three entries: a sign after white space and
     // directly against its operand starts the next entry.
-    if (rowEntry && op.spaceBefore && !op.spaceAfter) return true;
+    if (rowEntry && op.spaceBefore && !op.spaceAfter) break;
     const bool plus = op.kind == Tok::Plus;
     const size_t at = op.offset;
     advance();
     double rhs;
+    before = unitsSeen_;
     if (!term(rhs)) return false;
-    out = plus ? out + rhs : out - rhs;
-    if (!finite(out, at)) return false;
+    add(rhs, before, plus);
+    if (!finite(withUnit + plain, at)) return false;
   }
+  if (plainDegrees_ && mixed[0] && mixed[1]) plain = plain / 180 * kPi;
+  out = mixed[0] && mixed[1] ? withUnit + plain : (mixed[0] ? withUnit : plain);
+  return true;
 }
 
 bool Parser::term(double& out) {
@@ -728,6 +750,7 @@ bool Parser::postfix(double& out) {
   const bool degrees = isDegrees(tok_);
   advance();
   sawUnit_ = true;
+  ++unitsSeen_;
   // Divide first: 90 / 180 is exactly 0.5, so 90deg is exactly the double
   // pi/2 (and 45deg, 180deg are exact too).
   if (degrees) out = out / 180 * kPi;
@@ -1007,6 +1030,7 @@ Result<double> parseNumber(std::string_view text) {
 
 Result<double> parseAngle(std::string_view text, AngleUnit unit) {
   Parser parser(text, false);
+  if (unit == AngleUnit::Deg) parser.plainTermsInDegrees();
   double value = 0;
   if (!parser.number(value)) return Result<double>::fail(parser.error());
   if (unit == AngleUnit::Deg && !parser.sawUnit()) value = value / 180 * kPi;

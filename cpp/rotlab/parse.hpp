@@ -54,11 +54,12 @@ Result<Vec3> parseVector(std::string_view text);
 // trailing white space are fine; a trailing ';' is allowed.
 Result<Mat3> parseMatrix(std::string_view text);
 
-// An angle in radians. Plain numbers are in `unit`, unless the text has a
-// deg, ° or rad suffix anywhere: then the suffixes say the units and plain
-// numbers are radians. With Deg, "90", "45+45", "90°" and "pi/2 rad" are all
-// pi/2; the whole value of a text without a suffix is in `unit`, so with Deg
-// "asin(1)" is asin(1) degrees.
+// An angle in radians. A text without a deg, ° or rad suffix is a value in
+// `unit`: with Deg, "90" and "45+45" are pi/2, and "asin(1)" is asin(1)
+// degrees. Where suffixes appear they say the unit of what they follow, and
+// a sum that mixes suffixed and plain terms reads the plain terms in `unit`:
+// with Deg, "90°", "pi/2 rad", "45 + 45deg" are pi/2 and "1rad + 90" is
+// 1 + pi/2.
 Result<double> parseAngle(std::string_view text, AngleUnit unit);
 
 }  // namespace rotlab

@@ -122,3 +122,16 @@ test('nothing on the page says NaN or Infinity, in light or dark', async () => {
   await page.evaluate(() => (document.documentElement.dataset.theme = 'light'));
   await screenshot(page, 'page-light', { fullPage: true });
 });
+
+test('the site has an ES module that exports loadRotLab (contract v1, browser)', async () => {
+  const q = await page.evaluate(async () => {
+    const mod = await import(new URL('rotlab.js', location.href).href);
+    const rl = await mod.loadRotLab();
+    const again = await mod.loadRotLab();
+    return { q: rl.quatFromAxisAngle([0, 0, 1], Math.PI / 2), same: rl === again, batch: typeof rl.batch.slerp };
+  });
+  expect(q.q.w).toBeCloseTo(Math.SQRT1_2, 15);
+  expect(q.q.z).toBeCloseTo(Math.SQRT1_2, 15);
+  expect(q.same).toBe(true);
+  expect(q.batch).toBe('function');
+});

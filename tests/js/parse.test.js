@@ -294,3 +294,18 @@ describe('parseAngle', () => {
     expect(rl.parseAngle('90', 'deg')).toBeNear(PI / 2, EXACT);
   });
 });
+
+describe('parseAngle: a sum of suffixed and plain terms reads the plain ones in the unit', () => {
+  let rl2;
+  beforeAll(async () => {
+    rl2 = await require('../..').loadRotLab();
+  });
+  test.each([
+    ['45 + 45deg', 'deg', Math.PI / 2],
+    ['1rad + 90', 'deg', 1 + Math.PI / 2],
+    ['90deg + 0.5', 'deg', Math.PI / 2 + (0.5 / 180) * Math.PI],
+    ['45 + 45deg', 'rad', 45 + Math.PI / 4],
+  ])('parseAngle(%p, %p)', (text, unit, expected) => {
+    expect(rl2.parseAngle(text, unit)).toBeCloseTo(expected, 14);
+  });
+});

@@ -213,12 +213,13 @@ TEST(ParseAngle, PlainNumbersAreInTheGivenUnit) {
   EXPECT_EQ(r.value, 1.5);
 }
 
-TEST(ParseAngle, AnySuffixOverridesTheUnitAndMakesPlainNumbersRadians) {
+TEST(ParseAngle, ASuffixOverridesTheUnitOfWhatItFollows) {
   EXPECT_EQ(degrees("pi/2 rad"), kPi / 2);
   EXPECT_EQ(degrees("90\u00B0"), kPi / 2);
   EXPECT_EQ(degrees("90deg"), kPi / 2);
   EXPECT_EQ(degrees("90 deg"), kPi / 2);
-  EXPECT_DOUBLE_EQ(degrees("90deg + 0.5"), kPi / 2 + 0.5);
+  // A plain term beside a suffixed one is in the field's unit.
+  EXPECT_DOUBLE_EQ(degrees("90deg + 0.5"), kPi / 2 + 0.5 / 180 * kPi);
   const Result<double> r = parseAngle("90deg", AngleUnit::Rad);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.value, kPi / 2);
@@ -695,3 +696,20 @@ TEST(ParseHostile, RandomExpressionsGiveFiniteValuesOrMessages) {
 
 }  // namespace
 }  // namespace rotlab
+
+// A sum that mixes a suffixed term and a plain one reads the plain one in
+// the field's unit, as a person typing into a degree field means it.
+TEST(ParseAngle, MixedSumsReadPlainTermsInTheUnit) {
+  using rotlab::AngleUnit;
+  const double pi = rotlab::kPi;
+  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Deg).value, pi / 2);
+  EXPECT_DOUBLE_EQ(rotlab::parseAngle("1rad + 90", AngleUnit::Deg).value, 1 + pi / 2);
+  EXPECT_DOUBLE_EQ(rotlab::parseAngle("2*45deg - 45", AngleUnit::Deg).value, pi / 4);
+  EXPECT_EQ(rotlab::parseAngle("pi/2 rad", AngleUnit::Deg).value, pi / 2);
+  EXPECT_EQ(rotlab::parseAngle("90", AngleUnit::Deg).value, pi / 2);
+  // In radians, and in parseNumber, plain terms stay as they are.
+  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Rad).value, 45 + pi / 4);
+  EXPECT_DOUBLE_EQ(rotlab::parseNumber("45 + 45deg").value, 45 + pi / 4);
+  // Rows are unchanged: "0 -1 0" is still three entries.
+  EXPECT_EQ(rotlab::parseVector("0 -1 0").value, rotlab::Vec3(0, -1, 0));
+}
