@@ -10,6 +10,7 @@ import { mountBetween } from './widgets/between.js';
 import { mountRodrigues } from './widgets/rodrigues.js';
 import { mountQuatCalc } from './widgets/quatcalc.js';
 import { mountTransform } from './widgets/transform.js';
+import { readLink, writeLink } from './lib/permalink.js';
 
 function section(id, title, blurb) {
   const body = h('div', { class: 'section-body' });
@@ -30,6 +31,28 @@ function setupTheme() {
   });
 }
 
+// The converter's state lives in the URL fragment (lib/permalink.js): read
+// on load, written on every change, and a button copies the link.
+function setupPermalink(sectionEl, converter, rl, listeners) {
+  const link = readLink(location.hash, rl);
+  const note = h('p', { class: 'link-note', role: 'status' });
+  const copy = h('button', { type: 'button', text: 'Copy link' });
+  sectionEl.querySelector('h2').after(h('div', { class: 'link-bar' }, copy, note));
+  if (link.ignored.length) note.textContent = `Ignored from the link: ${link.ignored.join('; ')}.`;
+  converter.applyLink(link);
+  const update = () => history.replaceState(null, '', writeLink(converter.linkState));
+  listeners.push(update);
+  update();
+  copy.addEventListener('click', async () => {
+    try {
+      await navigator.clipboard.writeText(location.href);
+      note.textContent = 'Link copied: it reopens this rotation.';
+    } catch {
+      note.textContent = `Copy this link: ${location.href}`;
+    }
+  });
+}
+
 async function main() {
   setupTheme();
   const app = document.getElementById('app');
@@ -40,6 +63,7 @@ async function main() {
   app.append(conv.el);
   const listeners = [];
   const converter = mountConverter(conv.body, rl, { onChange: (a) => listeners.forEach((f) => f(a)) });
+  setupPermalink(conv.el, converter, rl, listeners);
 
   const others = [
     [mountViewer, 'view3d', '3D view', 'Drag to orbit. The object turns by the rotation; the arrow is its axis and the arc its angle.'],

@@ -261,14 +261,36 @@ export function mountConverter(root, rl, { onChange = () => {}, initial = IDENTI
   function setQuat(q) {
     show(rl.analyze({ quat: q }, { seq: seq() }), null, null);
   }
-  function setEuler(s, angles) {
+  function setSequence(s) {
     state.seqAxes = s.toUpperCase();
     state.intrinsic = s === s.toUpperCase();
     seqSelect.value = state.seqAxes;
     intrinsic.checked = state.intrinsic;
     extrinsic.checked = !state.intrinsic;
     scipy.textContent = `'${seq()}'`;
+  }
+  function setEuler(s, angles) {
+    setSequence(s);
     show(rl.analyze({ euler: { seq: s, angles } }, { seq: s }), null, null);
+  }
+
+  // A link's state (lib/permalink.js readLink): units, order, sequence and
+  // the rotation; a matrix stays as typed.
+  function applyLink(link) {
+    state.degrees = link.degrees;
+    degrees.checked = link.degrees;
+    state.scipyOrder = link.order === 'xyzw';
+    order.value = link.order;
+    if (link.seq) setSequence(link.seq);
+    refresh();
+    if (!link.input) return;
+    const a = rl.analyze(link.input, { seq: seq() });
+    if (link.input.matrix) {
+      link.input.matrix.forEach((row, i) => row.forEach((x, j) => (matrix[i][j].value = fmt(x, 12))));
+      show(a, 'matrix', link.input.matrix);
+    } else {
+      show(a, null, null);
+    }
   }
 
   refresh();
@@ -277,6 +299,11 @@ export function mountConverter(root, rl, { onChange = () => {}, initial = IDENTI
     el,
     setQuat,
     setEuler,
+    applyLink,
+    // What lib/permalink.js writeLink needs.
+    get linkState() {
+      return { seq: seq(), angles: state.analysis.euler.angles, matrix: state.typed, degrees: state.degrees, order: state.scipyOrder ? 'xyzw' : 'wxyz' };
+    },
     get analysis() {
       return state.analysis;
     },
