@@ -58,6 +58,10 @@ const WRITE = {
 
 function string(fn, name, v) {
   if (typeof v !== 'string') throw shapeError(fn, name, 'a string', v);
+  // A lone surrogate has no UTF-8 form; the conversion would merge it with
+  // the next character and shift every column in a parser message.
+  if (typeof v.isWellFormed === 'function' && !v.isWellFormed())
+    throw new Error(`${fn}: ${name} contains a broken character (a lone UTF-16 surrogate)`);
   return v;
 }
 
@@ -73,7 +77,7 @@ const READ = {
 };
 
 // name: [[argument, kind]..., result]. Kind 'str' arguments travel as
-// strings; 'str?' has the default given after it.
+// strings, the others through the shared buffer.
 const FUNCTIONS = {
   matrixFromQuat: [['q', 'quat'], 'mat3'],
   quatFromMatrix: [['m', 'mat3'], 'quat'],
@@ -224,7 +228,8 @@ function makeApi(core) {
       WRITE.quat(fn, 'q0', q0, put);
       WRITE.quat(fn, 'q1', q1, put);
       WRITE.vec3(fn, 'options.point', point, put);
-      if (!Number.isInteger(samples)) throw shapeError(fn, 'options.samples', 'an integer', samples);
+      if (!Number.isInteger(samples) || samples < 2 || samples > 100000)
+        throw shapeError(fn, 'options.samples', 'an integer from 2 to 100000', samples);
       if (typeof longerArc !== 'boolean') throw shapeError(fn, 'options.longerArc', 'a boolean', longerArc);
       call(fn, [method, string(fn, 'options.seq', seq), samples, longerArc]);
       const head = reader();

@@ -8,8 +8,9 @@
 function makeBatch(core) {
   const live = new Set();
 
-  // {length, array, free()}; the pointer and the cached view are private, so
-  // nothing a caller sets can make the core read or write out of bounds.
+  // {length, array, free()}; the pointer is read-only and the cached view
+  // private, so nothing a caller sets can make the core read or write out of
+  // bounds.
   class Buffer {
     #length;
     #ptr;
@@ -44,15 +45,26 @@ function makeBatch(core) {
 
   // Scratch space for plain arrays, one slot per argument position, grown as needed.
   const scratch = [];
-  function scratchSlot(slot, length) {
+  function scratchSlot(fn, slot, length) {
     if (!scratch[slot] || scratch[slot].length < length) {
+      // Allocate before freeing: if this fails, the old slot stays valid.
+      let fresh;
+      try {
+        fresh = new Buffer(Math.max(length, 64));
+      } catch {
+        throw new Error(`batch.${fn}: out of memory for ${length} numbers`);
+      }
       if (scratch[slot]) scratch[slot].free();
-      scratch[slot] = new Buffer(Math.max(length, 64));
+      scratch[slot] = fresh;
     }
     return scratch[slot];
   }
 
   const isArray = (x) => x instanceof Float64Array;
+
+  // A view into the module's own memory (a buffer's .array, or a part of it)
+  // would be detached if a scratch allocation grew the memory.
+  const inWasmMemory = (x) => isArray(x) && x.buffer === core.HEAPF64.buffer;
 
   // An input argument: its pointer in wasm memory and its item count.
   function input(fn, name, x, per, slot) {
@@ -62,12 +74,12 @@ function makeBatch(core) {
       throw new Error(`batch.${fn}: ${name} must be a Float64Array or a buffer from rl.batch.alloc`);
     }
     if (x.length % per !== 0) throw new Error(`batch.${fn}: ${name} has length ${x.length}, which is not a multiple of ${per}`);
-    return { x, n: x.length / per, slot };
+    return { x: inWasmMemory(x) ? x.slice() : x, n: x.length / per, slot, fn };
   }
 
   // Copies plain arrays in (after every allocation, since one may grow memory).
   function pointers(args) {
-    const ptrs = args.map((a) => (a.x instanceof Buffer ? a.x.ptr : scratchSlot(a.slot, a.x.length).ptr));
+    const ptrs = args.map((a) => (a.x instanceof Buffer ? a.x.ptr : scratchSlot(a.fn, a.slot, a.x.length).ptr));
     for (let i = 0; i < args.length; i++) if (!(args[i].x instanceof Buffer)) core.HEAPF64.set(args[i].x, ptrs[i] / 8);
     return ptrs;
   }
@@ -84,8 +96,9 @@ function makeBatch(core) {
       if (!(out instanceof Buffer) && !isArray(out)) throw new Error(`batch.${fn}: out must be a Float64Array or a buffer from rl.batch.alloc`);
       if (out instanceof Buffer && !live.has(out)) throw new Error(`batch.${fn}: out is a buffer that has been freed`);
       if (out.length !== length) throw new Error(`batch.${fn}: out has length ${out.length}, but ${n} items need ${length}`);
+      if (inWasmMemory(out)) throw new Error(`batch.${fn}: pass the buffer itself as out, not its .array`);
     }
-    const outPtr = out instanceof Buffer ? out.ptr : scratchSlot(3, length).ptr;
+    const outPtr = out instanceof Buffer ? out.ptr : scratchSlot(fn, 3, length).ptr;
     const ptrs = pointers(args);
     if (call(...ptrs, outPtr) !== 0) throw new Error(core.lastError());
     if (out instanceof Buffer) return out;

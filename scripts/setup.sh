@@ -29,6 +29,14 @@ if ((${#missing[@]})); then
   fi
 fi
 
+# Node 20 or newer (package.json engines; playwright-core needs it too).
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if ((node_major < 20)); then
+  echo "setup: RotLab needs Node.js 20 or newer (found $(node --version 2>/dev/null || echo none))." >&2
+  echo "  Install Node 20 (e.g. from nodejs.org or nodesource) and npm, then run this again." >&2
+  exit 1
+fi
+
 # npm ci when node_modules is absent or older than the lock file.
 if [[ ! -d node_modules || package-lock.json -nt node_modules/.package-lock.json ]]; then
   echo "setup: npm ci"

@@ -20,14 +20,31 @@ function section(id, title, blurb) {
 
 function setupTheme() {
   const button = document.getElementById('theme');
-  const saved = localStorage.getItem('rotlab-theme');
+  // Storage may be blocked (a sandboxed iframe): then the choice is not kept.
+  const store = {
+    get: () => {
+      try {
+        return localStorage.getItem('rotlab-theme');
+      } catch {
+        return null;
+      }
+    },
+    set: (v) => {
+      try {
+        localStorage.setItem('rotlab-theme', v);
+      } catch {
+        /* not kept */
+      }
+    },
+  };
+  const saved = store.get();
   if (saved) document.documentElement.dataset.theme = saved;
   button.addEventListener('click', () => {
     const dark = document.documentElement.dataset.theme
       ? document.documentElement.dataset.theme === 'dark'
       : matchMedia('(prefers-color-scheme: dark)').matches;
     document.documentElement.dataset.theme = dark ? 'light' : 'dark';
-    localStorage.setItem('rotlab-theme', document.documentElement.dataset.theme);
+    store.set(document.documentElement.dataset.theme);
   });
 }
 

@@ -10,6 +10,10 @@ export function loadRotLab() {
   if (!loading) {
     const base = import.meta.url;
     loading = createRotLabCore({ locateFile: (file) => new URL(file, base).href }).then(makeApi);
+    // A failed load (network, a missing .wasm) may be retried.
+    loading.catch(() => {
+      loading = null;
+    });
   }
   return loading;
 }

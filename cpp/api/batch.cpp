@@ -20,16 +20,21 @@ bool allFinite(const double* p) {
 }
 
 Quat readQuat(const double* p) { return Quat(p[0], p[1], p[2], p[3]); }
+// + 0.0 turns -0 into +0, as the single-item functions' results do.
 void write(const Quat& q, double* p) {
-  p[0] = q.w;
-  p[1] = q.x;
-  p[2] = q.y;
-  p[3] = q.z;
+  p[0] = q.w + 0.0;
+  p[1] = q.x + 0.0;
+  p[2] = q.y + 0.0;
+  p[3] = q.z + 0.0;
 }
 void write(const Vec3& v, double* p) {
-  p[0] = v.x;
-  p[1] = v.y;
-  p[2] = v.z;
+  p[0] = v.x + 0.0;
+  p[1] = v.y + 0.0;
+  p[2] = v.z + 0.0;
+}
+void write(const Mat3& m, double* p) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) p[3 * i + j] = at(m, i, j) + 0.0;
 }
 
 std::string item(const char* fn, const char* array, std::size_t i, const std::string& problem) {
@@ -71,7 +76,7 @@ std::string eulerFromQuat(const double* quats, std::string_view seq, double* ang
 std::string matrixFromQuat(const double* quats, double* matrices, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i, quats += 4, matrices += 9) {
     if (!usableQuat(quats)) return badQuat("matrixFromQuat", "quats", quats, i);
-    toRowMajor(rotlab::matrixFromQuat(readQuat(quats)), matrices);
+    write(rotlab::matrixFromQuat(readQuat(quats)), matrices);
   }
   return "";
 }

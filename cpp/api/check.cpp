@@ -1,5 +1,6 @@
 #include "check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -13,8 +14,11 @@ namespace {
 std::string quoted(std::string_view s) {
   // Enough of the text to recognise it, without control characters.
   std::string out = "'";
-  for (char c : s.substr(0, 40)) out += (static_cast<unsigned char>(c) < 0x20) ? '?' : c;
-  if (s.size() > 40) out += "...";
+  size_t n = std::min<size_t>(s.size(), 40);
+  // Cut at a character boundary, not inside a UTF-8 sequence.
+  while (n < s.size() && n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  for (char c : s.substr(0, n)) out += (static_cast<unsigned char>(c) < 0x20) ? '?' : c;
+  if (s.size() > n) out += "...";
   return out + "'";
 }
 

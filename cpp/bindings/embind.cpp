@@ -1,5 +1,5 @@
 // The thin layer between JavaScript and rotlab::api: numbers travel through
-// one shared buffer of doubles in wasm memory (js/core.cjs writes the
+// one shared buffer of doubles in wasm memory (js/api.cjs writes the
 // arguments there and reads the results back), strings as embind strings.
 //
 // Nothing here throws: a failed call returns 1 and leaves its message in
@@ -59,7 +59,7 @@ struct Reader {
   }
 };
 
-// Writes a result into io, in the layout js/core.cjs reads.
+// Writes a result into io, in the layout js/api.cjs reads.
 struct Writer {
   double* p = io;
   // + 0.0 turns -0 into +0 (and changes nothing else): JavaScript tells them

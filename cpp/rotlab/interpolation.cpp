@@ -40,11 +40,15 @@ Quat lerp(const Quat& a, const Quat& b, double t) {
 
 Quat slerp(const Quat& q0, const Quat& q1, double t) { return slerpArc(q0, q1, t, Arc::Shorter); }
 
-Quat nlerp(const Quat& q0, const Quat& q1, double t) {
+namespace {
+Quat nlerpArc(const Quat& q0, const Quat& q1, double t, Arc arc) {
   Quat a, b;
-  chooseArc(q0, q1, a, b);
+  chooseArc(q0, q1, a, b, arc);
   return normalized(lerp(a, b, t));
 }
+}  // namespace
+
+Quat nlerp(const Quat& q0, const Quat& q1, double t) { return nlerpArc(q0, q1, t, Arc::Shorter); }
 
 std::optional<Method> parseMethod(std::string_view n) {
   if (n == "matrix-lerp") return Method::MatrixLerp;
@@ -93,12 +97,9 @@ Interpolated interpolateArc(Method method, const Quat& q0, const Quat& q1, doubl
       if (length > 0) m = matrixFromQuat(p);
       break;
     }
-    case Method::Nlerp: {
-      Quat a, b;
-      chooseArc(q0, q1, a, b, arc);
-      m = matrixFromQuat(normalized(lerp(a, b, t)));  // as nlerp() does
+    case Method::Nlerp:
+      m = matrixFromQuat(nlerpArc(q0, q1, t, arc));
       break;
-    }
     case Method::Slerp:
       m = matrixFromQuat(slerpArc(q0, q1, t, arc));
       break;

@@ -2,7 +2,7 @@
 // contract's row-major Mat3 meets GLM's column-major storage.
 //
 // GLM stores m[col][row]; the JavaScript contract's Mat3 is m[row][col].
-// Everything inside the core is GLM; rowMajor/fromRowMajor are the only
+// Everything inside the core is GLM; toRowMajor/fromRowMajor are the only
 // conversions, used at the boundary.
 #pragma once
 

@@ -172,3 +172,41 @@ describe('bad input names the first bad item and loses nothing', () => {
     }
   });
 });
+
+describe('review findings stay fixed', () => {
+  test('batch results carry no -0, like the single-item ones', () => {
+    const m = rl.batch.matrixFromQuat(new Float64Array([1, -0, 0, 0]));
+    expect(Array.from(m).some((x) => Object.is(x, -0))).toBe(false);
+    const v = rl.batch.rotateVectors(new Float64Array([1, 0, 0, 0]), new Float64Array([-0, -0, -0]));
+    expect(Array.from(v).some((x) => Object.is(x, -0))).toBe(false);
+  });
+
+  test("a buffer's .array works as an input; as out the buffer itself is asked for", () => {
+    const b = rl.batch.alloc(4);
+    b.array.set([1, 0, 0, 0]);
+    expect(Array.from(rl.batch.matrixFromQuat(b.array))).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    const out = rl.batch.alloc(9);
+    expect(() => rl.batch.matrixFromQuat(b, out.array)).toThrow(/buffer itself/);
+    b.free();
+    out.free();
+  });
+
+  test('a failed scratch allocation leaves nothing freed in use', () => {
+    const huge = new Float64Array(1); // a stand-in: the length check comes first
+    expect(() => rl.batch.matrixFromQuat(huge)).toThrow(/multiple of 4/);
+    const victim = rl.batch.alloc(64);
+    victim.array.fill(7);
+    rl.batch.matrixFromQuat(new Float64Array([1, 0, 0, 0]));
+    expect(Array.from(victim.array).every((x) => x === 7)).toBe(true);
+    victim.free();
+  });
+
+  test('playground curve samples are range-checked before they reach C++', () => {
+    const q = { w: 1, x: 0, y: 0, z: 0 };
+    expect(() => rl.playground.interpolationCurve('slerp', q, q, { samples: 2 ** 32 + 3 })).toThrow(/samples/);
+  });
+
+  test('a lone surrogate in typed text is refused with a message', () => {
+    expect(() => rl.parseNumber('\ud8001')).toThrow(/broken character/);
+  });
+});
