@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "quaternion.hpp"
+#include "scaling.hpp"
 
 namespace rotlab {
 
@@ -52,12 +53,9 @@ double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ?
 // normalised (rounding its components would be amplified near gimbal lock);
 // outside the normal range it is scaled by a power of two (exact) against
 // overflow and underflow.
-Quat scaledToUnitRange(const Quat& q) {
-  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-  if (n2 > 1e-280 && n2 < 1e280) return q;
-  const double big = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
-  const int e = std::ilogb(big);
-  return Quat(std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e));
+Quat scaledToUnitRange(Quat q) {
+  if (!scaling::safe(scaling::sumOfSquares(&q.x, 4))) scaling::scale(&q.x, 4, scaling::exponent(&q.x, 4));
+  return q;
 }
 
 // The contract's result from intrinsic angles (a, b, c): wrapped into

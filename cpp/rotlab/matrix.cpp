@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "quaternion.hpp"
+#include "scaling.hpp"
 
 namespace rotlab {
 
@@ -67,18 +68,11 @@ double det(const Mat3& m) {
 
 // m = 2^e m' with the largest entry of m' in [1, 2): exact, and m' can be
 // squared and cubed without overflow or underflow whatever m is.
-int scaleExponent(const Mat3& m) {
-  double big = 0;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) big = std::fmax(big, std::fabs(m[j][i]));
-  return big == 0 ? 0 : std::ilogb(big);
-}
+int scaleExponent(const Mat3& m) { return scaling::exponent(&m[0][0], 9); }
 
-Mat3 scaled(const Mat3& m, int e) {
-  Mat3 r;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) r[j][i] = std::ldexp(m[j][i], -e);
-  return r;
+Mat3 scaled(Mat3 m, int e) {
+  scaling::scale(&m[0][0], 9, e);
+  return m;
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "scaling.hpp"
+
 namespace rotlab {
 
 double norm(const Quat& q) {
@@ -30,10 +32,10 @@ Quat conjugate(const Quat& q) { return Quat(q.w, -q.x, -q.y, -q.z); }
 Quat inverse(const Quat& q) {
   // With q = 2^e p (exact), q* / |q|^2 = 2^-e p* / |p|^2, and |p|^2 is near 1:
   // it overflows only when the answer does.
-  const double big = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
-  const int e = std::ilogb(big);
-  const Quat p(std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e));
-  const double k = std::ldexp(1 / (p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z), -e);
+  Quat p = q;
+  const int e = scaling::exponent(&p.x, 4);
+  scaling::scale(&p.x, 4, e);
+  const double k = std::ldexp(1 / scaling::sumOfSquares(&p.x, 4), -e);
   return Quat(p.w * k, -p.x * k, -p.y * k, -p.z * k);
 }
 
@@ -41,8 +43,7 @@ Mat3 matrixFromQuat(const Quat& q0) {
   // R = I + s (...) with s = 2 / |q|^2 needs no normalised q: dividing q by
   // its length first would only add a rounding to every component. Outside
   // the normal range of |q|^2, normalise first.
-  const double n2 = q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z;
-  const Quat q = (n2 > 1e-280 && n2 < 1e280) ? q0 : normalized(q0);
+  const Quat q = scaling::safe(scaling::sumOfSquares(&q0.x, 4)) ? q0 : normalized(q0);
   const double s = 2 / (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;

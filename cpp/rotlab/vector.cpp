@@ -3,34 +3,22 @@
 #include <cmath>
 
 #include "quaternion.hpp"
+#include "scaling.hpp"
 
 namespace rotlab {
 
 namespace {
 
-double maxAbs(const double* x, int n) {
-  double big = 0;
-  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
-  return big;
-}
-
-// The sum of squares as it stands when it is safely inside the normal range
-// (a square lost to underflow is then below a rounding error of the sum);
-// otherwise scaled by a power of two (exact) so that squares neither overflow
-// nor underflow, as LAPACK's dnrm2 does.
+// |x| for n <= 4 numbers, scaled only when the plain sum of squares is out
+// of the safe range (scaling.hpp).
 double scaledNorm(const double* x, int n) {
-  double sum = 0;
-  for (int i = 0; i < n; ++i) sum += x[i] * x[i];
-  if (sum > 1e-280 && sum < 1e280) return std::sqrt(sum);
-  const double big = maxAbs(x, n);
-  if (big == 0) return 0;
-  const int e = std::ilogb(big);
-  double s = 0;
-  for (int i = 0; i < n; ++i) {
-    const double y = std::ldexp(x[i], -e);
-    s += y * y;
-  }
-  return std::ldexp(std::sqrt(s), e);
+  const double sum = scaling::sumOfSquares(x, n);
+  if (scaling::safe(sum)) return std::sqrt(sum);
+  double y[4];
+  for (int i = 0; i < n; ++i) y[i] = x[i];
+  const int e = scaling::exponent(y, n);
+  scaling::scale(y, n, e);
+  return std::ldexp(std::sqrt(scaling::sumOfSquares(y, n)), e);
 }
 
 // a*d - b*c with one rounding error in all (Kahan; Jeannerod, Louvet & Muller
@@ -44,29 +32,22 @@ double diffOfProducts(double a, double d, double b, double c) {
 
 // The largest component of v scaled to [1, 2) by a power of two (exact), so
 // that products of components cannot overflow or underflow.
-Vec3 scaledToUnitRange(const Vec3& v) {
-  const double big = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-  if (big == 0) return v;
-  const int e = std::ilogb(big);
-  return {std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+Vec3 scaledToUnitRange(Vec3 v) {
+  scaling::scale(&v.x, 3, scaling::exponent(&v.x, 3));
+  return v;
 }
 
 }  // namespace
 
 // x / |x| in place, for n numbers not all zero.
 void unitInPlace(double* x, int n) {
-  double sum = 0;
-  for (int i = 0; i < n; ++i) sum += x[i] * x[i];
+  double sum = scaling::sumOfSquares(x, n);
   // Unit to working precision (|x|^2 within 2^-51 of 1, as a rounded unit
   // vector is): dividing by the computed length would only round once more.
   if (std::fabs(sum - 1) <= 0x1p-51) return;
-  if (!(sum > 1e-280 && sum < 1e280)) {
-    const int e = std::ilogb(maxAbs(x, n));
-    sum = 0;
-    for (int i = 0; i < n; ++i) {
-      x[i] = std::ldexp(x[i], -e);
-      sum += x[i] * x[i];
-    }
+  if (!scaling::safe(sum)) {
+    scaling::scale(x, n, scaling::exponent(x, n));
+    sum = scaling::sumOfSquares(x, n);
   }
   const double len = std::sqrt(sum);
   for (int i = 0; i < n; ++i) x[i] /= len;

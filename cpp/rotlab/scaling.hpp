@@ -1,0 +1,35 @@
+// Power-of-two scaling against overflow and underflow, written once.
+//
+// Multiplying by 2^-e is exact, so a scaled vector, quaternion or matrix has
+// exactly the digits of the original (LAPACK's dnrm2 does the same). A sum of
+// squares inside (kSafeLow, kSafeHigh) needs no scaling: no square has
+// overflowed, and one lost to underflow is below a rounding error of the sum.
+#pragma once
+
+#include <cmath>
+
+namespace rotlab::scaling {
+
+constexpr double kSafeLow = 1e-280, kSafeHigh = 1e280;
+
+inline double sumOfSquares(const double* x, int n) {
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += x[i] * x[i];
+  return s;
+}
+
+inline bool safe(double sumOfSquares) { return sumOfSquares > kSafeLow && sumOfSquares < kSafeHigh; }
+
+// e such that the largest |x_i| / 2^e is in [1, 2); 0 when all are zero.
+inline int exponent(const double* x, int n) {
+  double big = 0;
+  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
+  return big == 0 ? 0 : std::ilogb(big);
+}
+
+// x / 2^e in place, exactly.
+inline void scale(double* x, int n, int e) {
+  for (int i = 0; i < n; ++i) x[i] = std::ldexp(x[i], -e);
+}
+
+}  // namespace rotlab::scaling
