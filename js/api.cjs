@@ -74,6 +74,10 @@ const READ = {
   euler: (r) => ({ angles: READ.vec3(r), gimbalLock: r.next() !== 0 }),
   axisAngle: (r) => ({ axis: READ.vec3(r), angle: r.next() }),
   check: (r) => ({ determinant: r.next(), orthogonalityError: r.next(), isRotation: r.next() !== 0 }),
+  steps: (r) => {
+    const [axis, parallel, perpendicular, kCrossV, turned, result] = Array.from({ length: 6 }, () => READ.vec3(r));
+    return { axis, parallel, perpendicular, kCrossV, turned, result };
+  },
 };
 
 // name: [[argument, kind]..., result]. Kind 'str' arguments travel as
@@ -110,6 +114,13 @@ const FUNCTIONS = {
   parseAngle: [['text', 'str'], ['unit', 'str'], 'num'],
 };
 
+// Beyond contract v1, for the playground's widgets (rl.playground).
+const PLAYGROUND = {
+  rodriguesSteps: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3'], 'steps'],
+  objectToWorld: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3'], 'vec3'],
+  worldToObject: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3'], 'vec3'],
+};
+
 const ANALYZE_KINDS = ['matrix', 'quat', 'euler', 'axisAngle', 'rotvec'];
 
 function makeApi(core) {
@@ -129,21 +140,25 @@ function makeApi(core) {
     if (core[name](...strings) !== 0) throw new Error(core.lastError());
   };
 
-  const api = {};
-  for (const [name, spec] of Object.entries(FUNCTIONS)) {
-    const params = spec.slice(0, -1);
-    const result = READ[spec[spec.length - 1]];
-    api[name] = function (...args) {
-      const put = writer();
-      const strings = [];
-      params.forEach(([arg, kind], i) => {
-        if (kind === 'str') strings.push(string(name, arg, args[i]));
-        else WRITE[kind](name, arg, args[i], put);
-      });
-      call(name, strings);
-      return result(reader());
-    };
-  }
+  // One wrapper per table entry: check and write the arguments, call, read.
+  const define = (table, target) => {
+    for (const [name, spec] of Object.entries(table)) {
+      const params = spec.slice(0, -1);
+      const result = READ[spec[spec.length - 1]];
+      target[name] = function (...args) {
+        const put = writer();
+        const strings = [];
+        params.forEach(([arg, kind], i) => {
+          if (kind === 'str') strings.push(string(name, arg, args[i]));
+          else WRITE[kind](name, arg, args[i], put);
+        });
+        call(name, strings);
+        return result(reader());
+      };
+    }
+    return target;
+  };
+  const api = define(FUNCTIONS, {});
 
   api.interpolate = function interpolate(method, q0, q1, t, seq = 'XYZ') {
     const fn = 'interpolate';
@@ -208,18 +223,8 @@ function makeApi(core) {
   };
 
   // Beyond contract v1: what the playground's widgets need from the core.
-  const transform = (fn) =>
-    function (r, t, p) {
-      const put = writer();
-      WRITE.quat(fn, 'r', r, put);
-      WRITE.vec3(fn, 't', t, put);
-      WRITE.vec3(fn, 'p', p, put);
-      call(fn, []);
-      return READ.vec3(reader());
-    };
   api.playground = Object.freeze({
-    objectToWorld: transform('objectToWorld'),
-    worldToObject: transform('worldToObject'),
+    ...define(PLAYGROUND, {}),
     interpolationCurve(method, q0, q1, options = {}) {
       const fn = 'interpolationCurve';
       const { samples = 121, seq = 'XYZ', longerArc = false, point = [1, 0, 0] } = options;
@@ -251,17 +256,6 @@ function makeApi(core) {
         });
       }
       return out;
-    },
-    rodriguesSteps(axis, angle, v) {
-      const fn = 'rodriguesSteps';
-      const put = writer();
-      WRITE.vec3(fn, 'axis', axis, put);
-      WRITE.num(fn, 'angle', angle, put);
-      WRITE.vec3(fn, 'v', v, put);
-      call(fn, []);
-      const r = reader();
-      const [k, parallel, perpendicular, kCrossV, turned, result] = Array.from({ length: 6 }, () => READ.vec3(r));
-      return { axis: k, parallel, perpendicular, kCrossV, turned, result };
     },
   });
 
