@@ -54,7 +54,7 @@ function setupPermalink(sectionEl, converter, rl, listeners) {
   const link = readLink(location.hash, rl);
   const note = h('p', { class: 'link-note', role: 'status' });
   const copy = h('button', { type: 'button', text: 'Copy link' });
-  sectionEl.querySelector('h2').after(h('div', { class: 'link-bar' }, copy, note));
+  (sectionEl.querySelector('.blurb') || sectionEl.querySelector('h2')).after(h('div', { class: 'link-bar' }, copy, note));
   if (link.ignored.length) note.textContent = `Ignored from the link: ${link.ignored.join('; ')}.`;
   converter.applyLink(link);
   const update = () => history.replaceState(null, '', writeLink(converter.linkState));
