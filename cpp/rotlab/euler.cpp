@@ -31,7 +31,8 @@ void intrinsicOrder(const EulerSeq& s, int out[3]) {
 Vec3 intrinsicAngles(const EulerSeq& s, const Vec3& a) { return s.intrinsic ? a : Vec3(a.z, a.y, a.x); }
 
 Mat3 elementaryMatrix(int axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  double s, c;
+  sincos(angle, &s, &c);
   const int j = (axis + 1) % 3, k = (axis + 2) % 3;
   Mat3 m(1.0);
   at(m, j, j) = c;
@@ -42,9 +43,12 @@ Mat3 elementaryMatrix(int axis, double angle) {
 }
 
 Quat elementaryQuat(int axis, double angle) {
+  // sincos reduces the argument once for both (musl's, the same results).
+  double s, c;
+  sincos(0.5 * angle, &s, &c);
   double v[3] = {0, 0, 0};
-  v[axis] = std::sin(0.5 * angle);
-  return Quat(std::cos(0.5 * angle), v[0], v[1], v[2]);
+  v[axis] = s;
+  return Quat(c, v[0], v[1], v[2]);
 }
 
 double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ? q.y : q.z; }
