@@ -24,15 +24,18 @@ const common = {
 // rotlab.js: the browser's ES module exporting loadRotLab (contract v1), the
 // core and its wasm glue inside.
 await build({ ...common, entryPoints: [join(root, 'web', 'rotlab.js')], outfile: join(out, 'rotlab.js') });
-// main.js: the page, importing ./rotlab.js at run time rather than a copy.
+// The pages import ./rotlab.js at run time rather than a copy of it.
 const rotlabExternal = {
   name: 'rotlab-external',
   setup(b) {
     b.onResolve({ filter: /^\.\/rotlab\.js$/ }, () => ({ path: './rotlab.js', external: true }));
   },
 };
-await build({ ...common, entryPoints: [join(root, 'web', 'main.js')], outfile: join(out, 'main.js'), plugins: [rotlabExternal] });
-copyFileSync(join(root, 'web', 'index.html'), join(out, 'index.html'));
+// main.js: the page; embed.js: one widget for an iframe.
+for (const page of ['main', 'embed']) {
+  await build({ ...common, entryPoints: [join(root, 'web', `${page}.js`)], outfile: join(out, `${page}.js`), plugins: [rotlabExternal] });
+}
+for (const html of ['index.html', 'embed.html']) copyFileSync(join(root, 'web', html), join(out, html));
 // One stylesheet: the page's, then each widget's from web/css/.
 const css = [join(root, 'web', 'style.css'), ...readdirSync(join(root, 'web', 'css')).sort().map((f) => join(root, 'web', 'css', f))];
 writeFileSync(join(out, 'style.css'), css.map((f) => readFileSync(f, 'utf8')).join('\n'));

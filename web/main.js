@@ -2,14 +2,7 @@
 // its own module, mountable on any element; this file only wires them.
 import { loadRotLab } from './rotlab.js';
 import { h } from './lib/dom.js';
-import { mountConverter } from './widgets/converter.js';
-import { mountViewer } from './widgets/viewer.js';
-import { mountGimbal } from './widgets/gimbal.js';
-import { mountInterpolation } from './widgets/interpolation.js';
-import { mountBetween } from './widgets/between.js';
-import { mountRodrigues } from './widgets/rodrigues.js';
-import { mountQuatCalc } from './widgets/quatcalc.js';
-import { mountTransform } from './widgets/transform.js';
+import { WIDGETS } from './lib/widgets.js';
 import { readLink, writeLink } from './lib/permalink.js';
 
 function section(id, title, blurb) {
@@ -76,24 +69,16 @@ async function main() {
   const rl = await loadRotLab();
   app.replaceChildren();
 
-  const conv = section('converter', 'Converter', 'Edit any form; the others follow. Fields take expressions: pi/2, 90°, sqrt(2)/2, 45 deg.');
+  const [first, ...others] = WIDGETS;
+  const conv = section(first.name, first.title, first.blurb);
   app.append(conv.el);
   const listeners = [];
-  const converter = mountConverter(conv.body, rl, { onChange: (a) => listeners.forEach((f) => f(a)) });
+  const converter = first.mount(conv.body, rl, { onChange: (a) => listeners.forEach((f) => f(a)) });
   setupPermalink(conv.el, converter, rl, listeners);
 
-  const others = [
-    [mountViewer, 'view3d', '3D view', 'Drag to orbit. The object turns by the rotation; the arrow is its axis and the arc its angle.'],
-    [mountGimbal, 'gimbal', 'Gimbal', 'Three nested rings for the current Euler sequence. When two line up, one degree of freedom is lost: gimbal lock.'],
-    [mountInterpolation, 'interpolation', 'Interpolation', 'Every method from the same start to the same end, in sync.'],
-    [mountBetween, 'between', 'Rotation between two vectors', null],
-    [mountRodrigues, 'rodrigues', "Rodrigues' formula, step by step", null],
-    [mountQuatCalc, 'quatcalc', 'Quaternion calculator', null],
-    [mountTransform, 'transform', 'Object ↔ world coordinates', null],
-  ];
   // For the browser tests and the console: the mounted widgets.
   window.rotlabWidgets = { converter };
-  for (const [mount, id, title, blurb] of others) {
+  for (const { mount, name: id, title, blurb } of others) {
     const s = section(id, title, blurb);
     app.append(s.el);
     const w = mount(s.body, rl, { converter });
