@@ -2,8 +2,8 @@
 // contract's row-major Mat3 meets GLM's column-major storage.
 //
 // GLM stores m[col][row]; the JavaScript contract's Mat3 is m[row][col].
-// Everything inside the core is GLM; toRowMajor/fromRowMajor are the only
-// conversions, used at the boundary.
+// Everything inside the core is GLM; at() and fromRowMajor are the only
+// bridges to the row-major layout, used at the boundary.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -21,16 +21,12 @@ constexpr double kPi = 3.14159265358979323846;
 inline double at(const Mat3& m, int i, int j) { return m[j][i]; }
 inline double& at(Mat3& m, int i, int j) { return m[j][i]; }
 
-// Row-major 9 doubles <-> GLM.
+// Row-major 9 doubles -> GLM.
 inline Mat3 fromRowMajor(const double* a) {
   Mat3 m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) at(m, i, j) = a[3 * i + j];
   return m;
-}
-inline void toRowMajor(const Mat3& m, double* a) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) a[3 * i + j] = at(m, i, j);
 }
 
 }  // namespace rotlab

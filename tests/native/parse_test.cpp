@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 #include <vector>
+#include "utf8.hpp"
 
 namespace rotlab {
 namespace {
@@ -66,21 +67,6 @@ bool mentionsNonFinite(const std::string& message) {
   return contains(lower, "nan") || contains(lower, "inf");
 }
 
-bool isValidUtf8(const std::string& s) {
-  for (size_t i = 0; i < s.size();) {
-    const unsigned char b = static_cast<unsigned char>(s[i]);
-    size_t n = b < 0x80                 ? 1
-               : b >= 0xC2 && b <= 0xDF ? 2
-               : b >= 0xE0 && b <= 0xEF ? 3
-               : b >= 0xF0 && b <= 0xF4 ? 4
-                                        : 0;
-    if (n == 0 || i + n > s.size()) return false;
-    for (size_t k = 1; k < n; ++k)
-      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
-    i += n;
-  }
-  return true;
-}
 
 void expectMatrix(const Mat3& m, const double (&rows)[3][3],
                   const std::string& text) {
