@@ -168,8 +168,12 @@ bool quatFromMatrixPair(const double* matrices, double* quats) {
   F64x2 m[9], g[6];
   loadM2(matrices, m);
   kernel::gram(m, g);
+  // Clearly a rotation: the squared distance 1% inside the tolerance's square
+  // (no square root, and no rounding can put its root above the tolerance).
+  // A pair nearer the boundary goes item by item, through checkMatrix itself.
   const M64x2 isRotation =
-      lanes::both(kernel::distanceFromIdentity(g) <= F64x2(kRotationTolerance), kernel::det(m) > F64x2(0));
+      lanes::both(kernel::squaredDistanceFromIdentity(g) <= F64x2(0.99 * kRotationTolerance * kRotationTolerance),
+                  kernel::det(m) > F64x2(0));
   if (!lanes::all(isRotation)) return false;
   const Q2 q = kernel::pivotQuat(m);
   if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;

@@ -144,9 +144,18 @@ V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
 }
 
 // Shepperd's method: the quaternion of a rotation matrix from its largest
-// pivot among 1 + trace, 1 + m00 - m11 - m22, ... (one square root of a
-// number >= 1, so no cancellation), before normalisation. The four cases are
-// chosen lane by lane; each lane computes only its own case's formulas.
+// pivot among 1 + trace, 1 + m00 - m11 - m22, ... (4 times the square of the
+// largest component, a number >= 1, so no cancellation), before
+// normalisation. The four cases are chosen lane by lane; each lane computes
+// only its own case's formulas.
+// The pivot is written 4 + d with d = sum of (+-m_ii - 1): next to the
+// identity (and next to a half turn, for the other pivots) every +-m_ii - 1
+// is exact and d keeps all its digits, where 1 + trace, a number near 4,
+// would round them to 4.4e-16. The largest component big = sqrt(4 + d) / 2
+// then takes one Newton step on big^2 = 1 + d / 4, its residual computed
+// without rounding 1 + d / 4 ((big - 1) is exact for big in [0.5, 1]), so it
+// is rounded once instead of three times: at 1e-7 rad, w's error falls from
+// 8.2e-17 (an ulp) to 2.9e-17 (half of one), as scipy's.
 template <class F>
 Q4<F> pivotQuat(const F m[9]) {
   using lanes::both, lanes::either, lanes::negate, lanes::select;
@@ -156,13 +165,18 @@ Q4<F> pivotQuat(const F m[9]) {
   const auto c1 = both(negate(c0), both(m00 >= m11, m00 >= m22));
   const auto c2 = both(negate(either(c0, c1)), m11 >= m22);
   const auto c3 = negate(either(either(c0, c1), c2));
-  const F rr = select(c0, one + trace,
-                      select(c1, one + m00 - m11 - m22, select(c2, one - m00 + m11 - m22, one - m00 - m11 + m22)));
-  const F r = lanes::sqrt(rr), s = F(0.5) / r, big = F(0.5) * r;
+  // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
+  const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
+          p2 = select(either(c0, c3), m22, -m22);
+  const F d = ((p0 - one) + (p1 - one)) + (p2 - one);
+  const F rr = select(c0, F(4) + d, ((one + p0) + p1) + p2);
+  const F r = lanes::sqrt(rr), s = F(0.5) / r, guess = F(0.5) * r;
+  // guess + (1 + d/4 - guess^2) / (2 guess), as 1 / (2 guess) = 2 s and r = 2 guess.
+  const F big = select(c0, guess + s * (F(0.5) * d - (guess - one) * (r + F(2))), guess);
   const F a = m[7] - m[5], b = m[2] - m[6], c = m[3] - m[1];  // m21 - m12, m02 - m20, m10 - m01
-  const F d = m[1] + m[3], e = m[2] + m[6], f = m[5] + m[7];  // m01 + m10, m02 + m20, m12 + m21
-  return {select(c0, big, select(c1, a, select(c2, b, c)) * s), select(c1, big, select(c0, a, select(c2, d, e)) * s),
-          select(c2, big, select(c0, b, select(c1, d, f)) * s), select(c3, big, select(c0, c, select(c1, e, f)) * s)};
+  const F e = m[1] + m[3], f = m[2] + m[6], g = m[5] + m[7];  // m01 + m10, m02 + m20, m12 + m21
+  return {select(c0, big, select(c1, a, select(c2, b, c)) * s), select(c1, big, select(c0, a, select(c2, e, f)) * s),
+          select(c2, big, select(c0, b, select(c1, e, g)) * s), select(c3, big, select(c0, c, select(c1, f, g)) * s)};
 }
 
 template <class F>
@@ -183,9 +197,13 @@ void gram(const F m[9], F g[6]) {
   g[5] = entry(1, 2);
 }
 template <class F>
-F distanceFromIdentity(const F g[6]) {
+F squaredDistanceFromIdentity(const F g[6]) {
   const F d0 = g[0] - F(1), d1 = g[1] - F(1), d2 = g[2] - F(1);
-  return lanes::sqrt((d0 * d0 + d1 * d1 + d2 * d2) + F(2) * (g[3] * g[3] + g[4] * g[4] + g[5] * g[5]));
+  return (d0 * d0 + d1 * d1 + d2 * d2) + F(2) * (g[3] * g[3] + g[4] * g[4] + g[5] * g[5]);
+}
+template <class F>
+F distanceFromIdentity(const F g[6]) {
+  return lanes::sqrt(squaredDistanceFromIdentity(g));
 }
 
 // ---- sin, cos, atan2 -------------------------------------------------------------

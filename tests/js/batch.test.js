@@ -149,6 +149,26 @@ describe('bad input names the first bad item and loses nothing', () => {
     expect(() => rl.batch.quatFromMatrix(r)).toThrow(/item 2/);
   });
 
+  test('matrices at the edge of the rotation tolerance decide as the single-item check does', () => {
+    // diag(1 + e, 1, 1) is off orthogonality by |(1 + e)^2 - 1| ~ 2e: around
+    // 1e-6 the batch's quick test defers to checkMatrix item by item.
+    const edges = [0.49e-6, 0.4974e-6, 0.4988e-6, 0.49994e-6, 0.5e-6, 0.50006e-6, 0.501e-6, 0.6e-6];
+    for (const e of edges) {
+      const m = new Float64Array(9 * 4);
+      for (let i = 0; i < 4; i++) m.set([1, 0, 0, 0, 1, 0, 0, 0, 1], 9 * i);
+      m[9 * 2] = 1 + e;
+      const single = rl.checkMatrix(matAt(m, 2)).isRotation;
+      if (single) {
+        const q = rl.batch.quatFromMatrix(m);
+        expect(flatQuat(quatAt(q, 2))).toEqual(flatQuat(rl.quatFromMatrix(matAt(m, 2))));
+      } else {
+        expect(() => rl.batch.quatFromMatrix(m)).toThrow(/item 2.*not a rotation/);
+      }
+    }
+    expect(rl.checkMatrix([[1 + 0.49e-6, 0, 0], [0, 1, 0], [0, 0, 1]]).isRotation).toBe(true);
+    expect(rl.checkMatrix([[1 + 0.6e-6, 0, 0], [0, 1, 0], [0, 0, 1]]).isRotation).toBe(false);
+  });
+
   test('wrong lengths, wrong types, unknown sequences', () => {
     expect(() => rl.batch.matrixFromQuat(new Float64Array(5))).toThrow(/quats.*multiple of 4/);
     expect(() => rl.batch.matrixFromQuat([1, 0, 0, 0])).toThrow(/Float64Array/);

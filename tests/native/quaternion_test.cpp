@@ -203,6 +203,24 @@ TEST(QuatFromMatrix, InvertsMatrixFromQuat) {
     EXPECT_LE(expect::maxDiffEitherSign(rotlab::quatFromMatrix(rotlab::matrixFromQuat(q)), q), 1e-15) << acc::fmt(q);
 }
 
+// Next to the identity w = sqrt(1 + trace) / 2 is within an ulp of 1, and
+// the sum 1 + trace (near 4) would round away digits that w keeps: w is to be
+// that value of the matrix as given rounded once (half an ulp; it was 0.74).
+TEST(QuatFromMatrix, NextToTheIdentityRoundsWOnce) {
+  ref::Rng rng(31);
+  double worst = 0;
+  using ref::Q;
+  for (Q t : {1e-12Q, 1e-9Q, 1e-7Q, 1e-6Q, 1e-5Q, 1e-4Q, 1e-3Q})
+    for (int n = 0; n < 300; ++n) {
+      const Mat3 m = ref::round(ref::matrixFromAxisAngle(rng.unitVector(), t));
+      const Q exact = sqrtq(1 + (Q(rotlab::at(m, 0, 0)) + Q(rotlab::at(m, 1, 1)) + Q(rotlab::at(m, 2, 2)))) / 2;
+      const double w = rotlab::quatFromMatrix(m).w;
+      const double ulp = exact < 1 ? 0x1p-53 : 0x1p-52;
+      worst = std::fmax(worst, double(fabsq(Q(w) - exact)) / ulp);
+    }
+  EXPECT_LE(worst, 0.501);
+}
+
 TEST(QuatFromMatrix, AccurateOnRandomRotations) { expect::accurate("quatFromMatrix", Regime::Random); }
 
 TEST(QuatFromMatrix, AccurateNextToZeroAndHalfTurns) { expect::accurate("quatFromMatrix", Regime::NearSingular); }
