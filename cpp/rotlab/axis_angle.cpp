@@ -3,8 +3,10 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "doubledouble.hpp"
 #include "lie.hpp"
 #include "quaternion.hpp"
+#include "scaling.hpp"
 #include "vector.hpp"
 
 namespace rotlab {
@@ -56,15 +58,63 @@ AxisAngle axisAngleFromMatrix(const Mat3& m) { return axisAngleFromQuat(quatFrom
 // the header written out.
 Quat quatFromRotvec(const Vec3& v) { return canonical(quatExp(0.5 * v)); }
 
-Vec3 rotvecFromQuat(const Quat& q) {
-  // Unit axis times angle, like axisAngleFromQuat, so the two agree. At a
-  // half turn (angle rounded to the double pi) a unit axis an ulp too long
-  // would make the length exceed pi; shorten it by half-ulps until neither
-  // way of measuring it (sqrt of the dot product, C's hypot, JavaScript's
-  // Math.hypot) says more than pi.
-  Vec3 r = 2.0 * quatLog(canonical(q));
-  for (int n = 0; n < 8 && longerThanPi(r); ++n) r *= 1 - 0x1p-53;
-  return r;
+namespace {
+
+// At a half turn the rotation vector's exact value u theta has length theta
+// (pi, or a hair less), above the double pi: its rounded components are as
+// likely as not to measure longer than pi. Among the vectors that step each
+// rounded component 0 to 3 ulps toward zero, this is the one nearest the
+// exact value (in double-double) that no norm measures longer than pi.
+Vec3 halfTurnRotvec(const Quat& q, const Vec3& rounded) {
+  using dd::DD;
+  const double v[3] = {q.x, q.y, q.z};
+  const int e = scaling::exponent(v, 3);
+  double x[3];
+  for (int i = 0; i < 3; ++i) x[i] = std::ldexp(v[i], -e);
+  DD sum = {0, 0};
+  for (double c : x) sum = dd::add(sum, dd::twoProd(c, c));
+  const DD s = dd::sqrt(sum);
+  // theta = 2 atan2(s, w) = pi - 2 w / s to far below an ulp for w / s this small.
+  const DD theta = dd::add(dd::kPi, {-2 * std::ldexp(q.w, -e) / s.hi, 0});
+  const DD k = dd::div(theta, s);
+  DD target[3];
+  for (int i = 0; i < 3; ++i) target[i] = dd::mul(k, x[i]);
+  const double r[3] = {rounded.x, rounded.y, rounded.z};
+  Vec3 best = rounded;
+  double bestError = INFINITY;
+  for (int n = 0; n < 125; ++n) {
+    double c[3], error = 0;
+    for (int i = 0; i < 3; ++i) {
+      c[i] = r[i];
+      const int steps = (i == 0 ? n : i == 1 ? n / 5 : n / 25) % 5 - 1;
+      if (steps < 0 && c[i] != 0) c[i] = std::nextafter(c[i], std::copysign(INFINITY, c[i]));
+      for (int step = 0; step < steps; ++step) c[i] = std::nextafter(c[i], 0.0);
+      // c_i - hi is exact: a few ulps apart.
+      const double d = (c[i] - target[i].hi) - target[i].lo;
+      error += d * d;
+    }
+    const Vec3 candidate(c[0], c[1], c[2]);
+    if (error < bestError && !longerThanPi(candidate)) {
+      best = candidate;
+      bestError = error;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Vec3 rotvecFromQuat(const Quat& q0) {
+  // Unit axis times angle, like axisAngleFromQuat, so the two agree, except
+  // at a half turn (angle rounded to the double pi) where that product may
+  // measure longer than pi.
+  const Quat q = canonical(q0);
+  const Vec3 r = 2.0 * quatLog(q);
+  if (!longerThanPi(r)) return r;
+  Vec3 shorter = halfTurnRotvec(q, r);
+  // The search always finds one; shortening by half-ulps is the last resort.
+  for (int n = 0; n < 8 && longerThanPi(shorter); ++n) shorter *= 1 - 0x1p-53;
+  return shorter;
 }
 
 Mat3 matrixFromRotvec(const Vec3& v) { return matrixFromQuat(quatFromRotvec(v)); }

@@ -332,6 +332,21 @@ describe('rotation vectors', () => {
     expect(rl.rotvecFromQuat(h.qneg(q))).toBeNear(V, TIGHT);
   });
 
+  test('rotvecFromQuat at exact half turns: length at most pi by Math.hypot, and next to the exact vector', () => {
+    let s = 7;
+    const rand = () => ((s = (s * 1664525 + 1013904223) >>> 0) / 2 ** 32) * 2 - 1;
+    for (let n = 0; n < 2000; n++) {
+      const k = [rand(), rand(), rand()];
+      const len = Math.hypot(...k);
+      const u = k.map((c) => c / len);
+      const r = rl.rotvecFromQuat(Q(0, k[0], k[1], k[2]));
+      expect(Math.hypot(...r)).toBeLessThanOrEqual(Math.PI);
+      expect(Math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])).toBeLessThanOrEqual(Math.PI);
+      const off = Math.min(h.maxDiff(r, h.vscale(u, PI)), h.maxDiff(r, h.vscale(u, -PI)));
+      expect(off).toBeLessThanOrEqual(2e-15);
+    }
+  });
+
   test('rotvecFromQuat: the identity is the zero vector', () => {
     expect(rl.rotvecFromQuat(Q(1, 0, 0, 0))).toBeNear([0, 0, 0], 0);
     expect(rl.rotvecFromQuat(Q(-2, 0, 0, 0))).toBeNear([0, 0, 0], 0);

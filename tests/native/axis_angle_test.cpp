@@ -145,6 +145,29 @@ TEST(AxisAngle, HalfTurnsHaveAngleExactlyPiAndEitherAxisSign) {
 
 // ---- rotation vectors ----------------------------------------------------------------
 
+// At an exact half turn the exact vector u pi measures longer than the double
+// pi, so its rounded components often do too. The result must measure at most
+// pi every way (sqrt of the dot product, hypot, JavaScript's Math.hypot; the
+// last checked in Jest) and still be next to u pi: on these cases it was up
+// to 2.9e-16 relative when every component was shortened alike; the nearest
+// such vector is within 2.3e-16 (the grid of doubles is 4.4e-16 apart there).
+TEST(RotationVector, AtExactHalfTurnsIsTheNearestOfLengthAtMostPi) {
+  ref::Rng rng(41);
+  double worst = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 k = ref::round(rng.unitVector());
+    const Vec3 r = rotlab::rotvecFromQuat(Quat(0, k.x, k.y, k.z));
+    EXPECT_LE(std::sqrt(glm::dot(r, r)), kPi) << acc::fmt(k);
+    EXPECT_LE(std::hypot(r.x, std::hypot(r.y, r.z)), kPi) << acc::fmt(k);
+    const ref::V3 exact = ref::scale(ref::normalize(ref::quad(k)), ref::kPi);
+    const ref::V3 minus = ref::scale(exact, -1);
+    const ref::V3 got = ref::quad(r);
+    const ref::Q d = std::min(ref::norm(ref::add(got, minus)), ref::norm(ref::add(got, exact)));
+    worst = std::fmax(worst, double(d / ref::kPi));
+  }
+  EXPECT_LE(worst, 2.4e-16);
+}
+
 TEST(RotationVector, IsTheAxisTimesTheAngle) {
   for (const Quat& q : acc::quats(Regime::Random, 4)) {
     const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(q);

@@ -1,0 +1,61 @@
+// Double-double arithmetic (a value as an unevaluated sum hi + lo, about 106
+// bits), for the rare paths where a result must be chosen among neighbouring
+// doubles by its exact distance to the truth. The error-free transformations
+// are Knuth's two-sum and the fma two-product; std::fma is exact on every
+// target (in WebAssembly it is musl's software fma), so the results are the
+// same natively and in the browser.
+#pragma once
+
+#include <cmath>
+
+namespace rotlab::dd {
+
+struct DD {
+  double hi, lo;
+};
+
+inline DD twoSum(double a, double b) {
+  const double s = a + b, bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+
+inline DD twoProd(double a, double b) {
+  const double p = a * b;
+  return {p, std::fma(a, b, -p)};
+}
+
+inline DD renorm(double hi, double lo) { return twoSum(hi, lo); }
+
+inline DD add(DD a, DD b) {
+  const DD s = twoSum(a.hi, b.hi);
+  return renorm(s.hi, s.lo + a.lo + b.lo);
+}
+
+inline DD mul(DD a, DD b) {
+  const DD p = twoProd(a.hi, b.hi);
+  return renorm(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+inline DD mul(DD a, double b) {
+  const DD p = twoProd(a.hi, b);
+  return renorm(p.hi, p.lo + a.lo * b);
+}
+
+inline DD div(DD a, DD b) {
+  const double q1 = a.hi / b.hi;
+  const DD r = add(a, mul(b, -q1));
+  const double q2 = r.hi / b.hi;
+  return renorm(q1, q2);
+}
+
+// sqrt(a) for a > 0: the double root and one Newton correction.
+inline DD sqrt(DD a) {
+  const double h = std::sqrt(a.hi);
+  const DD h2 = twoProd(h, h);
+  return renorm(h, ((a.hi - h2.hi) - h2.lo + a.lo) / (2 * h));
+}
+
+// pi to about 106 bits.
+constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
+
+}  // namespace rotlab::dd
