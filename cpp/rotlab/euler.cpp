@@ -63,6 +63,21 @@ EulerAngles result(const EulerSeq& seq, double a, double b, double c) {
   return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance};
 }
 
+// The middle angle at gimbal lock. With the third angle returned as 0 (the
+// contract), the rotation left to match is R_i(a) R_j(b) (intrinsic) or
+// R_j(b) R_k(c) (extrinsic: the intrinsic first angle is 0), and no b
+// reproduces m exactly; the b of m itself misses by up to twice its distance
+// from lock. The b that makes row i (intrinsic) or column k, column i for
+// proper sequences (extrinsic), of that product nearest to m's is
+//   Tait-Bryan  b = atan2(e R_ik, R_ii) intrinsic, atan2(e R_ik, R_kk) extrinsic
+//   proper      b = atan2(e R_ik, R_ii) intrinsic, atan2(-e R_ki, R_ii) extrinsic,
+// kept in the contract's range, [-pi/2, pi/2] (cosine part >= 0) or [0, pi]
+// (sine part >= 0). At 1e-10 from lock the rotation's error falls from up to
+// 1e-10 to 5e-11 |sin| of the dropped third angle (half the angle between).
+double lockedMiddleAngle(bool proper, double sine, double cosine) {
+  return proper ? std::atan2(std::fmax(sine, 0.0), cosine) : std::atan2(sine, std::fmax(cosine, 0.0));
+}
+
 }  // namespace
 
 std::string EulerSeq::name() const {
@@ -159,6 +174,17 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
       a = 0;
       c = seq.proper() ? (qVanished ? pp : -rr) : e * (qVanished ? -pp : rr);
     }
+    // The parts of lockedMiddleAngle from q (times |q|^2), each a product
+    // with the factor that vanished, so an exactly locked q gives b exactly
+    // singular: Tait-Bryan e R_ik = 2 (w q_j + q_i e q_k), R_ii = Re(P conj Q),
+    // R_kk = Re(P Q); proper e R_ik = 2 Re(conj(P) Q), -e R_ki = 2 Re(P Q),
+    // R_ii = |P|^2 - |Q|^2.
+    if (seq.proper()) {
+      const Complex pr = seq.intrinsic ? mul(conj(p), r) : mul(p, r);
+      b = lockedMiddleAngle(true, 2 * pr.re, (p.re * p.re + p.im * p.im) - (r.re * r.re + r.im * r.im));
+    } else {
+      b = lockedMiddleAngle(false, 2 * (w * qj + qi * qk), (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
+    }
   } else {
     a = arg(mul(p, r));
     c = seq.proper() ? arg(mul(p, conj(r))) : e * arg(mul(r, conj(p)));
@@ -238,6 +264,10 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
       a = 0;
       c = seq.proper() ? std::atan2(-e * r(j, k), r(j, j)) : std::atan2(e * r(j, i), r(j, j));
     }
+    if (seq.proper())
+      b = lockedMiddleAngle(true, seq.intrinsic ? e * r(i, k) : -e * r(k, i), r(i, i));
+    else
+      b = lockedMiddleAngle(false, e * r(i, k), seq.intrinsic ? r(i, i) : r(k, k));
   } else if (!seq.proper() && distanceFromGimbalLock(seq, b) < kNearLockCombination) {
     // Near lock a and c are each only known to about eps / cos b (the
     // input's rounding), but one combination, a + c or a - c, is known to

@@ -103,8 +103,10 @@ describe.each(ALL_SEQS)('sequence %s', (seq) => {
         expect(r.angles[2] === 0).toBe(true);
         h.expectEulerRanges(seq, r.angles);
         expect(Math.abs(r.angles[1] - b)).toBeLessThanOrEqual(2 * off + 1e-15);
-        // With the third angle forced to 0 the best reproduction is off by O(off).
-        expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 4 * off + 1e-14);
+        // With the third angle forced to 0 the part of the rotation it carried
+        // across the lock, off |sin c|, cannot be expressed; the middle angle
+        // is chosen so that nothing more is lost (cos c > 0 here: in range).
+        expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 1.01 * off * Math.abs(Math.sin(c)) + 1e-14);
       });
 
       test.each([1.01e-7, 2e-7, 1e-6, 1e-3])('%p rad off: not locked, the angles come back', (off) => {

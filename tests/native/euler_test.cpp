@@ -223,8 +223,9 @@ TEST_P(EulerAllSequences, SecondAngleIsExactlySingularForAnExactlyLockedQuaterni
 
 TEST_P(EulerAllSequences, LockedWithinTheToleranceOfGimbalLock) {
   // 1e-10 and 5e-8 from lock: locked, third angle 0; the rotation is then
-  // reproduced up to the part that a zero third angle cannot express, which
-  // is about the distance from lock.
+  // reproduced up to the part that a zero third angle cannot express, at
+  // most the distance from lock (the middle angle of the rotation itself,
+  // instead of the best one, missed by up to twice that).
   ref::Rng rng(6);
   for (Q d : {1e-10Q, -1e-10Q, 5e-8Q, -5e-8Q}) {
     const std::vector<Q> singular =
@@ -238,7 +239,7 @@ TEST_P(EulerAllSequences, LockedWithinTheToleranceOfGimbalLock) {
         for (const auto& e : {rotlab::eulerFromMatrix(m, seq), rotlab::eulerFromQuat(q, seq)}) {
           EXPECT_TRUE(e.gimbalLock) << name << " " << acc::fmt(m);
           EXPECT_EQ(e.angles.z, 0.0) << name << " " << acc::fmt(m);
-          EXPECT_LE(reproductionError(name, e.angles, c.matrix), 1e-15 + 2 * double(fabsq(d)))
+          EXPECT_LE(reproductionError(name, e.angles, c.matrix), 1e-15 + 1.01 * double(fabsq(d)))
               << name << " " << acc::fmt(m);
         }
       }

@@ -424,7 +424,7 @@ struct Euler {
 //   proper:     R_ii = cos b, R_ji = sin a sin b, R_ki = -e cos a sin b,
 //               R_ij = sin b sin c, R_ik = e sin b cos c.
 // When locked (second angle within 1e-7 of singular), the contract's third
-// angle is 0. Intrinsic: c = 0, R = R_i(a) R_j(b), column j gives
+// angle is 0 (and the middle angle the one that then reproduces R best). Intrinsic: c = 0, R = R_i(a) R_j(b), column j gives
 // a = atan2(e R_kj, R_jj). Extrinsic: the intrinsic first is 0,
 // R = R_j(b) R_k(c), row j gives c = atan2(e R_ji, R_jj) (Tait-Bryan) or
 // atan2(-e R_jk, R_jj) (proper).
@@ -441,6 +441,13 @@ inline Euler eulerFromMatrix(const M3& m, const Seq& s, Q lockTolerance = 1e-7Q)
     b = atan2q(e * R[i][k], hypotq(R[i][i], R[i][j]));
   }
   const bool lock = distanceFromGimbalLock(s, b) <= lockTolerance;
+  // Locked, the middle angle is the one that best reproduces R with the
+  // contract's third angle 0: R_j(b)'s row i (intrinsic) or column k / i
+  // (extrinsic, Tait-Bryan / proper) nearest to R's, within the range.
+  if (lock && s.proper())
+    b = atan2q(fmaxq(s.intrinsic ? e * R[i][k] : -e * R[k][i], 0), R[i][i]);
+  else if (lock)
+    b = atan2q(e * R[i][k], fmaxq(s.intrinsic ? R[i][i] : R[k][k], 0));
   if (lock && s.intrinsic) {
     a = atan2q(e * R[k][j], R[j][j]);
     c = 0;
