@@ -466,6 +466,39 @@ def describe(case):
     return f"{case['desc']} (case {case['id']}: {nums})"
 
 
+def contract_floor(case, angles):
+    """For Euler angles returned locked (third angle 0, the contract's rule
+    within 1e-7 of gimbal lock): the least error any first and middle angle
+    can reach with the third 0 and the middle in the contract's range, by a
+    local search in 50 digits from the returned ones (or None)."""
+    seq = case["seq"]
+    if angles[2] != 0:
+        return None
+    proper = seq[0].upper() == seq[2].upper()
+    lo, hi = (mpf(0), mp.pi) if proper else (-mp.pi / 2, mp.pi / 2)
+    x, seqs = case["x"], seq
+    if case["op"] == "eulerFromQuat":
+        q = R.normalize([mpf(v) for v in x])
+    else:
+        q = R.quat_from_matrix([x[0:3], x[3:6], x[6:9]])
+
+    def err(a, b):
+        return R.rotation_distance(R.quat_from_euler(seqs, [a, min(max(b, lo), hi), mpf(0)]), q)
+
+    a, b = mpf(angles[0]), mpf(angles[1])
+    best, step = err(a, b), mpf("1e-8")
+    while step > mpf("1e-24"):
+        moved = False
+        for da, db in ((step, 0), (-step, 0), (0, step), (0, -step), (step, step), (-step, -step), (step, -step), (-step, step)):
+            e = err(a + da, b + db)
+            if e < best:
+                a, b, best, moved = a + da, b + db, e, True
+                break
+        if not moved:
+            step /= 2
+    return float(best)
+
+
 def write_markdown(table, cases, meta, path):
     by_id = {c["id"]: c for c in cases}
     L = []
@@ -525,12 +558,19 @@ def write_markdown(table, cases, meta, path):
     if bad:
         A("A peer's worst error is below RotLab's, both taken over the cases the peer supports (for GLM's single Euler sequence, say, RotLab's `xyz` cases only). "
           "Largest ratio first; *material* marks a ratio above 2 (the rest differ by about an ulp, where which library wins a worst case is partly luck of rounding). "
-          "The input is RotLab's worst case among them, with the peer's error on that same input.")
+          "The input is RotLab's worst case among them, with the peer's error on that same input. "
+          "*contract* marks a row whose worst input RotLab returns locked: within 1e-7 rad of gimbal lock the contract (api.md) has the third angle returned as 0, "
+          "and a rotation that is not exactly locked then cannot be reproduced exactly by any first and middle angle; the least error they can reach (a local search in 50 digits, the middle angle in the contract's range) is given, and RotLab's is that. "
+          "The peers return three free angles there.")
         A("")
         A("| conversion | inputs | peer | peer worst | RotLab worst | ratio | RotLab's worst input (peer's error there) |")
         A("| --- | --- | --- | --- | --- | --- | --- |")
+        floors = meta.get("floors", {})
         for row, lib, v, ratio in bad:
             mark = " *material*" if ratio > 2 else ""
+            floor = floors.get(str(v["rotlabWorstCase"]))
+            if ratio > 2 and floor is not None and floor >= 0.99 * v["rotlabWorst"]:
+                mark = f" *contract* (least possible with the third angle 0: {fmt(floor)})"
             A(f"| {OP_LABEL[row['op']]} | {CLASS_LABEL[row['cls']]} | {LIB_NAME[lib]} | {fmt(v['peerWorst'])} | {fmt(v['rotlabWorst'])} | {ratio:.2g}{mark} | {describe(by_id[v['rotlabWorstCase']])} ({fmt(v['peerThere'])}) |")
     else:
         A("None: on every row RotLab's worst error is the smallest or tied.")
@@ -698,12 +738,24 @@ def main():
     for row in table:
         print(f"{(OP_LABEL[row['op']] + ', ' + row['cls'])[:w]:<{w}} " + " ".join(f"{fmt(row['cells'][l]['worst']) if l in row['cells'] else 'N/A':>10}" for l, _ in LIBS))
     bad = not_best(table)
+    by_id = {c["id"]: c for c in cases}
+    floors = {}
+    for row, lib, v, ratio in bad:
+        cid = v["rotlabWorstCase"]
+        y = outs.get(cid, {}).get("rotlab")
+        if ratio > 2 and OP_KIND[row["op"]] == "euler" and isinstance(y, list) and str(cid) not in floors:
+            f = contract_floor(by_id[cid], y)
+            if f is not None:
+                floors[str(cid)] = f
+    meta["floors"] = floors
     print(f"\naccuracy: rl.batch gives exactly the single-item results on {batch['cases'] - len(batch['differ'])} of {batch['cases']} cases"
           + (f" (differs at cases {batch['differ'][:5]})" if batch["differ"] else ""))
     print(f"accuracy: {len(bad)} (row, peer) pairs where a peer's worst error is below RotLab's (same cases), {sum(1 for b in bad if b[3] > 2)} by more than 2x:")
     for row, lib, v, ratio in bad:
         if ratio > 2:
-            print(f"  {OP_LABEL[row['op']]}, {row['cls']}: {LIB_NAME[lib]} {fmt(v['peerWorst'])} < RotLab {fmt(v['rotlabWorst'])} at case {v['rotlabWorstCase']}")
+            floor = floors.get(str(v["rotlabWorstCase"]))
+            note = f" (locked by the contract; least possible {fmt(floor)})" if floor is not None and floor >= 0.99 * v["rotlabWorst"] else ""
+            print(f"  {OP_LABEL[row['op']]}, {row['cls']}: {LIB_NAME[lib]} {fmt(v['peerWorst'])} < RotLab {fmt(v['rotlabWorst'])} at case {v['rotlabWorstCase']}{note}")
 
     with open(os.path.join(BUILD, "results.json"), "w") as f:
         json.dump({"meta": meta, "table": table, "cases": cases, "errors": {str(k): v for k, v in errs.items()}}, f)
