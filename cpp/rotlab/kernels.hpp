@@ -94,11 +94,24 @@ Q4<F> multiply(const Q4<F>& p, const Q4<F>& q) {
 
 // ---- matrices (9 entries, row-major) -------------------------------------------
 
+// 2 / n for n = |q|^2. Within 2^-32 of 1 (every rounded unit quaternion)
+// as 2 (2 - n): 1 / (1 + d) = 1 - d to d^2 <= 2^-64, and 2 - n is exact for
+// n >= 1 (rounded once below), so the factor is exact to 2^-63 or rounded
+// once where the division always rounds, and needs no division; farther out
+// 2 / n.
+template <class F>
+F twoOverSquaredNorm(const F& n) {
+  const F one(1), two(2);
+  const auto near = lanes::abs(n - one) <= F(0x1p-32);
+  if (lanes::all(near)) return two * (two - n);
+  return lanes::select(near, two * (two - n), two / n);
+}
+
 // R(q) - I, row-major: s (...) with s = 2 / |q|^2, so q need not be unit and
 // is not normalised (that would only add a rounding to every component).
 template <class F>
 void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
-  const F s = F(2) / sumSquares(q);
+  const F s = twoOverSquaredNorm(sumSquares(q));
   const F xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const F xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const F wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;

@@ -105,3 +105,25 @@ TEST(KernelAtan2, SaysWhereLibmMustBeUsed) {
 }
 
 }  // namespace
+
+namespace {
+
+// 2 / |q|^2 for the matrix of q: next to 1 without a division, and then
+// exact above 1 and rounded at most once (half an ulp) below.
+TEST(KernelTwoOverSquaredNorm, ExactAboveOneAndRoundedOnceBelow) {
+  using Q = ref::Q;
+  std::mt19937_64 gen(5);
+  for (int n = 0; n < 20000; ++n) {
+    const int k = static_cast<int>(gen() % (1u << 20));
+    for (double x : {1 + k * 0x1p-52, 1 - k * 0x1p-53}) {
+      const double s = rotlab::kernel::twoOverSquaredNorm(x);
+      const Q exact = Q(2) / Q(x);
+      const double ulp = s >= 2 ? 0x1p-51 : 0x1p-52;
+      EXPECT_LE(double(fabsq(Q(s) - exact)), (x >= 1 ? 0.01 : 0.5) * ulp + 0x1p-62) << x;
+    }
+  }
+  // Farther out it is the division.
+  for (double x : {0.25, 0.9, 1.0 + 0x1p-31, 1.0 - 0x1p-31, 3.0, 1e10}) EXPECT_EQ(rotlab::kernel::twoOverSquaredNorm(x), 2 / x) << x;
+}
+
+}  // namespace
