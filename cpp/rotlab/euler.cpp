@@ -31,6 +31,22 @@ void intrinsicOrder(const EulerSeq& s, int out[3]) {
 
 Vec3 intrinsicAngles(const EulerSeq& s, const Vec3& a) { return s.intrinsic ? a : Vec3(a.z, a.y, a.x); }
 
+// R_axis(angle) - I: with h, g = sin, cos of half the angle, sin = 2 h g
+// and 1 - cos = 2 h^2, so a small angle's change keeps its full relative
+// precision (1 - cos rounded from cos would lose it all below 1e-8).
+Mat3 elementaryMinusIdentity(int axis, double angle) {
+  double h, g;
+  kernel::sincosOrLibm(0.5 * angle, h, g);
+  const double s = 2 * h * g, t = 2 * h * h;
+  const int j = (axis + 1) % 3, k = (axis + 2) % 3;
+  Mat3 d(0.0);
+  at(d, j, j) = -t;
+  at(d, k, k) = -t;
+  at(d, k, j) = s;
+  at(d, j, k) = -s;
+  return d;
+}
+
 Mat3 elementaryMatrix(int axis, double angle) {
   double s, c;
   kernel::sincosOrLibm(angle, s, c);
@@ -42,6 +58,13 @@ Mat3 elementaryMatrix(int axis, double angle) {
   at(m, j, k) = -s;
   return m;
 }
+
+// Where matrixFromEuler composes R - I instead of R: each factor's
+// 2 (1 - cos) within this of 0 (angles up to about 0.25 rad).
+constexpr double kNearIdentity = 0x1p-4;
+
+// (I + A)(I + B) - I = A + B + A B.
+Mat3 composeMinusIdentity(const Mat3& a, const Mat3& b) { return a + b + a * b; }
 
 double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ? q.y : q.z; }
 
@@ -104,6 +127,16 @@ Mat3 matrixFromEuler(const EulerSeq& seq, const Vec3& angles) {
   int ax[3];
   intrinsicOrder(seq, ax);
   const Vec3 a = intrinsicAngles(seq, angles);
+  // With every angle small, as I + (R - I), the change from the identity
+  // composed factor by factor: every entry of R - I is then as precise as
+  // the angles, where the product of the three matrices rounds each
+  // diagonal entry to an ulp of 1 (angles 1e-6: 1.8e-16 -> 8.9e-17). With
+  // any angle large (even when the angles cancel) the product itself, which
+  // is rounded less: the sums of A + B + A B are then no small corrections.
+  const Mat3 d0 = elementaryMinusIdentity(ax[0], a.x), d1 = elementaryMinusIdentity(ax[1], a.y),
+             d2 = elementaryMinusIdentity(ax[2], a.z);
+  auto small = [](const Mat3& d) { return std::fabs(at(d, 0, 0) + at(d, 1, 1) + at(d, 2, 2)) <= kNearIdentity; };
+  if (small(d0) && small(d1) && small(d2)) return Mat3(1.0) + composeMinusIdentity(composeMinusIdentity(d0, d1), d2);
   return elementaryMatrix(ax[0], a.x) * elementaryMatrix(ax[1], a.y) * elementaryMatrix(ax[2], a.z);
 }
 

@@ -139,6 +139,21 @@ TEST_P(EulerAllSequences, MatrixIsTheContractProductOfElementaryRotations) {
   }
 }
 
+TEST_P(EulerAllSequences, MatrixOfSmallAnglesIsRoundedOnce) {
+  // Every angle small: each entry within half an ulp of 1 of the exact one
+  // (the diagonal is rounded once; the product of three matrices rounded it
+  // up to 1.5 ulps).
+  ref::Rng rng(12);
+  double worst = 0;
+  for (double scale : {1e-12, 1e-8, 1e-6, 1e-4, 1e-2})
+    for (int n = 0; n < 60; ++n) {
+      const Vec3 v(rng.uniform(-1, 1) * scale, rng.uniform(-1, 1) * scale, rng.uniform(-1, 1) * scale);
+      const Q a[3] = {v.x, v.y, v.z};
+      worst = std::fmax(worst, ref::maxError(rotlab::matrixFromEuler(seq, v), ref::matrixFromEuler(rseq, a)));
+    }
+  EXPECT_LE(worst, 0x1p-53) << name;
+}
+
 TEST_P(EulerAllSequences, ExtrinsicIsTheReversedIntrinsicWithReversedAngles) {
   std::string reversed{name[2], name[1], name[0]};
   for (char& c : reversed) c = std::islower(static_cast<unsigned char>(name[0])) ? std::toupper(c) : std::tolower(c);
