@@ -4,6 +4,7 @@
 #include <initializer_list>
 
 #include "doubledouble.hpp"
+#include "kernels.hpp"
 #include "lie.hpp"
 #include "quaternion.hpp"
 #include "scaling.hpp"
@@ -50,7 +51,53 @@ AxisAngle axisAngleFromQuat(const Quat& q0) {
   return {unit(v), 2 * std::atan2(s, q.w)};
 }
 
-Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return matrixFromQuat(quatFromAxisAngle(axis, angle)); }
+namespace {
+
+// Rodrigues' formula, R = cos I + sin [u]x + (1 - cos) u u^T with u the
+// axis a / |a|, entry by entry in double-double and rounded once: the only
+// other errors are those of sin, cos and 1 - cos. While cos >= 1/2, 1 - cos
+// is 2 sin^2(theta / 2) (full precision at small angles) and each diagonal
+// entry 1 - (1 - cos)(a_j^2 + a_k^2) / |a|^2, a small correction to 1;
+// beyond, 1 - cos directly (exact or rounded once, where the square's
+// relative error would reach entries of size 1) and the diagonal
+// cos + (1 - cos) a_i^2 / |a|^2. Measured against the quaternion's matrix:
+// random 6.5e-16 -> 4.5e-16, next to pi 6.0e-16 -> 4.6e-16. (A rotation
+// vector keeps the quaternion's way: the rounding of its length would enter
+// sin and cos here.)
+Mat3 rodrigues(const Vec3& axis, double angle) {
+  using dd::DD;
+  double s, c, h, g;
+  kernel::sincosOrLibm(angle, s, c);
+  kernel::sincosOrLibm(0.5 * angle, h, g);
+  const bool nearIdentity = c >= 0.5;
+  const double t = nearIdentity ? 2 * h * h : 1 - c;
+  // The axis scaled by a power of two (exact) to unit range.
+  const double v[3] = {axis.x, axis.y, axis.z};
+  const int e = scaling::exponent(v, 3);
+  double a[3];
+  for (int i = 0; i < 3; ++i) a[i] = std::ldexp(v[i], -e);
+  DD n = {0, 0};
+  for (double x : a) n = dd::add(n, dd::twoProd(x, x));
+  const DD tn = dd::div({t, 0}, n), sr = dd::div({s, 0}, dd::sqrt(n));
+  Mat3 m(0.0);
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    if (nearIdentity) {
+      const DD off = dd::mul(tn, dd::add(dd::twoProd(a[j], a[j]), dd::twoProd(a[k], a[k])));
+      at(m, i, i) = dd::add({1, 0}, {-off.hi, -off.lo}).hi;
+    } else {
+      at(m, i, i) = dd::add({c, 0}, dd::mul(tn, dd::twoProd(a[i], a[i]))).hi;
+    }
+    const DD tij = dd::mul(tn, dd::twoProd(a[i], a[j])), sk = dd::mul(sr, a[k]);
+    at(m, i, j) = dd::add(tij, {-sk.hi, -sk.lo}).hi;
+    at(m, j, i) = dd::add(tij, sk).hi;
+  }
+  return m;
+}
+
+}  // namespace
+
+Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return rodrigues(axis, angle); }
 
 AxisAngle axisAngleFromMatrix(const Mat3& m) { return axisAngleFromQuat(quatFromMatrix(m)); }
 

@@ -30,16 +30,17 @@ struct SequenceName {
 };
 
 // The targets are 2 ulp of 1 on random rotations and 1e-15 next to
-// singularities. Six functions miss the random target today, by one to two
+// singularities. Five functions miss the random target today, by one to two
 // ulps: each result entry is a sum of products of already rounded numbers
 // (s = 2/|q|^2 times xy - wz, a matrix row times v), and closing the gap
 // needs compensated products (fma), which wasm in Emscripten 3.1.6 only has
 // in software while the batch loops share this code. Their bound here is
 // the measured worst rounded up, stated, not silent: the AccuracyReport table
-// still marks them !! against the target.
+// still marks them !! against the target. (matrixFromAxisAngle met it
+// once computed in double-double: it is no batch loop.)
 inline double targetFor(const std::string& function, acc::Regime r) {
   if (r == acc::Regime::Random) {
-    if (function == "matrixFromQuat" || function == "matrixFromAxisAngle" || function == "matrixFromRotvec")
+    if (function == "matrixFromQuat" || function == "matrixFromRotvec")
       return 0x1.8p-51;  // 3 ulp of 1: 6.7e-16
     if (function == "rotateVector" || function == "rodrigues" || function == "nearestRotation") return 0x1.c0p-51;  // 7.8e-16
   }
