@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "doubledouble.hpp"
 #include "kernels.hpp"
 #include "quaternion.hpp"
 #include "scaling.hpp"
@@ -31,40 +32,39 @@ void intrinsicOrder(const EulerSeq& s, int out[3]) {
 
 Vec3 intrinsicAngles(const EulerSeq& s, const Vec3& a) { return s.intrinsic ? a : Vec3(a.z, a.y, a.x); }
 
-// R_axis(angle) - I: with h, g = sin, cos of half the angle, sin = 2 h g
-// and 1 - cos = 2 h^2, so a small angle's change keeps its full relative
-// precision (1 - cos rounded from cos would lose it all below 1e-8).
-Mat3 elementaryMinusIdentity(int axis, double angle) {
-  double h, g;
-  kernel::sincosOrLibm(0.5 * angle, h, g);
-  const double s = 2 * h * g, t = 2 * h * h;
-  const int j = (axis + 1) % 3, k = (axis + 2) % 3;
-  Mat3 d(0.0);
-  at(d, j, j) = -t;
-  at(d, k, k) = -t;
-  at(d, k, j) = s;
-  at(d, j, k) = -s;
-  return d;
-}
+// A 3x3 matrix in double-double (doubledouble.hpp).
+struct MatDD {
+  dd::DD e[3][3];
+};
 
-Mat3 elementaryMatrix(int axis, double angle) {
-  double s, c;
+// R_axis(angle) with cos in double-double: 1 - 2 sin^2(angle / 2) while
+// cos >= 1/2 (next to 0 that keeps every digit of the small 1 - cos, which
+// cos rounded to an ulp of 1 would lose), -1 + 2 cos^2(angle / 2) while
+// cos <= -1/2 (the same next to pi), cos itself between.
+MatDD elementary(int axis, double angle) {
+  double s, c, h, g;
   kernel::sincosOrLibm(angle, s, c);
+  kernel::sincosOrLibm(0.5 * angle, h, g);
+  const dd::DD hh = dd::twoProd(h, h), gg = dd::twoProd(g, g);
+  const dd::DD cos = c >= 0.5    ? dd::add({1, 0}, {-2 * hh.hi, -2 * hh.lo})
+                     : c <= -0.5 ? dd::add({-1, 0}, {2 * gg.hi, 2 * gg.lo})
+                                 : dd::DD{c, 0};
   const int j = (axis + 1) % 3, k = (axis + 2) % 3;
-  Mat3 m(1.0);
-  at(m, j, j) = c;
-  at(m, k, k) = c;
-  at(m, k, j) = s;
-  at(m, j, k) = -s;
+  MatDD m{};
+  m.e[axis][axis] = {1, 0};
+  m.e[j][j] = m.e[k][k] = cos;
+  m.e[k][j] = {s, 0};
+  m.e[j][k] = {-s, 0};
   return m;
 }
 
-// Where matrixFromEuler composes R - I instead of R: each factor's
-// 2 (1 - cos) within this of 0 (angles up to about 0.25 rad).
-constexpr double kNearIdentity = 0x1p-4;
-
-// (I + A)(I + B) - I = A + B + A B.
-Mat3 composeMinusIdentity(const Mat3& a, const Mat3& b) { return a + b + a * b; }
+MatDD multiply(const MatDD& a, const MatDD& b) {
+  MatDD m{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) m.e[i][j] = dd::add(m.e[i][j], dd::mul(a.e[i][k], b.e[k][j]));
+  return m;
+}
 
 double component(const Quat& q, int axis) { return axis == 0 ? q.x : axis == 1 ? q.y : q.z; }
 
@@ -123,21 +123,18 @@ std::optional<EulerSeq> parseEulerSeq(std::string_view s) {
   return seq;
 }
 
+// The product of the three elementary rotations in double-double, each
+// entry rounded once: the only other errors are those of the sines and
+// cosines (next to the identity, of 1 - cos as 2 sin^2 of the half angle).
 Mat3 matrixFromEuler(const EulerSeq& seq, const Vec3& angles) {
   int ax[3];
   intrinsicOrder(seq, ax);
   const Vec3 a = intrinsicAngles(seq, angles);
-  // With every angle small, as I + (R - I), the change from the identity
-  // composed factor by factor: every entry of R - I is then as precise as
-  // the angles, where the product of the three matrices rounds each
-  // diagonal entry to an ulp of 1 (angles 1e-6: 1.8e-16 -> 8.9e-17). With
-  // any angle large (even when the angles cancel) the product itself, which
-  // is rounded less: the sums of A + B + A B are then no small corrections.
-  const Mat3 d0 = elementaryMinusIdentity(ax[0], a.x), d1 = elementaryMinusIdentity(ax[1], a.y),
-             d2 = elementaryMinusIdentity(ax[2], a.z);
-  auto small = [](const Mat3& d) { return std::fabs(at(d, 0, 0) + at(d, 1, 1) + at(d, 2, 2)) <= kNearIdentity; };
-  if (small(d0) && small(d1) && small(d2)) return Mat3(1.0) + composeMinusIdentity(composeMinusIdentity(d0, d1), d2);
-  return elementaryMatrix(ax[0], a.x) * elementaryMatrix(ax[1], a.y) * elementaryMatrix(ax[2], a.z);
+  const MatDD p = multiply(multiply(elementary(ax[0], a.x), elementary(ax[1], a.y)), elementary(ax[2], a.z));
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) at(m, i, j) = p.e[i][j].hi + 0.0;
+  return m;
 }
 
 Quat quatFromEuler(const EulerSeq& seq, const Vec3& angles) {
