@@ -45,10 +45,9 @@ Quat quatFromAxisAngle(const Vec3& axis, double angle) {
 
 AxisAngle axisAngleFromQuat(const Quat& q0) {
   const Quat q = canonical(q0);
-  const Vec3 v(q.x, q.y, q.z);
-  const double s = norm(v);
-  if (s == 0) return {Vec3(1, 0, 0), 0};
-  return {unit(v), 2 * std::atan2(s, q.w)};
+  if (q.x == 0 && q.y == 0 && q.z == 0) return {Vec3(1, 0, 0), 0};
+  const QuatPolar p = polar(q);
+  return {Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), std::fmin(2 * p.half.hi, kPi)};
 }
 
 namespace {
@@ -114,18 +113,13 @@ namespace {
 // exact value (in double-double) that no norm measures longer than pi.
 Vec3 halfTurnRotvec(const Quat& q, const Vec3& rounded) {
   using dd::DD;
-  const double v[3] = {q.x, q.y, q.z};
-  const int e = scaling::exponent(v, 3);
-  double x[3];
-  for (int i = 0; i < 3; ++i) x[i] = std::ldexp(v[i], -e);
-  DD sum = {0, 0};
-  for (double c : x) sum = dd::add(sum, dd::twoProd(c, c));
-  const DD s = dd::sqrt(sum);
-  // theta = 2 atan2(s, w) = pi - 2 w / s to far below an ulp for w / s this small.
-  const DD theta = dd::add(dd::kPi, {-2 * std::ldexp(q.w, -e) / s.hi, 0});
-  const DD k = dd::div(theta, s);
+  // theta = 2 atan2(s, w) = pi - 2 w / s to far below an ulp for w / s this
+  // small, with pi's own low part (which atan2's rounded result lacks).
+  const QuatPolar p = polar(q);
+  const double s = std::hypot(q.x, std::hypot(q.y, q.z));
+  const DD theta = dd::add(dd::kPi, {-2 * (q.w / s), 0});
   DD target[3];
-  for (int i = 0; i < 3; ++i) target[i] = dd::mul(k, x[i]);
+  for (int i = 0; i < 3; ++i) target[i] = dd::mul(p.axis[i], theta);
   const double r[3] = {rounded.x, rounded.y, rounded.z};
   Vec3 best = rounded;
   double bestError = INFINITY;
@@ -152,9 +146,9 @@ Vec3 halfTurnRotvec(const Quat& q, const Vec3& rounded) {
 }  // namespace
 
 Vec3 rotvecFromQuat(const Quat& q0) {
-  // Unit axis times angle, like axisAngleFromQuat, so the two agree, except
-  // at a half turn (angle rounded to the double pi) where that product may
-  // measure longer than pi.
+  // Unit axis times angle from the polar form of q (lie.hpp), rounded once,
+  // except at a half turn (angle rounded to the double pi) where that
+  // product may measure longer than pi.
   const Quat q = canonical(q0);
   const Vec3 r = 2.0 * quatLog(q);
   if (!longerThanPi(r)) return r;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scaling.hpp"
 #include "vector.hpp"
 
 namespace rotlab {
@@ -13,24 +14,49 @@ Quat quatExp(const Vec3& v) {
   return Quat(std::cos(t), k * v.x, k * v.y, k * v.z);
 }
 
+QuatPolar polar(const Quat& q) {
+  using dd::DD;
+  // The vector part scaled by a power of two (exact) into unit range, so
+  // its length in double-double neither underflows nor overflows; the
+  // formulas below are invariant under a positive scale of q.
+  double v[3] = {q.x, q.y, q.z};
+  const int e = scaling::exponent(v, 3);
+  scaling::scale(v, 3, e);
+  DD sum = {0, 0};
+  for (double c : v) sum = dd::add(sum, dd::twoProd(c, c));
+  const DD s = dd::sqrt(sum);  // |(x, y, z)| / 2^e
+  QuatPolar p;
+  for (int i = 0; i < 3; ++i) p.axis[i] = dd::div({v[i], 0}, s);
+  if (q.w > 0 && std::ldexp(s.hi, e) <= 0x1p-8 * q.w) {
+    // Near the identity h = atan(x) with x = |(x, y, z)| / w, by its series
+    // (the terms left out are below x^11 / 11, under 2^-88 x): no atan2
+    // rounding.
+    DD x = dd::div(s, {q.w, 0});
+    x = {std::ldexp(x.hi, e), std::ldexp(x.lo, e)};
+    const double x2 = x.hi * x.hi;
+    const double series = x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
+    p.half = dd::add(x, dd::mul(x, -series));
+  } else {
+    // atan2 of the rounded length, plus the first-order effect of the part
+    // the rounding dropped: d atan2(s, w) / ds = w / (s^2 + w^2). (w / 2^e
+    // is finite unless w < 0 dwarfs a subnormal vector part: h is then pi.)
+    const double w = std::ldexp(q.w, -e);
+    const double h = std::atan2(s.hi, w);
+    p.half = std::isfinite(w) ? dd::renorm(h, s.lo * (w / (s.hi * s.hi + w * w))) : DD{h, 0};
+  }
+  return p;
+}
+
 Vec3 quatLog(const Quat& q) {
   const Vec3 u(q.x, q.y, q.z);
-  const double s = norm(u);
   // The half angle from a sine part and a cosine part, both of q as given
   // (atan2 is scale-invariant, so q needs no normalisation): full precision
   // near 0 and near pi, where acos(w) loses half the digits.
-  if (s == 0) return q.w > 0 ? Vec3(0.0) : Vec3(kPi, 0, 0);
-  // Near the identity, u times atan2(s, w) / s = (1/w) atan(x) / x with
-  // x = s / w, by its series: the rounding of atan2 and of u / s no longer
-  // reach the result, only that of 1/w and of the products (at 1e-6 rad the
-  // rotation vector's error falls from 2.5e-16 to about 1e-16, as scipy's).
-  // The terms left out are below x^10 / 11 < 1e-24 for x <= 2^-8.
-  if (q.w > 0 && s <= 0x1p-8 * q.w) {
-    const double x = s / q.w, x2 = x * x;
-    const double series = 1 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
-    return u * (series / q.w);
-  }
-  return unit(u) * std::atan2(s, q.w);
+  if (u.x == 0 && u.y == 0 && u.z == 0) return q.w > 0 ? Vec3(0.0) : Vec3(kPi, 0, 0);
+  const QuatPolar p = polar(q);
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = dd::mul(p.axis[i], p.half).hi;
+  return r;
 }
 
 Mat3 hat(const Vec3& v) {

@@ -9,6 +9,7 @@
 // w >= 0 representative.
 #pragma once
 
+#include "doubledouble.hpp"
 #include "types.hpp"
 
 namespace rotlab {
@@ -31,6 +32,16 @@ Quat quatExp(const Vec3& v);
 // ln |q| is not returned. At u = 0 the axis is undefined: log(1) = 0, and
 // log(-1) is pi times any unit vector, returned as (pi, 0, 0).
 Vec3 quatLog(const Quat& q);
+
+// The polar form behind quatLog and the axis-angle of a quaternion, in
+// double-double: q / |q| = (cos h, sin h u), u the unit axis and h in
+// [0, pi] the half angle, for q with a non-zero vector part. Each result
+// rounded from it once has only the error of atan2 (or, near the identity,
+// none but the rounding): the axis, u h, 2 h, u 2 h.
+struct QuatPolar {
+  dd::DD axis[3], half;
+};
+QuatPolar polar(const Quat& q);
 
 // [v]x, the matrix with [v]x w = v x w:
 //   [[0, -z, y], [z, 0, -x], [-y, x, 0]].

@@ -454,7 +454,7 @@ TEST(QuatExp, IsTheExponentialNotACanonicalRepresentative) {
 }
 
 // quatFromRotvec and rotvecFromQuat are written on quatExp and quatLog;
-// they are bit for bit the formulas of axis_angle.hpp written out.
+// they are bit for bit the formulas of lie.hpp's header written out.
 TEST(QuatExp, RotationVectorConversionsAreTheHeadersFormulasBitForBit) {
   ref::Rng rng(37);
   for (int n = 0; n < acc::kRandomCases; ++n) {
@@ -465,9 +465,7 @@ TEST(QuatExp, RotationVectorConversionsAreTheHeadersFormulasBitForBit) {
         t == 0 ? Quat(1, 0, 0, 0) : rotlab::canonical(Quat(std::cos(0.5 * t), k * v.x, k * v.y, k * v.z));
     ASSERT_TRUE(expect::sameBits(rotlab::quatFromRotvec(v), written)) << acc::fmt(v);
     const Quat q = ref::round(rng.unitQuat());
-    const Quat c = rotlab::canonical(q);
-    const Vec3 u(c.x, c.y, c.z);
-    const Vec3 r = rotlab::unit(u) * (2 * std::atan2(rotlab::norm(u), c.w));
+    const Vec3 r = 2.0 * rotlab::quatLog(rotlab::canonical(q));
     const Vec3 got = rotlab::rotvecFromQuat(q);
     // (rotvecFromQuat then shortens a half-turn vector longer than pi.)
     if (rotlab::norm(r) < kPi - 1e-9) {
