@@ -43,13 +43,6 @@ Quat quatFromAxisAngle(const Vec3& axis, double angle) {
   return canonical(Quat(std::cos(0.5 * angle), s * u.x, s * u.y, s * u.z));
 }
 
-AxisAngle axisAngleFromQuat(const Quat& q0) {
-  const Quat q = canonical(q0);
-  if (q.x == 0 && q.y == 0 && q.z == 0) return {Vec3(1, 0, 0), 0};
-  const QuatPolar p = polar(q);
-  return {Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), std::fmin(2 * p.half.hi, kPi)};
-}
-
 namespace {
 
 // Rodrigues' formula, R = cos I + sin [u]x + (1 - cos) u u^T with u the
@@ -98,7 +91,30 @@ Mat3 rodrigues(const Vec3& axis, double angle) {
 
 Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return rodrigues(axis, angle); }
 
-AxisAngle axisAngleFromMatrix(const Mat3& m) { return axisAngleFromQuat(quatFromMatrix(m)); }
+namespace {
+
+AxisAngle axisAngleFromPolar(const QuatPolar& p) {
+  return {Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), std::fmin(2 * p.half.hi, kPi)};
+}
+
+bool zeroVectorPart(const dd::DD q[4]) { return q[1].hi == 0 && q[2].hi == 0 && q[3].hi == 0; }
+
+}  // namespace
+
+AxisAngle axisAngleFromQuat(const Quat& q0) {
+  const Quat q = canonical(q0);
+  if (q.x == 0 && q.y == 0 && q.z == 0) return {Vec3(1, 0, 0), 0};
+  return axisAngleFromPolar(polar(q));
+}
+
+// The matrix's quaternion in double-double, so the axis and angle are
+// rounded once from it (not from a rounded quaternion).
+AxisAngle axisAngleFromMatrix(const Mat3& m) {
+  dd::DD q[4];
+  quatOfMatrixDD(m, q);
+  if (zeroVectorPart(q)) return {Vec3(1, 0, 0), 0};
+  return axisAngleFromPolar(polar(q));
+}
 
 // Halving and doubling are exact, so these are bit for bit the formulas of
 // the header written out.
@@ -111,13 +127,11 @@ namespace {
 // likely as not to measure longer than pi. Among the vectors that step each
 // rounded component 0 to 3 ulps toward zero, this is the one nearest the
 // exact value (in double-double) that no norm measures longer than pi.
-Vec3 halfTurnRotvec(const Quat& q, const Vec3& rounded) {
+Vec3 halfTurnRotvec(const QuatPolar& p, double wOverS, const Vec3& rounded) {
   using dd::DD;
   // theta = 2 atan2(s, w) = pi - 2 w / s to far below an ulp for w / s this
   // small, with pi's own low part (which atan2's rounded result lacks).
-  const QuatPolar p = polar(q);
-  const double s = std::hypot(q.x, std::hypot(q.y, q.z));
-  const DD theta = dd::add(dd::kPi, {-2 * (q.w / s), 0});
+  const DD theta = dd::add(dd::kPi, {-2 * wOverS, 0});
   DD target[3];
   for (int i = 0; i < 3; ++i) target[i] = dd::mul(p.axis[i], theta);
   const double r[3] = {rounded.x, rounded.y, rounded.z};
@@ -143,23 +157,38 @@ Vec3 halfTurnRotvec(const Quat& q, const Vec3& rounded) {
   return best;
 }
 
-}  // namespace
-
-Vec3 rotvecFromQuat(const Quat& q0) {
-  // Unit axis times angle from the polar form of q (lie.hpp), rounded once,
-  // except at a half turn (angle rounded to the double pi) where that
-  // product may measure longer than pi.
-  const Quat q = canonical(q0);
-  const Vec3 r = 2.0 * quatLog(q);
+// Unit axis times angle from the polar form (lie.hpp), rounded once, except
+// at a half turn (angle rounded to the double pi) where that product may
+// measure longer than pi. w / s is the cosine part over the sine part.
+Vec3 rotvecFromPolar(const QuatPolar& p, double wOverS) {
+  const dd::DD angle = {2 * p.half.hi, 2 * p.half.lo};
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = dd::mul(p.axis[i], angle).hi;
   if (!longerThanPi(r)) return r;
-  Vec3 shorter = halfTurnRotvec(q, r);
+  Vec3 shorter = halfTurnRotvec(p, wOverS, r);
   // The search always finds one; shortening by half-ulps is the last resort.
   for (int n = 0; n < 8 && longerThanPi(shorter); ++n) shorter *= 1 - 0x1p-53;
   return shorter;
 }
 
+}  // namespace
+
+// 2 quatLog(q) of the w >= 0 representative (lie.hpp), bit for bit.
+Vec3 rotvecFromQuat(const Quat& q0) {
+  const Quat q = canonical(q0);
+  if (q.x == 0 && q.y == 0 && q.z == 0) return Vec3(0.0);
+  return rotvecFromPolar(polar(q), q.w / std::hypot(q.x, std::hypot(q.y, q.z)));
+}
+
 Mat3 matrixFromRotvec(const Vec3& v) { return matrixFromQuat(quatFromRotvec(v)); }
 
-Vec3 rotvecFromMatrix(const Mat3& m) { return rotvecFromQuat(quatFromMatrix(m)); }
+// As axisAngleFromMatrix, from the matrix's quaternion in double-double.
+Vec3 rotvecFromMatrix(const Mat3& m) {
+  dd::DD q[4];
+  quatOfMatrixDD(m, q);
+  if (zeroVectorPart(q)) return Vec3(0.0);
+  const double s = std::hypot(q[1].hi, std::hypot(q[2].hi, q[3].hi));
+  return rotvecFromPolar(polar(q), q[0].hi / s);
+}
 
 }  // namespace rotlab

@@ -14,37 +14,44 @@ Quat quatExp(const Vec3& v) {
   return Quat(std::cos(t), k * v.x, k * v.y, k * v.z);
 }
 
-QuatPolar polar(const Quat& q) {
+QuatPolar polar(const dd::DD q[4]) {
   using dd::DD;
   // The vector part scaled by a power of two (exact) into unit range, so
   // its length in double-double neither underflows nor overflows; the
   // formulas below are invariant under a positive scale of q.
-  double v[3] = {q.x, q.y, q.z};
-  const int e = scaling::exponent(v, 3);
-  scaling::scale(v, 3, e);
+  const double his[3] = {q[1].hi, q[2].hi, q[3].hi};
+  const int e = scaling::exponent(his, 3);
+  DD v[3];
+  for (int i = 0; i < 3; ++i) v[i] = {std::ldexp(q[i + 1].hi, -e), std::ldexp(q[i + 1].lo, -e)};
   DD sum = {0, 0};
-  for (double c : v) sum = dd::add(sum, dd::twoProd(c, c));
+  for (const DD& c : v) sum = dd::add(sum, dd::mul(c, c));
   const DD s = dd::sqrt(sum);  // |(x, y, z)| / 2^e
   QuatPolar p;
-  for (int i = 0; i < 3; ++i) p.axis[i] = dd::div({v[i], 0}, s);
-  if (q.w > 0 && std::ldexp(s.hi, e) <= 0x1p-8 * q.w) {
+  for (int i = 0; i < 3; ++i) p.axis[i] = dd::div(v[i], s);
+  const DD w = q[0];
+  if (w.hi > 0 && std::ldexp(s.hi, e) <= 0x1p-8 * w.hi) {
     // Near the identity h = atan(x) with x = |(x, y, z)| / w, by its series
     // (the terms left out are below x^11 / 11, under 2^-88 x): no atan2
     // rounding.
-    DD x = dd::div(s, {q.w, 0});
+    DD x = dd::div(s, w);
     x = {std::ldexp(x.hi, e), std::ldexp(x.lo, e)};
     const double x2 = x.hi * x.hi;
     const double series = x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
     p.half = dd::add(x, dd::mul(x, -series));
   } else {
-    // atan2 of the rounded length, plus the first-order effect of the part
-    // the rounding dropped: d atan2(s, w) / ds = w / (s^2 + w^2). (w / 2^e
+    // atan2 of the rounded parts, plus the first-order effect of what the
+    // rounding dropped: d atan2(s, w) = (w ds - s dw) / (s^2 + w^2). (w / 2^e
     // is finite unless w < 0 dwarfs a subnormal vector part: h is then pi.)
-    const double w = std::ldexp(q.w, -e);
-    const double h = std::atan2(s.hi, w);
-    p.half = std::isfinite(w) ? dd::renorm(h, s.lo * (w / (s.hi * s.hi + w * w))) : DD{h, 0};
+    const double wh = std::ldexp(w.hi, -e), wl = std::ldexp(w.lo, -e);
+    const double h = std::atan2(s.hi, wh);
+    p.half = std::isfinite(wh) ? dd::renorm(h, (s.lo * wh - s.hi * wl) / (s.hi * s.hi + wh * wh)) : DD{h, 0};
   }
   return p;
+}
+
+QuatPolar polar(const Quat& q) {
+  const dd::DD c[4] = {{q.w, 0}, {q.x, 0}, {q.y, 0}, {q.z, 0}};
+  return polar(c);
 }
 
 Vec3 quatLog(const Quat& q) {

@@ -43,6 +43,10 @@ struct QuatPolar {
 };
 QuatPolar polar(const Quat& q);
 
+// The same of a quaternion given in double-double (w, x, y, z), such as the
+// quaternion of a matrix in quatOfMatrixDD (quaternion.hpp).
+QuatPolar polar(const dd::DD q[4]);
+
 // [v]x, the matrix with [v]x w = v x w:
 //   [[0, -z, y], [z, 0, -x], [-y, x, 0]].
 Mat3 hat(const Vec3& v);

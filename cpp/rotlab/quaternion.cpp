@@ -57,6 +57,40 @@ Quat quatFromMatrix(const Mat3& m) {
   return canonical(normalized(kernel::toQuat(kernel::pivotQuat(e))));
 }
 
+void quatOfMatrixDD(const Mat3& m, dd::DD q[4]) {
+  using dd::DD;
+  auto r = [&](int i, int j) { return at(m, i, j); };
+  const double d[3] = {r(0, 0), r(1, 1), r(2, 2)};
+  // The pivot as kernel::pivotQuat chooses it: 0 the trace, 1 + n m_nn.
+  const double trace = d[0] + d[1] + d[2];
+  int n = 0;
+  if (!(trace >= d[0] && trace >= d[1] && trace >= d[2])) n = d[0] >= d[1] && d[0] >= d[2] ? 1 : d[1] >= d[2] ? 2 : 3;
+  // 4 q_n^2 = 1 +- m00 +- m11 +- m22, summed without rounding (to 2^-106).
+  DD rr = {1, 0};
+  for (int i = 0; i < 3; ++i) rr = dd::add(rr, {n == 0 || n == i + 1 ? d[i] : -d[i], 0});
+  const DD root = dd::sqrt(rr), s = dd::div({0.5, 0}, root);
+  q[n] = dd::mul(root, 0.5);
+  // The others from the sums and differences of opposite entries (exact in
+  // double-double), times 1 / (4 q_n).
+  auto pair = [&](int i, int j, double sign) { return dd::mul(dd::twoSum(r(i, j), sign * r(j, i)), s); };
+  const DD sx = pair(2, 1, -1), sy = pair(0, 2, -1), sz = pair(1, 0, -1);
+  const DD xy = pair(0, 1, 1), xz = pair(0, 2, 1), yz = pair(1, 2, 1);
+  if (n == 0) q[1] = sx, q[2] = sy, q[3] = sz;
+  if (n == 1) q[0] = sx, q[2] = xy, q[3] = xz;
+  if (n == 2) q[0] = sy, q[1] = xy, q[3] = yz;
+  if (n == 3) q[0] = sz, q[1] = xz, q[2] = yz;
+  // canonical(): w >= 0, and at w = 0 the first non-zero of x, y, z positive.
+  bool flip = q[0].hi < 0;
+  if (q[0].hi == 0)
+    for (int i = 1; i < 4; ++i)
+      if (q[i].hi != 0) {
+        flip = q[i].hi < 0;
+        break;
+      }
+  if (flip)
+    for (int i = 0; i < 4; ++i) q[i] = {-q[i].hi, -q[i].lo};
+}
+
 Vec3 rotateVector(const Quat& q, const Vec3& v) {
   const kernel::V3<double> r = kernel::rotate(usable(q), {v.x, v.y, v.z});
   return Vec3(r.x, r.y, r.z);

@@ -4,6 +4,7 @@
 // the algebra (multiply, conjugate, inverse) works on raw quaternions.
 #pragma once
 
+#include "doubledouble.hpp"
 #include "types.hpp"
 
 namespace rotlab {
@@ -38,6 +39,12 @@ Mat3 matrixFromQuat(const Quat& q);
 // follow by division by it, never by a small number. Then normalised and made
 // canonical. The matrix is used as given (a near-rotation stays near).
 Quat quatFromMatrix(const Mat3& m);
+
+// The same pivot and formulas in double-double, not normalised (for
+// polar(), which is scale-invariant), w >= 0 and at w = 0 the first
+// non-zero of x, y, z positive, as canonical(): for axisAngleFromMatrix and
+// rotvecFromMatrix, which then round once.
+void quatOfMatrixDD(const Mat3& m, dd::DD q[4]);
 
 // v rotated by q (any non-zero q): R(q) v.
 Vec3 rotateVector(const Quat& q, const Vec3& v);
