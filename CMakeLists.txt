@@ -31,6 +31,7 @@ else()
 endif()
 
 add_library(rotlab_core STATIC
+  cpp/rotlab/doubledouble.cpp
   cpp/rotlab/vector.cpp
   cpp/rotlab/quaternion.cpp
   cpp/rotlab/matrix.cpp

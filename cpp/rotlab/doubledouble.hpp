@@ -48,14 +48,23 @@ inline DD div(DD a, DD b) {
   return renorm(q1, q2);
 }
 
-// sqrt(a) for a > 0: the double root and one Newton correction.
+// sqrt(a) for a >= 0: the double root and one Newton correction (none for
+// 0 or infinity).
 inline DD sqrt(DD a) {
   const double h = std::sqrt(a.hi);
+  if (h == 0 || !std::isfinite(h)) return {h, 0};
   const DD h2 = twoProd(h, h);
   return renorm(h, ((a.hi - h2.hi) - h2.lo + a.lo) / (2 * h));
 }
 
 // pi to about 106 bits.
 constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
+
+// atan2(y, x) to about 2^-66 relative (doubledouble.cpp), so its .hi is the
+// correctly rounded angle but for rare hard cases: the libm's atan2 (fdlibm's
+// in musl and V8) is off by up to 1.2 ulps and rounds 1 in 6 cases the
+// wrong way (measured). Zeros, infinities and NaN as std::atan2.
+DD atan2(DD y, DD x);
+inline DD atan2(double y, double x) { return atan2(DD{y, 0}, DD{x, 0}); }
 
 }  // namespace rotlab::dd

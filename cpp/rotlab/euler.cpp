@@ -11,13 +11,25 @@ namespace rotlab {
 
 namespace {
 
+// atan2 correctly rounded (doubledouble.hpp), and of a sine part over the
+// length of two numbers taken in double-double (no rounded hypot between).
+double atan2(double y, double x) { return dd::atan2(y, x).hi; }
+dd::DD length(double a, double b) { return dd::sqrt(dd::add(dd::twoProd(a, a), dd::twoProd(b, b))); }
+
+// Complex numbers in double-double: the quaternion path's P and Q and
+// their products, rounded only once, in the atan2.
 struct Complex {
-  double re, im;
+  dd::DD re, im;
 };
-Complex mul(Complex a, Complex b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
-Complex conj(Complex a) { return {a.re, -a.im}; }
-double arg(Complex a) { return std::atan2(a.im, a.re); }
-double abs(Complex a) { return std::hypot(a.re, a.im); }
+dd::DD neg(dd::DD a) { return {-a.hi, -a.lo}; }
+dd::DD sub(dd::DD a, dd::DD b) { return dd::add(a, neg(b)); }
+Complex mul(Complex a, Complex b) {
+  return {sub(dd::mul(a.re, b.re), dd::mul(a.im, b.im)), dd::add(dd::mul(a.re, b.im), dd::mul(a.im, b.re))};
+}
+Complex conj(Complex a) { return {a.re, neg(a.im)}; }
+double arg(Complex a) { return dd::atan2(a.im, a.re).hi; }
+dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
+dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
 
 // (-pi, pi]: atan2 may return -pi, and negating an angle may make one.
 double wrap(double a) { return (a <= -kPi ? a + 2 * kPi : a) + 0.0; }
@@ -97,8 +109,11 @@ EulerAngles result(const EulerSeq& seq, double a, double b, double c) {
 // kept in the contract's range, [-pi/2, pi/2] (cosine part >= 0) or [0, pi]
 // (sine part >= 0). At 1e-10 from lock the rotation's error falls from up to
 // 1e-10 to 5e-11 |sin| of the dropped third angle (half the angle between).
-double lockedMiddleAngle(bool proper, double sine, double cosine) {
-  return proper ? std::atan2(std::fmax(sine, 0.0), cosine) : std::atan2(sine, std::fmax(cosine, 0.0));
+double lockedMiddleAngle(bool proper, dd::DD sine, dd::DD cosine) {
+  // Kept in range; a -0 part made +0, so that atan2 gives 0 and pi, never -pi.
+  if (proper && !(sine.hi > 0)) sine = {0, 0};
+  if (!proper && !(cosine.hi > 0)) cosine = {0, 0};
+  return dd::atan2(sine, cosine).hi;
 }
 
 }  // namespace
@@ -173,20 +188,21 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
   const double e = parity(i, j, k);
   const double w = q.w, qi = component(q, i), qj = component(q, j), qk = e * component(q, k);
 
+  using dd::DD;
   Complex p, r;
   double b;
+  // sin b = 2 (w q_j + e q_i q_k) (Tait-Bryan): full relative precision near
+  // b = 0; cos b = |P||Q| near b = +-pi/2.
+  const DD twice = dd::mul(dd::add(dd::twoProd(w, qj), dd::twoProd(qi, qk)), 2.0);
   if (seq.proper()) {
-    p = {w, qi};
-    r = {qj, qk};
-    b = 2 * std::atan2(abs(r), abs(p));
+    p = {{w, 0}, {qi, 0}};
+    r = {{qj, 0}, {qk, 0}};
+    b = 2 * dd::atan2(abs(r), abs(p)).hi;
   } else {
-    // Exact near gimbal lock: w and q_j are then within a factor of two of
-    // each other (Sterbenz), and so are q_i and e q_k.
-    p = {w - qj, qi - qk};
-    r = {w + qj, qi + qk};
-    // sin b = 2 (w q_j + e q_i q_k) keeps full relative precision near b = 0,
-    // and cos b = |P||Q| near b = +-pi/2.
-    b = std::atan2(2 * (w * qj + qi * qk), abs(p) * abs(r));
+    // Sums and differences held exactly.
+    p = {dd::twoSum(w, -qj), dd::twoSum(qi, -qk)};
+    r = {dd::twoSum(w, qj), dd::twoSum(qi, qk)};
+    b = dd::atan2(twice, dd::mul(abs(p), abs(r))).hi;
   }
 
   double a, c;
@@ -211,9 +227,9 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
     // R_ii = |P|^2 - |Q|^2.
     if (seq.proper()) {
       const Complex pr = seq.intrinsic ? mul(conj(p), r) : mul(p, r);
-      b = lockedMiddleAngle(true, 2 * pr.re, (p.re * p.re + p.im * p.im) - (r.re * r.re + r.im * r.im));
+      b = lockedMiddleAngle(true, dd::mul(pr.re, 2.0), sub(norm2(p), norm2(r)));
     } else {
-      b = lockedMiddleAngle(false, 2 * (w * qj + qi * qk), (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
+      b = lockedMiddleAngle(false, twice, (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
     }
   } else {
     a = arg(mul(p, r));
@@ -242,9 +258,9 @@ void fixTaitBryanCombination(const Mat3& m, int i, int j, int k, double e, doubl
   auto M = [&](int p, int q) { return at(m, ax[p], ax[q]); };
   double sum = a + c, diff = a - c;
   if (e * b > 0)
-    sum = e * std::atan2(M(1, 0) + M(2, 1), M(1, 1) - M(2, 0));
+    sum = e * dd::atan2(dd::twoSum(M(1, 0), M(2, 1)), dd::twoSum(M(1, 1), -M(2, 0))).hi;
   else
-    diff = e * std::atan2(M(2, 1) - M(1, 0), M(1, 1) + M(2, 0));
+    diff = e * dd::atan2(dd::twoSum(M(2, 1), -M(1, 0)), dd::twoSum(M(1, 1), M(2, 0))).hi;
   // Halving is ambiguous by pi; the direct a (off by far less) decides.
   double a2 = 0.5 * (sum + diff), c2 = 0.5 * (sum - diff);
   if (circularDistance(a2 + kPi, a) < circularDistance(a2, a)) {
@@ -278,26 +294,26 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
 
   double a, b, c;
   if (seq.proper()) {
-    b = std::atan2(std::hypot(r(j, i), r(k, i)), r(i, i));
-    a = std::atan2(r(j, i), -e * r(k, i));
-    c = std::atan2(r(i, j), e * r(i, k));
+    b = dd::atan2(length(r(j, i), r(k, i)), {r(i, i), 0}).hi;
+    a = atan2(r(j, i), -e * r(k, i));
+    c = atan2(r(i, j), e * r(i, k));
   } else {
-    b = std::atan2(e * r(i, k), std::hypot(r(i, i), r(i, j)));
-    a = std::atan2(-e * r(j, k), r(k, k));
-    c = std::atan2(-e * r(i, j), r(i, i));
+    b = dd::atan2({e * r(i, k), 0}, length(r(i, i), r(i, j))).hi;
+    a = atan2(-e * r(j, k), r(k, k));
+    c = atan2(-e * r(i, j), r(i, i));
   }
   if (distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance) {
     if (seq.intrinsic) {
-      a = std::atan2(e * r(k, j), r(j, j));
+      a = atan2(e * r(k, j), r(j, j));
       c = 0;
     } else {
       a = 0;
-      c = seq.proper() ? std::atan2(-e * r(j, k), r(j, j)) : std::atan2(e * r(j, i), r(j, j));
+      c = seq.proper() ? atan2(-e * r(j, k), r(j, j)) : atan2(e * r(j, i), r(j, j));
     }
     if (seq.proper())
-      b = lockedMiddleAngle(true, seq.intrinsic ? e * r(i, k) : -e * r(k, i), r(i, i));
+      b = lockedMiddleAngle(true, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
     else
-      b = lockedMiddleAngle(false, e * r(i, k), seq.intrinsic ? r(i, i) : r(k, k));
+      b = lockedMiddleAngle(false, {e * r(i, k), 0}, {seq.intrinsic ? r(i, i) : r(k, k), 0});
   } else if (!seq.proper() && distanceFromGimbalLock(seq, b) < kNearLockCombination) {
     // Near lock a and c are each only known to about eps / cos b (the
     // input's rounding), but one combination, a + c or a - c, is known to

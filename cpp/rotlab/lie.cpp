@@ -39,12 +39,9 @@ QuatPolar polar(const dd::DD q[4]) {
     const double series = x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
     p.half = dd::add(x, dd::mul(x, -series));
   } else {
-    // atan2 of the rounded parts, plus the first-order effect of what the
-    // rounding dropped: d atan2(s, w) = (w ds - s dw) / (s^2 + w^2). (w / 2^e
-    // is finite unless w < 0 dwarfs a subnormal vector part: h is then pi.)
-    const double wh = std::ldexp(w.hi, -e), wl = std::ldexp(w.lo, -e);
-    const double h = std::atan2(s.hi, wh);
-    p.half = std::isfinite(wh) ? dd::renorm(h, (s.lo * wh - s.hi * wl) / (s.hi * s.hi + wh * wh)) : DD{h, 0};
+    // atan2 of both parts in double-double (w / 2^e is finite unless w < 0
+    // dwarfs a subnormal vector part, and the half angle is then pi).
+    p.half = dd::atan2(s, {std::ldexp(w.hi, -e), std::ldexp(w.lo, -e)});
   }
   return p;
 }
