@@ -53,7 +53,8 @@ namespace {
 // beyond, 1 - cos directly (exact or rounded once, where the square's
 // relative error would reach entries of size 1) and the diagonal
 // cos + (1 - cos) a_i^2 / |a|^2. Measured against the quaternion's matrix:
-// random 6.5e-16 -> 4.5e-16, next to pi 6.0e-16 -> 4.6e-16. (A rotation
+// random 6.5e-16 -> 2.2e-16, next to pi 6.0e-16 -> 1.7e-16, half turns
+// 4.8e-16 -> 1.1e-16 (Eigen: 4.5e-16, 4.6e-16, 4.4e-16). (A rotation
 // vector keeps the quaternion's way: the rounding of its length would enter
 // sin and cos here.)
 Mat3 rodrigues(const Vec3& axis, double angle) {
@@ -125,8 +126,9 @@ namespace {
 // At a half turn the rotation vector's exact value u theta has length theta
 // (pi, or a hair less), above the double pi: its rounded components are as
 // likely as not to measure longer than pi. Among the vectors that step each
-// rounded component 0 to 3 ulps toward zero, this is the one nearest the
-// exact value (in double-double) that no norm measures longer than pi.
+// rounded component from 1 ulp away from zero to 3 ulps toward it, this is
+// the one nearest the exact value (in double-double) that no norm measures
+// longer than pi.
 Vec3 halfTurnRotvec(const QuatPolar& p, double wOverS, const Vec3& rounded) {
   using dd::DD;
   // theta = 2 atan2(s, w) = pi - 2 w / s to far below an ulp for w / s this
@@ -173,7 +175,8 @@ Vec3 rotvecFromPolar(const QuatPolar& p, double wOverS) {
 
 }  // namespace
 
-// 2 quatLog(q) of the w >= 0 representative (lie.hpp), bit for bit.
+// 2 quatLog(q) of the w >= 0 representative (lie.hpp), bit for bit, but at
+// a half turn, where the search above may change it.
 Vec3 rotvecFromQuat(const Quat& q0) {
   const Quat q = canonical(q0);
   if (q.x == 0 && q.y == 0 && q.z == 0) return Vec3(0.0);

@@ -63,7 +63,8 @@ constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
 // atan2(y, x) to about 2^-66 relative (doubledouble.cpp), so its .hi is the
 // correctly rounded angle but for rare hard cases: the libm's atan2 (fdlibm's
 // in musl and V8) is off by up to 1.2 ulps and rounds 1 in 6 cases the
-// wrong way (measured). Zeros, infinities and NaN as std::atan2.
+// wrong way (measured). Zeros, infinities and NaN as std::atan2, with no
+// low part (atan2(1, 0) is the double pi/2).
 DD atan2(DD y, DD x);
 inline DD atan2(double y, double x) { return atan2(DD{y, 0}, DD{x, 0}); }
 

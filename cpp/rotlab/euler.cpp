@@ -109,11 +109,16 @@ EulerAngles result(const EulerSeq& seq, double a, double b, double c) {
 // kept in the contract's range, [-pi/2, pi/2] (cosine part >= 0) or [0, pi]
 // (sine part >= 0). At 1e-10 from lock the rotation's error falls from up to
 // 1e-10 to 5e-11 |sin| of the dropped third angle (half the angle between).
-double lockedMiddleAngle(bool proper, dd::DD sine, dd::DD cosine) {
+// For a rotation it lies between m's own b and lock; a matrix accepted as a
+// rotation but off it by up to 1e-6 could move it out of the lock band, and
+// then m's own b (the lock's condition, and the flag's) is kept.
+double lockedMiddleAngle(const EulerSeq& seq, double b, dd::DD sine, dd::DD cosine) {
+  const bool proper = seq.proper();
   // Kept in range; a -0 part made +0, so that atan2 gives 0 and pi, never -pi.
   if (proper && !(sine.hi > 0)) sine = {0, 0};
   if (!proper && !(cosine.hi > 0)) cosine = {0, 0};
-  return dd::atan2(sine, cosine).hi;
+  const double fitted = dd::atan2(sine, cosine).hi;
+  return distanceFromGimbalLock(seq, fitted) <= kGimbalLockTolerance ? fitted : b;
 }
 
 }  // namespace
@@ -227,9 +232,9 @@ EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
     // R_ii = |P|^2 - |Q|^2.
     if (seq.proper()) {
       const Complex pr = seq.intrinsic ? mul(conj(p), r) : mul(p, r);
-      b = lockedMiddleAngle(true, dd::mul(pr.re, 2.0), sub(norm2(p), norm2(r)));
+      b = lockedMiddleAngle(seq, b, dd::mul(pr.re, 2.0), sub(norm2(p), norm2(r)));
     } else {
-      b = lockedMiddleAngle(false, twice, (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
+      b = lockedMiddleAngle(seq, b, twice, (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
     }
   } else {
     a = arg(mul(p, r));
@@ -311,9 +316,9 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
       c = seq.proper() ? atan2(-e * r(j, k), r(j, j)) : atan2(e * r(j, i), r(j, j));
     }
     if (seq.proper())
-      b = lockedMiddleAngle(true, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
+      b = lockedMiddleAngle(seq, b, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
     else
-      b = lockedMiddleAngle(false, {e * r(i, k), 0}, {seq.intrinsic ? r(i, i) : r(k, k), 0});
+      b = lockedMiddleAngle(seq, b, {e * r(i, k), 0}, {seq.intrinsic ? r(i, i) : r(k, k), 0});
   } else if (!seq.proper() && distanceFromGimbalLock(seq, b) < kNearLockCombination) {
     // Near lock a and c are each only known to about eps / cos b (the
     // input's rounding), but one combination, a + c or a - c, is known to

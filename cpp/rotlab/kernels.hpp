@@ -161,14 +161,16 @@ V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
 // largest component, a number >= 1, so no cancellation), before
 // normalisation. The four cases are chosen lane by lane; each lane computes
 // only its own case's formulas.
-// The pivot is written 4 + d with d = sum of (+-m_ii - 1): next to the
-// identity (and next to a half turn, for the other pivots) every +-m_ii - 1
-// is exact and d keeps all its digits, where 1 + trace, a number near 4,
-// would round them to 4.4e-16. The largest component big = sqrt(4 + d) / 2
-// then takes one Newton step on big^2 = 1 + d / 4, its residual computed
-// without rounding 1 + d / 4 ((big - 1) is exact for big in [0.5, 1]), so it
-// is rounded once instead of three times: at 1e-7 rad, w's error falls from
-// 8.2e-17 (an ulp) to 2.9e-17 (half of one), as scipy's.
+// The trace pivot is written 4 + d with d = sum of (m_ii - 1): next to the
+// identity every m_ii - 1 is exact and d keeps all its digits, where
+// 1 + trace, a number near 4, would round them to 4.4e-16. Within about 15
+// degrees of the identity (d >= -1/4) w = sqrt(4 + d) / 2 then takes one
+// Newton step on w^2 = 1 + d / 4, its residual computed without rounding
+// 1 + d / 4 ((w - 1) is exact for w in [0.5, 1], and the residual's other
+// roundings are of a small number), so w is rounded about once instead of
+// three times: at 1e-7 rad its error falls from 8.2e-17 (an ulp) to 2.9e-17
+// (half of one), as scipy's. Farther out the residual's roundings would be
+// as large as the step, and w is the plain root.
 template <class F>
 Q4<F> pivotQuat(const F m[9]) {
   using lanes::both, lanes::either, lanes::negate, lanes::select;
@@ -181,11 +183,11 @@ Q4<F> pivotQuat(const F m[9]) {
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
   const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
           p2 = select(either(c0, c3), m22, -m22);
-  const F d = ((p0 - one) + (p1 - one)) + (p2 - one);
+  const F d = ((m00 - one) + (m11 - one)) + (m22 - one);
   const F rr = select(c0, F(4) + d, ((one + p0) + p1) + p2);
   const F r = lanes::sqrt(rr), s = F(0.5) / r, guess = F(0.5) * r;
   // guess + (1 + d/4 - guess^2) / (2 guess), as 1 / (2 guess) = 2 s and r = 2 guess.
-  const F big = select(c0, guess + s * (F(0.5) * d - (guess - one) * (r + F(2))), guess);
+  const F big = select(both(c0, d >= F(-0.25)), guess + s * (F(0.5) * d - (guess - one) * (r + F(2))), guess);
   const F a = m[7] - m[5], b = m[2] - m[6], c = m[3] - m[1];  // m21 - m12, m02 - m20, m10 - m01
   const F e = m[1] + m[3], f = m[2] + m[6], g = m[5] + m[7];  // m01 + m10, m02 + m20, m12 + m21
   return {select(c0, big, select(c1, a, select(c2, b, c)) * s), select(c1, big, select(c0, a, select(c2, e, f)) * s),

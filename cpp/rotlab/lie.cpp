@@ -28,20 +28,20 @@ QuatPolar polar(const dd::DD q[4]) {
   const DD s = dd::sqrt(sum);  // |(x, y, z)| / 2^e
   QuatPolar p;
   for (int i = 0; i < 3; ++i) p.axis[i] = dd::div(v[i], s);
-  const DD w = q[0];
-  if (w.hi > 0 && std::ldexp(s.hi, e) <= 0x1p-8 * w.hi) {
+  // w on the same scale; infinite only where w dwarfs the vector part.
+  const DD w = {std::ldexp(q[0].hi, -e), std::ldexp(q[0].lo, -e)};
+  if (w.hi > 0 && s.hi <= 0x1p-8 * w.hi) {
     // Near the identity h = atan(x) with x = |(x, y, z)| / w, by its series
-    // (the terms left out are below x^11 / 11, under 2^-88 x): no atan2
-    // rounding.
-    DD x = dd::div(s, w);
-    x = {std::ldexp(x.hi, e), std::ldexp(x.lo, e)};
+    // (the terms left out are below x^11 / 11 <= 2^-83 x): no atan2
+    // rounding. (Where w / 2^e overflowed, x is below 2^-1020: its double.)
+    const DD x = std::isfinite(w.hi) ? dd::div(s, w) : DD{std::ldexp(s.hi, e) / q[0].hi, 0};
     const double x2 = x.hi * x.hi;
     const double series = x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
     p.half = dd::add(x, dd::mul(x, -series));
   } else {
-    // atan2 of both parts in double-double (w / 2^e is finite unless w < 0
-    // dwarfs a subnormal vector part, and the half angle is then pi).
-    p.half = dd::atan2(s, {std::ldexp(w.hi, -e), std::ldexp(w.lo, -e)});
+    // atan2 of both parts in double-double (w is finite unless w < 0 dwarfs
+    // the vector part, and the half angle is then pi).
+    p.half = dd::atan2(s, w);
   }
   return p;
 }
@@ -59,7 +59,7 @@ Vec3 quatLog(const Quat& q) {
   if (u.x == 0 && u.y == 0 && u.z == 0) return q.w > 0 ? Vec3(0.0) : Vec3(kPi, 0, 0);
   const QuatPolar p = polar(q);
   Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = dd::mul(p.axis[i], p.half).hi;
+  for (int i = 0; i < 3; ++i) r[i] = dd::mul(p.axis[i], p.half).hi + 0.0;  // an underflow to -0 made +0
   return r;
 }
 

@@ -232,3 +232,28 @@ TEST(RotvecFromMatrix, AccurateOnRandomRotations) { expect::accurate("rotvecFrom
 TEST(RotvecFromMatrix, AccurateNextToZeroAndHalfTurns) { expect::accurate("rotvecFromMatrix", Regime::NearSingular); }
 
 }  // namespace
+
+namespace {
+
+// The polar form at extreme scales (review findings): a subnormal w with a
+// smaller vector part, a huge w with a far smaller one. The angle is
+// 2 atan(|v| / w), scale-invariant.
+TEST(AxisAngle, ExtremeScalesOfANonUnitQuaternion) {
+  struct Case {
+    Quat q;
+    ref::Q angle;
+  };
+  const Case cases[] = {{Quat(1e-309, 1e-312, 0, 0), 2 * atanq(ref::Q(1e-312) / ref::Q(1e-309))},
+                        {Quat(1.5e308, 1e300, 0, 0), 2 * atanq(ref::Q(1e300) / ref::Q(1.5e308))},
+                        {Quat(1e10, 0, 1e-310, 0), 2 * atanq(ref::Q(1e-310) / ref::Q(1e10))}};
+  for (const Case& c : cases) {
+    const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(c.q);
+    EXPECT_LE(double(fabsq(ref::Q(a.angle) - c.angle)), 0.5 * std::fabs(a.angle) * 0x1p-52 + 0x1p-1074) << acc::fmt(c.q);
+    EXPECT_EQ(std::fabs(a.axis.x) + std::fabs(a.axis.y) + std::fabs(a.axis.z), 1) << acc::fmt(c.q);
+    const Vec3 r = rotlab::rotvecFromQuat(c.q);
+    EXPECT_TRUE(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)) << acc::fmt(c.q);
+    EXPECT_LE(double(fabsq(ref::Q(rotlab::norm(r)) - c.angle)), std::fabs(a.angle) * 0x1p-52 + 0x1p-1074) << acc::fmt(c.q);
+  }
+}
+
+}  // namespace

@@ -261,6 +261,24 @@ TEST_P(EulerAllSequences, LockedWithinTheToleranceOfGimbalLock) {
   }
 }
 
+TEST(EulerLock, TheFlagFollowsTheReturnedMiddleAngleForAnAcceptedNonRotation) {
+  // Off orthogonality by 7e-7 (accepted as a rotation). 'xyz' is locked by
+  // m's own middle angle, and the best-fitting one would leave the lock band:
+  // m's own is returned, and the flag says locked. For every sequence, and
+  // for the quaternion path too, the flag is the returned angle's.
+  const Mat3 ms[] = {expect::rows({{5e-7, 0, 1}, {0, 1, 0}, {-1, 0, 0}}), expect::rows({{1, 0, 0}, {0, 1, 0}, {0, 5e-7, 1}})};
+  const auto x = rotlab::eulerFromMatrix(ms[0], *rotlab::parseEulerSeq("xyz"));
+  EXPECT_TRUE(x.gimbalLock);
+  EXPECT_EQ(x.angles.z, 0.0);
+  for (const Mat3& m : ms)
+    for (const char* name : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+                             "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
+      const EulerSeq seq = *rotlab::parseEulerSeq(name);
+      const auto e = rotlab::eulerFromMatrix(m, seq);
+      EXPECT_EQ(e.gimbalLock, rotlab::distanceFromGimbalLock(seq, e.angles.y) <= 1e-7) << name << " " << acc::fmt(m);
+    }
+}
+
 TEST_P(EulerAllSequences, NotLockedJustOutsideTheTolerance) {
   // 2e-7 and 1e-6 from lock: not locked, the three angles reproduce the
   // rotation (the first and third may be anything; the third is not 0).
