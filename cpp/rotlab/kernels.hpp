@@ -161,8 +161,8 @@ V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
 // largest component, a number >= 1, so no cancellation), before
 // normalisation. The four cases are chosen lane by lane; each lane computes
 // only its own case's formulas.
-// The trace pivot is written 4 + d with d = sum of (m_ii - 1): next to the
-// identity every m_ii - 1 is exact and d keeps all its digits, where
+// Next to the identity the trace pivot is written 4 + d with d = sum of
+// (m_ii - 1): every m_ii - 1 is then exact and d keeps all its digits, where
 // 1 + trace, a number near 4, would round them to 4.4e-16. Within about 15
 // degrees of the identity (d >= -1/4) w = sqrt(4 + d) / 2 then takes one
 // Newton step on w^2 = 1 + d / 4, its residual computed without rounding
@@ -183,11 +183,20 @@ Q4<F> pivotQuat(const F m[9]) {
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
   const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
           p2 = select(either(c0, c3), m22, -m22);
-  const F d = ((m00 - one) + (m11 - one)) + (m22 - one);
-  const F rr = select(c0, F(4) + d, ((one + p0) + p1) + p2);
-  const F r = lanes::sqrt(rr), s = F(0.5) / r, guess = F(0.5) * r;
-  // guess + (1 + d/4 - guess^2) / (2 guess), as 1 / (2 guess) = 2 s and r = 2 guess.
-  const F big = select(both(c0, d >= F(-0.25)), guess + s * (F(0.5) * d - (guess - one) * (r + F(2))), guess);
+  const F rr = select(c0, one + trace, ((one + p0) + p1) + p2);
+  const F r = lanes::sqrt(rr);
+  F s = F(0.5) / r, big = F(0.5) * r;
+  // Within about 15 degrees of the identity (1 + trace >= 3.75), rare among
+  // arbitrary rotations, so taken as a branch: w from 4 + d and its Newton
+  // step, replacing the plain root in those lanes.
+  const auto nearIdentity = both(c0, trace >= F(2.75));
+  if (lanes::any(nearIdentity)) {
+    const F d = ((m00 - one) + (m11 - one)) + (m22 - one);
+    const F rn = lanes::sqrt(F(4) + d), sn = F(0.5) / rn, guess = F(0.5) * rn;
+    // guess + (1 + d/4 - guess^2) / (2 guess), as 1 / (2 guess) = 2 s and r = 2 guess.
+    s = select(nearIdentity, sn, s);
+    big = select(nearIdentity, guess + sn * (F(0.5) * d - (guess - one) * (rn + F(2))), big);
+  }
   const F a = m[7] - m[5], b = m[2] - m[6], c = m[3] - m[1];  // m21 - m12, m02 - m20, m10 - m01
   const F e = m[1] + m[3], f = m[2] + m[6], g = m[5] + m[7];  // m01 + m10, m02 + m20, m12 + m21
   return {select(c0, big, select(c1, a, select(c2, b, c)) * s), select(c1, big, select(c0, a, select(c2, e, f)) * s),

@@ -29,6 +29,7 @@ inline bool both(bool a, bool b) { return a && b; }
 inline bool either(bool a, bool b) { return a || b; }
 inline bool negate(bool a) { return !a; }
 inline bool all(bool m) { return m; }
+inline bool any(bool m) { return m; }
 inline double sqrt(double x) { return std::sqrt(x); }
 inline double abs(double x) { return std::fabs(x); }
 
@@ -49,6 +50,7 @@ inline Reg bitOr(Reg a, Reg b) { return wasm_v128_or(a, b); }
 inline Reg bitNot(Reg a) { return wasm_v128_not(a); }
 inline Reg bitSelect(Reg m, Reg a, Reg b) { return wasm_v128_bitselect(a, b, m); }
 inline bool allSet(Reg m) { return wasm_i64x2_all_true(m); }
+inline bool anySet(Reg m) { return wasm_v128_any_true(m); }
 inline Reg sqrtReg(Reg x) { return wasm_f64x2_sqrt(x); }
 inline Reg absReg(Reg x) { return wasm_f64x2_abs(x); }
 #elif defined(__SSE2__)
@@ -68,6 +70,7 @@ inline Reg bitOr(Reg a, Reg b) { return _mm_or_pd(a, b); }
 inline Reg bitNot(Reg a) { return _mm_xor_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))); }
 inline Reg bitSelect(Reg m, Reg a, Reg b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
 inline bool allSet(Reg m) { return _mm_movemask_pd(m) == 3; }
+inline bool anySet(Reg m) { return _mm_movemask_pd(m) != 0; }
 inline Reg sqrtReg(Reg x) { return _mm_sqrt_pd(x); }
 inline Reg absReg(Reg x) { return _mm_andnot_pd(_mm_set1_pd(-0.0), x); }
 #endif
@@ -98,6 +101,7 @@ inline M64x2 both(M64x2 a, M64x2 b) { return {bitAnd(a.v, b.v)}; }
 inline M64x2 either(M64x2 a, M64x2 b) { return {bitOr(a.v, b.v)}; }
 inline M64x2 negate(M64x2 a) { return {bitNot(a.v)}; }
 inline bool all(M64x2 m) { return allSet(m.v); }
+inline bool any(M64x2 m) { return anySet(m.v); }
 inline F64x2 sqrt(F64x2 x) { return F64x2(sqrtReg(x.v)); }
 inline F64x2 abs(F64x2 x) { return F64x2(absReg(x.v)); }
 #endif
