@@ -183,7 +183,10 @@ Q4<F> pivotQuat(const F m[9]) {
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
   const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
           p2 = select(either(c0, c3), m22, -m22);
-  const F rr = select(c0, one + trace, ((one + p0) + p1) + p2);
+  // The signed diagonals summed first and the 1 last (as 1 + trace): with
+  // the 1 first every term is rounded to an ulp of a number near 1 to 4
+  // (random rotations: worst 2.8e-16 -> 2.1e-16, half turns 2.3e-16 -> 1.7e-16).
+  const F rr = select(c0, one + trace, ((p0 + p1) + p2) + one);
   const F r = lanes::sqrt(rr);
   F s = F(0.5) / r, big = F(0.5) * r;
   // Within about 15 degrees of the identity (1 + trace >= 3.75), rare among
