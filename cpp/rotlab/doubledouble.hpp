@@ -1,9 +1,9 @@
 // Double-double arithmetic (a value as an unevaluated sum hi + lo, about 106
-// bits), for the rare paths where a result must be chosen among neighbouring
-// doubles by its exact distance to the truth. The error-free transformations
-// are Knuth's two-sum and the fma two-product; std::fma is exact on every
-// target (in WebAssembly it is musl's software fma), so the results are the
-// same natively and in the browser.
+// bits), for the conversions outside the batch loops: computed in it and
+// rounded once, and for choosing among neighbouring doubles by their exact
+// distance to the truth (the half-turn rotation vector). The error-free transformations
+// are Knuth's two-sum and Dekker's two-product (exact on every target, so
+// the results are the same natively and in the browser).
 #pragma once
 
 #include <cmath>
@@ -19,9 +19,17 @@ inline DD twoSum(double a, double b) {
   return {s, (a - (s - bb)) + (b - bb)};
 }
 
+// Dekker's product with Veltkamp's split, exact without an fma: in
+// WebAssembly std::fma is musl's software fma, about a hundred times slower
+// (it made the double-double paths cost microseconds). The split overflows
+// beyond 2^995; there the fma.
 inline DD twoProd(double a, double b) {
   const double p = a * b;
-  return {p, std::fma(a, b, -p)};
+  if (!(std::fabs(a) <= 0x1p995 && std::fabs(b) <= 0x1p995)) return {p, std::fma(a, b, -p)};
+  constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  const double ta = kSplit * a, ah = ta - (ta - a), al = a - ah;
+  const double tb = kSplit * b, bh = tb - (tb - b), bl = b - bh;
+  return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
 }
 
 inline DD renorm(double hi, double lo) { return twoSum(hi, lo); }
