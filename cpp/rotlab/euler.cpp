@@ -11,10 +11,8 @@ namespace rotlab {
 
 namespace {
 
-// atan2 correctly rounded (doubledouble.hpp), and of a sine part over the
-// length of two numbers taken in double-double (no rounded hypot between).
+// atan2 correctly rounded (doubledouble.hpp).
 double atan2(double y, double x) { return dd::atan2(y, x).hi; }
-dd::DD length(double a, double b) { return dd::sqrt(dd::add(dd::twoProd(a, a), dd::twoProd(b, b))); }
 
 // Complex numbers in double-double: the quaternion path's P and Q and
 // their products, rounded only once, in the atan2.
@@ -30,6 +28,8 @@ Complex conj(Complex a) { return {a.re, neg(a.im)}; }
 double arg(Complex a) { return dd::atan2(a.im, a.re).hi; }
 dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
 dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
+// The length of (a, b) in double-double, for a cosine part (no rounded hypot).
+dd::DD length(double a, double b) { return abs({{a, 0}, {b, 0}}); }
 
 // (-pi, pi]: atan2 may return -pi, and negating an angle may make one.
 double wrap(double a) { return (a <= -kPi ? a + 2 * kPi : a) + 0.0; }
