@@ -171,15 +171,26 @@ V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
 // three times: at 1e-7 rad its error falls from 8.2e-17 (an ulp) to 2.9e-17
 // (half of one), as scipy's. Farther out the residual's roundings would be
 // as large as the step, and w is the plain root.
+// Which pivot: c[0] the trace (w largest), c[1..3] the diagonal entry of x,
+// y, z; exactly one set per lane. Shared with quatOfMatrixDD.
+template <class F>
+void pivotCases(const F& m00, const F& m11, const F& m22, lanes::Mask<F> c[4]) {
+  using lanes::both, lanes::either, lanes::negate;
+  const F trace = m00 + m11 + m22;
+  c[0] = both(both(trace >= m00, trace >= m11), trace >= m22);
+  c[1] = both(negate(c[0]), both(m00 >= m11, m00 >= m22));
+  c[2] = both(negate(either(c[0], c[1])), m11 >= m22);
+  c[3] = negate(either(either(c[0], c[1]), c[2]));
+}
+
 template <class F>
 Q4<F> pivotQuat(const F m[9]) {
   using lanes::both, lanes::either, lanes::negate, lanes::select;
   const F m00 = m[0], m11 = m[4], m22 = m[8], one(1);
   const F trace = m00 + m11 + m22;
-  const auto c0 = both(both(trace >= m00, trace >= m11), trace >= m22);
-  const auto c1 = both(negate(c0), both(m00 >= m11, m00 >= m22));
-  const auto c2 = both(negate(either(c0, c1)), m11 >= m22);
-  const auto c3 = negate(either(either(c0, c1), c2));
+  lanes::Mask<F> cases[4];
+  pivotCases(m00, m11, m22, cases);
+  const auto c0 = cases[0], c1 = cases[1], c2 = cases[2], c3 = cases[3];
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
   const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
           p2 = select(either(c0, c3), m22, -m22);

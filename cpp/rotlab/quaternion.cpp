@@ -62,9 +62,10 @@ void quatOfMatrixDD(const Mat3& m, dd::DD q[4]) {
   auto r = [&](int i, int j) { return at(m, i, j); };
   const double d[3] = {r(0, 0), r(1, 1), r(2, 2)};
   // The pivot as kernel::pivotQuat chooses it: 0 the trace, 1 + n m_nn.
-  const double trace = d[0] + d[1] + d[2];
+  bool cases[4];
+  kernel::pivotCases(d[0], d[1], d[2], cases);
   int n = 0;
-  if (!(trace >= d[0] && trace >= d[1] && trace >= d[2])) n = d[0] >= d[1] && d[0] >= d[2] ? 1 : d[1] >= d[2] ? 2 : 3;
+  while (!cases[n]) ++n;
   // 4 q_n^2 = 1 +- m00 +- m11 +- m22, summed without rounding (to 2^-106).
   DD rr = {1, 0};
   for (int i = 0; i < 3; ++i) rr = dd::add(rr, {n == 0 || n == i + 1 ? d[i] : -d[i], 0});
