@@ -32,6 +32,7 @@ endif()
 
 add_library(rotlab_core STATIC
   cpp/rotlab/doubledouble.cpp
+  cpp/rotlab/message.cpp
   cpp/rotlab/vector.cpp
   cpp/rotlab/quaternion.cpp
   cpp/rotlab/matrix.cpp
@@ -61,7 +62,8 @@ if(EMSCRIPTEN)
   # paths are header templates, inlined anyway, and in Emscripten 3.1.6
   # -flto with -msimd128 miscompiled slerp.
   set_source_files_properties(cpp/api/batch.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
-  add_executable(rotlab_wasm cpp/bindings/embind.cpp)
+  # wire.gen.cpp is generated from wire/ (scripts/gen-wire.mjs, npm run gen).
+  add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/embind.cpp)
   target_link_libraries(rotlab_wasm PRIVATE rotlab_core)
   set_target_properties(rotlab_wasm PROPERTIES OUTPUT_NAME rotlab_core SUFFIX ".js")
   target_link_options(rotlab_wasm PRIVATE

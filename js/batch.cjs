@@ -5,7 +5,7 @@
 // nothing is copied. Plain Float64Arrays are copied into reusable scratch
 // space in wasm memory and the result copied back out: one copy each way.
 
-function makeBatch(core) {
+function makeBatch(core, failure) {
   const live = new Set();
 
   // {length, array, free()}; the pointer is read-only and the cached view
@@ -100,7 +100,7 @@ function makeBatch(core) {
     }
     const outPtr = out instanceof Buffer ? out.ptr : scratchSlot(fn, 3, length).ptr;
     const ptrs = pointers(args);
-    if (call(...ptrs, outPtr) !== 0) throw new Error(core.lastError());
+    if (call(...ptrs, outPtr) !== 0) throw failure();
     if (out instanceof Buffer) return out;
     const result = out || new Float64Array(length);
     result.set(core.HEAPF64.subarray(outPtr / 8, outPtr / 8 + length));

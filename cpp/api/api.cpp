@@ -1,5 +1,7 @@
 #include "api.hpp"
 
+#include <cmath>
+
 #include "check.hpp"
 #include "rotlab/lie.hpp"
 #include "rotlab/parse.hpp"
@@ -167,34 +169,62 @@ Result<Quat> nlerp(const Quat& q0, const Quat& q1, double t) {
 }
 
 Result<Interpolated> interpolate(std::string_view method, const Quat& q0, const Quat& q1, double t,
-                                 std::string_view seq) {
+                                 std::string_view seq, std::string_view arc) {
   Check c("interpolate");
   const auto m = c.method(method, "method");
   c.rotation(q0, "q0").rotation(q1, "q1").finite(t, "t");
   const auto s = c.seq(seq, "seq");
+  if (c.ok() && arc != "shorter" && arc != "longer") c.fail(msg::unknownArc("interpolate", "options.arc", arc));
   if (!c.ok()) return c.failure<Interpolated>();
-  return c.result(rl::interpolate(*m, q0, q1, t, *s));
+  return c.result(rl::interpolate(*m, q0, q1, t, *s, arc == "longer"));
 }
 
 namespace {
+// The parser's messages start with the function and the argument, which only
+// this layer knows: the parser leaves them empty.
 template <typename T>
-Result<T> prefixed(const char* function, Result<T> r) {
-  if (!r.ok()) r.error = std::string(function) + ": " + r.error;
+Result<T> named(const char* function, const char* argument, Result<T> r) {
+  if (!r.ok() && r.error.texts().size() >= 2) {
+    r.error.texts()[0] = function;
+    r.error.texts()[1] = argument;
+  }
   return r;
 }
 }  // namespace
 
-Result<double> parseNumber(std::string_view text) { return prefixed("parseNumber", rl::parseNumber(text)); }
-Result<Vec3> parseVector(std::string_view text) { return prefixed("parseVector", rl::parseVector(text)); }
-Result<Mat3> parseMatrix(std::string_view text) { return prefixed("parseMatrix", rl::parseMatrix(text)); }
-
-Result<double> parseAngle(std::string_view text, std::string_view unit) {
-  if (unit != "deg" && unit != "rad")
-    return Result<double>::fail("parseAngle: unit must be 'deg' or 'rad'");
-  return prefixed("parseAngle", rl::parseAngle(text, unit == "deg" ? AngleUnit::Deg : AngleUnit::Rad));
+Result<double> parseNumber(std::string_view text, std::string_view unit) {
+  Check c("parseNumber");
+  const auto u = c.unit(unit, "options.unit");
+  if (!c.ok()) return c.failure<double>();
+  (void)u;  // the parser's v1.2 units: not yet
+  return named("parseNumber", "text", rl::parseNumber(text));
 }
 
-Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::string_view report) {
+Result<Vec3> parseVector(std::string_view text, std::string_view unit) {
+  Check c("parseVector");
+  const auto u = c.unit(unit, "options.unit");
+  if (!c.ok()) return c.failure<Vec3>();
+  (void)u;
+  return named("parseVector", "text", rl::parseVector(text));
+}
+
+Result<Mat3> parseMatrix(std::string_view text, std::string_view unit) {
+  Check c("parseMatrix");
+  const auto u = c.unit(unit, "options.unit");
+  if (!c.ok()) return c.failure<Mat3>();
+  (void)u;
+  return named("parseMatrix", "text", rl::parseMatrix(text));
+}
+
+Result<double> parseAngle(std::string_view text, std::string_view unit) {
+  Check c("parseAngle");
+  const auto u = c.unit(unit, "unit");
+  if (!c.ok()) return c.failure<double>();
+  return named("parseAngle", "text", rl::parseAngle(text, *u));
+}
+
+Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::string_view report,
+                         std::optional<double> digits) {
   Check c("analyze");
   using K = RotationInput::Kind;
   switch (in.kind) {
@@ -216,20 +246,23 @@ Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::strin
       break;
   }
   const auto r = c.seq(report, "options.seq");
+  if (c.ok() && digits && !(*digits >= 1 && *digits <= 17 && *digits == std::floor(*digits)))
+    c.fail(msg::outOfRange("analyze", "options.digits", *digits, 1, 17));
   if (!c.ok()) return c.failure<Analysis>();
-  return Result<Analysis>::of(rl::analyze(in, *r));
+  return Result<Analysis>::of(rl::analyze(in, *r, digits ? static_cast<int>(*digits) : 0));
 }
 
 Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
-                                                   int samples, std::string_view seq, bool longerArc,
+                                                   double samples, std::string_view seq, bool longerArc,
                                                    const Vec3& point) {
   Check c("interpolationCurve");
   const auto m = c.method(method, "method");
-  c.rotation(q0, "q0").rotation(q1, "q1").finite(point, "point");
-  const auto s = c.seq(seq, "seq");
-  if (c.ok() && (samples < 2 || samples > 100000)) c.fail("samples must be between 2 and 100000");
+  c.rotation(q0, "q0").rotation(q1, "q1").finite(point, "options.point");
+  const auto s = c.seq(seq, "options.seq");
+  if (c.ok() && !(samples >= 2 && samples <= 100000 && samples == std::floor(samples)))
+    c.fail(msg::outOfRange("interpolationCurve", "options.samples", samples, 2, 100000));
   if (!c.ok()) return c.failure<std::vector<CurveSample>>();
-  return c.result(rl::interpolationCurve(*m, q0, q1, samples, *s, longerArc, point));
+  return c.result(rl::interpolationCurve(*m, q0, q1, static_cast<int>(samples), *s, longerArc, point));
 }
 
 Result<RodriguesSteps> rodriguesSteps(const Vec3& axis, double angle, const Vec3& v) {
@@ -289,7 +322,7 @@ Result<So3Log> so3Log(const Mat3& m) {
 Result<AngularVelocity> angularVelocity(const Quat& q0, const Quat& q1, double dt) {
   Check c("angularVelocity");
   c.rotation(q0, "q0").rotation(q1, "q1").finite(dt, "dt");
-  if (c.ok() && !(dt > 0)) c.fail("dt must be greater than 0 (a time step), got " + messageNumber(dt));
+  if (c.ok() && !(dt > 0)) c.fail(msg::notPositive("angularVelocity", "dt", dt));
   if (!c.ok()) return c.failure<AngularVelocity>();
   return c.result(rl::angularVelocity(q0, q1, dt));
 }

@@ -4,6 +4,7 @@
 // matrix" points at what the caller wrote.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,23 +48,28 @@ Result<Mat3> nearestRotation(const Mat3& m);
 
 Result<Quat> slerp(const Quat& q0, const Quat& q1, double t);
 Result<Quat> nlerp(const Quat& q0, const Quat& q1, double t);
+// arc: 'shorter' (the contract's) or 'longer' (the other way round).
 Result<Interpolated> interpolate(std::string_view method, const Quat& q0, const Quat& q1, double t,
-                                 std::string_view seq);
+                                 std::string_view seq = "XYZ", std::string_view arc = "shorter");
 
-Result<double> parseNumber(std::string_view text);
-Result<Vec3> parseVector(std::string_view text);
-Result<Mat3> parseMatrix(std::string_view text);
+// unit: 'deg' or 'rad', the unit of a plain angle inside the text (v1.2).
+Result<double> parseNumber(std::string_view text, std::string_view unit = "rad");
+Result<Vec3> parseVector(std::string_view text, std::string_view unit = "rad");
+Result<Mat3> parseMatrix(std::string_view text, std::string_view unit = "rad");
 Result<double> parseAngle(std::string_view text, std::string_view unit);
 
 // input.kind says which form was given; the other fields of RotationInput are
 // ignored. seq is the input's Euler sequence (Euler input only), report the
 // sequence of the Euler angles to report.
-Result<Analysis> analyze(RotationInput input, std::string_view inputSeq, std::string_view report);
+// digits: how many significant digits the person typed (the fewest among
+// the entries), which decides ROUNDED_ROTATION and NOT_UNIT (contract v1.2).
+Result<Analysis> analyze(RotationInput input, std::string_view inputSeq, std::string_view report,
+                         std::optional<double> digits = std::nullopt);
 
 // Beyond contract v1: what the playground's widgets need, so that the page
 // does no rotation math (exposed in JavaScript as rl.playground).
 Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
-                                                   int samples, std::string_view seq, bool longerArc,
+                                                   double samples, std::string_view seq, bool longerArc,
                                                    const Vec3& point);
 Result<RodriguesSteps> rodriguesSteps(const Vec3& axis, double angle, const Vec3& v);
 Result<Vec3> objectToWorld(const Quat& r, const Vec3& t, const Vec3& p);

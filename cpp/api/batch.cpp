@@ -11,6 +11,7 @@
 #include "batch.hpp"
 
 #include "check.hpp"
+#include "rotlab/messages.gen.hpp"
 #include "rotlab/kernels.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/interpolation.hpp"
@@ -48,35 +49,33 @@ void write(const Mat3& m, double* p) {
     for (int j = 0; j < 3; ++j) p[3 * i + j] = at(m, i, j) + 0.0;
 }
 
-std::string item(const char* fn, const char* array, std::size_t i, const std::string& problem) {
-  return std::string("batch.") + fn + ": " + array + " item " + std::to_string(i) + " " + problem;
-}
+std::string named(const char* fn) { return std::string("batch.") + fn; }
 
 bool usableQuat(const double* p) { return allFinite<4>(p) && (p[0] != 0 || p[1] != 0 || p[2] != 0 || p[3] != 0); }
 
 // Why quaternion item i is not usable (only called when it is not).
-std::string badQuat(const char* fn, const char* array, const double* p, std::size_t i) {
-  if (!allFinite<4>(p)) return item(fn, array, i, "has a value that is not a finite number");
-  return item(fn, array, i, "is the zero quaternion, which is not a rotation");
+Message badQuat(const char* fn, const char* array, const double* p, std::size_t i) {
+  if (!allFinite<4>(p)) return msg::batchItemNotFinite(named(fn), array, i);
+  return msg::batchItemZeroQuaternion(named(fn), array, i);
 }
 
 // Items 0 .. n-1: pairs (i, i + 1) by `pair` where it can (true when done),
 // the rest by `one`, which returns the first error.
 template <class Pair, class One>
-std::string loop(std::size_t n, Pair pair, One one) {
+Message loop(std::size_t n, Pair pair, One one) {
   std::size_t i = 0;
   for (; i + 1 < n; i += 2) {
     if (pair(i)) continue;
     for (std::size_t j = i; j < i + 2; ++j) {
-      std::string err = one(j);
-      if (!err.empty()) return err;
+      Message err = one(j);
+      if (err) return err;
     }
   }
   for (; i < n; ++i) {
-    std::string err = one(i);
-    if (!err.empty()) return err;
+    Message err = one(i);
+    if (err) return err;
   }
-  return "";
+  return {};
 }
 
 #ifdef ROTLAB_LANES2
@@ -221,7 +220,7 @@ bool rotateVectorPair(const double*, const double*, double*) { return false; }
 
 }  // namespace
 
-std::string quatFromEuler(std::string_view seq, const double* angles, double* quats, std::size_t n) {
+Message quatFromEuler(std::string_view seq, const double* angles, double* quats, std::size_t n) {
   Check c("batch.quatFromEuler");
   const auto s = c.seq(seq, "seq");
   if (!c.ok()) return c.failure<int>().error;
@@ -234,15 +233,15 @@ std::string quatFromEuler(std::string_view seq, const double* angles, double* qu
   }
   return loop(
       n, [&](std::size_t i) { return quatFromEulerPair(axes, angleIndex, angles + 3 * i, quats + 4 * i); },
-      [&](std::size_t i) -> std::string {
+      [&](std::size_t i) -> Message {
         const double* a = angles + 3 * i;
-        if (!allFinite<3>(a)) return item("quatFromEuler", "angles", i, "has a value that is not a finite number");
+        if (!allFinite<3>(a)) return msg::batchItemNotFinite(named("quatFromEuler"), "angles", i);
         write(rotlab::quatFromEuler(*s, Vec3(a[0], a[1], a[2])), quats + 4 * i);
-        return "";
+        return {};
       });
 }
 
-std::string eulerFromQuat(const double* quats, std::string_view seq, double* angles, std::size_t n) {
+Message eulerFromQuat(const double* quats, std::string_view seq, double* angles, std::size_t n) {
   Check c("batch.eulerFromQuat");
   const auto s = c.seq(seq, "seq");
   if (!c.ok()) return c.failure<int>().error;
@@ -250,58 +249,60 @@ std::string eulerFromQuat(const double* quats, std::string_view seq, double* ang
     if (!usableQuat(quats)) return badQuat("eulerFromQuat", "quats", quats, i);
     write(rotlab::eulerFromQuat(readQuat(quats), *s).angles, angles);
   }
-  return "";
+  return {};
 }
 
-std::string matrixFromQuat(const double* quats, double* matrices, std::size_t n) {
+Message matrixFromQuat(const double* quats, double* matrices, std::size_t n) {
   return loop(
       n, [&](std::size_t i) { return matrixFromQuatPair(quats + 4 * i, matrices + 9 * i); },
-      [&](std::size_t i) -> std::string {
+      [&](std::size_t i) -> Message {
         const double* q = quats + 4 * i;
         if (!usableQuat(q)) return badQuat("matrixFromQuat", "quats", q, i);
         write(rotlab::matrixFromQuat(readQuat(q)), matrices + 9 * i);
-        return "";
+        return {};
       });
 }
 
-std::string quatFromMatrix(const double* matrices, double* quats, std::size_t n) {
+Message quatFromMatrix(const double* matrices, double* quats, std::size_t n) {
   return loop(
       n, [&](std::size_t i) { return quatFromMatrixPair(matrices + 9 * i, quats + 4 * i); },
-      [&](std::size_t i) -> std::string {
+      [&](std::size_t i) -> Message {
         const double* p = matrices + 9 * i;
-        if (!allFinite<9>(p)) return item("quatFromMatrix", "matrices", i, "has a value that is not a finite number");
+        if (!allFinite<9>(p)) return msg::batchItemNotFinite(named("quatFromMatrix"), "matrices", i);
         const Mat3 m = fromRowMajor(p);
-        if (!checkMatrix(m).isRotation)
-          return item("quatFromMatrix", "matrices", i, "is not a rotation matrix (it needs ‖mᵀm − I‖ ≤ 1e-6 and det > 0)");
+        const MatrixCheck c = checkMatrix(m);
+        if (!c.isRotation)
+          return msg::batchItemNotARotation(named("quatFromMatrix"), "matrices", i, c.orthogonalityError,
+                                            kRotationTolerance, c.determinant);
         write(rotlab::quatFromMatrix(m), quats + 4 * i);
-        return "";
+        return {};
       });
 }
 
-std::string slerp(const double* q0s, const double* q1s, const double* ts, double t, double* quats, std::size_t n) {
-  if (!ts && !allFinite<1>(&t)) return "batch.slerp: t is not a finite number";
+Message slerp(const double* q0s, const double* q1s, const double* ts, double t, double* quats, std::size_t n) {
+  if (!ts && !allFinite<1>(&t)) return msg::notFinite("batch.slerp", "t");
   return loop(
       n, [&](std::size_t i) { return slerpPair(q0s + 4 * i, q1s + 4 * i, ts ? ts + i : nullptr, t, quats + 4 * i); },
-      [&](std::size_t i) -> std::string {
+      [&](std::size_t i) -> Message {
         const double *a = q0s + 4 * i, *b = q1s + 4 * i;
         if (!usableQuat(a)) return badQuat("slerp", "q0s", a, i);
         if (!usableQuat(b)) return badQuat("slerp", "q1s", b, i);
         const double ti = ts ? ts[i] : t;
-        if (!allFinite<1>(&ti)) return item("slerp", "t", i, "is not a finite number");
+        if (!allFinite<1>(&ti)) return msg::batchItemNotFinite(named("slerp"), "t", i);
         write(rotlab::slerp(readQuat(a), readQuat(b), ti), quats + 4 * i);
-        return "";
+        return {};
       });
 }
 
-std::string rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n) {
+Message rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n) {
   return loop(
       n, [&](std::size_t i) { return rotateVectorPair(quats + 4 * i, vectors + 3 * i, out + 3 * i); },
-      [&](std::size_t i) -> std::string {
+      [&](std::size_t i) -> Message {
         const double *q = quats + 4 * i, *v = vectors + 3 * i;
         if (!usableQuat(q)) return badQuat("rotateVectors", "quats", q, i);
-        if (!allFinite<3>(v)) return item("rotateVectors", "vectors", i, "has a value that is not a finite number");
+        if (!allFinite<3>(v)) return msg::batchItemNotFinite(named("rotateVectors"), "vectors", i);
         write(rotlab::rotateVector(readQuat(q), Vec3(v[0], v[1], v[2])), out + 3 * i);
-        return "";
+        return {};
       });
 }
 

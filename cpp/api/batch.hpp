@@ -8,18 +8,19 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <string_view>
+
+#include "rotlab/message.hpp"
 
 namespace rotlab::api::batch {
 
-// Each returns an empty string on success, else the message.
-std::string quatFromEuler(std::string_view seq, const double* angles, double* quats, std::size_t n);
-std::string eulerFromQuat(const double* quats, std::string_view seq, double* angles, std::size_t n);
-std::string matrixFromQuat(const double* quats, double* matrices, std::size_t n);
-std::string quatFromMatrix(const double* matrices, double* quats, std::size_t n);
+// Each returns no message (code None) on success, else the first problem.
+Message quatFromEuler(std::string_view seq, const double* angles, double* quats, std::size_t n);
+Message eulerFromQuat(const double* quats, std::string_view seq, double* angles, std::size_t n);
+Message matrixFromQuat(const double* quats, double* matrices, std::size_t n);
+Message quatFromMatrix(const double* matrices, double* quats, std::size_t n);
 // ts is null for one t for all items.
-std::string slerp(const double* q0s, const double* q1s, const double* ts, double t, double* quats, std::size_t n);
-std::string rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n);
+Message slerp(const double* q0s, const double* q1s, const double* ts, double t, double* quats, std::size_t n);
+Message rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n);
 
 }  // namespace rotlab::api::batch

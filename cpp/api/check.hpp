@@ -1,6 +1,10 @@
 // Validation at the boundary, once: every public function checks its
-// arguments here and gets a message that names the function, the argument and
-// the problem. The math below this layer assumes valid input.
+// arguments here. A failure is a Message (rotlab/message.hpp) whose params
+// name the function and the argument; the sentence is written in
+// JavaScript. The math below this layer assumes valid input.
+//
+// Argument names are built only on failure: the checks cost a few
+// comparisons on the success path of every call.
 #pragma once
 
 #include <optional>
@@ -13,34 +17,52 @@
 #include "rotlab/interpolation.hpp"
 #include "rotlab/lecture.hpp"
 #include "rotlab/matrix.hpp"
+#include "rotlab/messages.gen.hpp"
+#include "rotlab/parse.hpp"
 #include "rotlab/result.hpp"
 #include "rotlab/vector.hpp"
 
 namespace rotlab::api {
 
+// x - x is 0 for every finite x and NaN otherwise: one comparison for a
+// whole vector, and no call (std::isfinite is one in wasm's libc).
+inline bool finite3(double a, double b, double c) { return (a - a) + (b - b) + (c - c) == 0; }
+inline bool finite4(double a, double b, double c, double d) { return (a - a) + (b - b) + (c - c) + (d - d) == 0; }
+
 class Check {
  public:
   explicit Check(const char* function) : function_(function) {}
 
-  Check& finite(double x, const char* name);
-  Check& finite(const Vec3& v, const char* name);  // names v[0]..v[2]
-  Check& finite(const Quat& q, const char* name);  // names q.w..q.z
-  Check& finite(const Mat3& m, const char* name);  // names m[i][j], row-major
+  // The checks are inline for the common case (all is well); the names of
+  // what is wrong are worked out out of line.
+  Check& finite(double x, const char* name) { return x - x == 0 ? *this : notFinite(&x, 1, name); }
+  Check& finite(const Vec3& v, const char* name) {  // names v[0]..v[2]
+    return finite3(v.x, v.y, v.z) ? *this : notFinite(v, name);
+  }
+  Check& finite(const Quat& q, const char* name) {  // names q.w..q.z
+    return finite4(q.w, q.x, q.y, q.z) ? *this : notFinite(q, name);
+  }
+  Check& finite(const Mat3& m, const char* name) {  // names m[i][j], row-major
+    return allFinite(m) ? *this : notFinite(m, name);
+  }
   Check& rotation(const Quat& q, const char* name);   // finite, non-zero
   Check& direction(const Vec3& v, const char* name);  // finite, non-zero
   Check& rotation(const Mat3& m, const char* name);   // finite, a rotation
   Check& rotvec(const Vec3& v, const char* name);     // finite, of finite length
   std::optional<EulerSeq> seq(std::string_view s, const char* name);
   std::optional<Method> method(std::string_view s, const char* name);
-  void fail(const std::string& problem);
+  std::optional<AngleUnit> unit(std::string_view s, const char* name);
+  // The first failure is kept; later ones are ignored.
+  void fail(Message m);
 
-  bool ok() const { return error_.empty(); }
+  bool ok() const { return error_.code == Code::None; }
+  const char* function() const { return function_; }
 
   // The value, or the first problem found; a result that overflowed is a
   // problem too.
   template <typename T>
   Result<T> result(const T& value) {
-    if (ok() && !allFinite(value)) fail("the result is too large to represent");
+    if (ok() && !allFinite(value)) fail(msg::resultOverflow(function_));
     return ok() ? Result<T>::of(value) : Result<T>::fail(error_);
   }
   template <typename T>
@@ -49,10 +71,15 @@ class Check {
   }
 
  private:
-  static bool allFinite(double x);
-  static bool allFinite(const Vec3& v);
-  static bool allFinite(const Quat& q);
-  static bool allFinite(const Mat3& m);
+  Check& notFinite(const double* x, int n, const char* name);
+  Check& notFinite(const Vec3& v, const char* name);
+  Check& notFinite(const Quat& q, const char* name);
+  Check& notFinite(const Mat3& m, const char* name);
+
+  static bool allFinite(double x) { return x - x == 0; }
+  static bool allFinite(const Vec3& v) { return finite3(v.x, v.y, v.z); }
+  static bool allFinite(const Quat& q) { return finite4(q.w, q.x, q.y, q.z); }
+  static bool allFinite(const Mat3& m) { return allFinite(m[0]) && allFinite(m[1]) && allFinite(m[2]); }
   static bool allFinite(const EulerAngles& e) { return allFinite(e.angles); }
   static bool allFinite(const AxisAngle& a) { return allFinite(a.axis) && allFinite(a.angle); }
   // A finite matrix can have a determinant or an error beyond the double
@@ -87,7 +114,7 @@ class Check {
   static bool allFinite(const RotvecLerp& r) { return allFinite(r.componentWise) && allFinite(r.offset); }
 
   const char* function_;
-  std::string error_;
+  Message error_;
 };
 
 }  // namespace rotlab::api

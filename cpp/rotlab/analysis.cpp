@@ -1,126 +1,99 @@
 #include "analysis.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "matrix.hpp"
+#include "messages.gen.hpp"
 #include "quaternion.hpp"
 
 namespace rotlab {
 
-std::string messageNumber(double x, int digits) {
-  if (!std::isfinite(x)) return "a value too large to show";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x == 0 ? 0.0 : x);
-  return buf;
+double roundingOrthogonalityBound(int digits) {
+  const double delta = 0.5 * std::pow(10.0, 1 - digits);
+  const double d = 3 * delta;
+  return 2 * d + d * d;
 }
+
+double roundingUnitBound(int digits) { return 2 * 0.5 * std::pow(10.0, 1 - digits); }
 
 namespace {
 
-double degrees(double r) { return r * 180 / kPi; }
-
-std::string deg(double r) { return messageNumber(degrees(r), 4) + "\u00b0"; }
-
-std::string triple(const Vec3& a) { return "[" + deg(a.x) + ", " + deg(a.y) + ", " + deg(a.z) + "]"; }
-
-// At gimbal lock only a + c or a - c is determined. Which one depends on the
-// sequence and on which singular value was hit; rather than tabulate 24 cases,
-// try both against the matrix and keep the one that reproduces it.
-Warning gimbalLockWarning(const EulerSeq& seq, const EulerAngles& e) {
+// At gimbal lock only a + c or a - c is well determined. Which one depends on
+// the sequence and on which singular value was hit; rather than tabulate 24
+// cases, shift the pair both ways and keep the shift that reproduces the
+// rotation: that is also the example of a second triple for the sentence.
+Message gimbalLockWarning(const EulerSeq& seq, const EulerAngles& e, double distance) {
   const Mat3 target = matrixFromEuler(seq, e.angles);
   const double shift = kPi / 6;
-  const Vec3 sum(e.angles.x - shift, e.angles.y, shift), diff(e.angles.x + shift, e.angles.y, shift);
-  auto distance = [&](const Vec3& a) {
-    const Mat3 d = matrixFromEuler(seq, a) - target;
+  const Vec3& a = e.angles;
+  const Vec3 sum(a.x - shift, a.y, a.z + shift), diff(a.x + shift, a.y, a.z + shift);
+  auto gap = [&](const Vec3& angles) {
+    const Mat3 d = matrixFromEuler(seq, angles) - target;
     double s = 0;
     for (int i = 0; i < 3; ++i) s += glm::dot(d[i], d[i]);
     return s;
   };
-  const bool isSum = distance(sum) <= distance(diff);
-  const Vec3 other = isSum ? sum : diff;
-  const std::string first(1, axisLetter(seq, 0)), third(1, axisLetter(seq, 2));
-  const std::string which = isSum ? "sum" : "difference";
-  return {"GIMBAL_LOCK",
-          "Gimbal lock: the second angle is " + deg(e.angles.y) + ", so the first axis (" + first +
-              ") and the third axis (" + third +
-              ") now point the same way and turn the object about the same line. Only the " + which +
-              " of the first and third angles is determined, so RotLab sets the third angle to 0. "
-              "For example " + triple(e.angles) + " and " + triple(other) + " are the same rotation."};
+  const bool isSum = gap(sum) <= gap(diff);
+  const bool exact = distance <= kLockSplitFree;
+  return msg::gimbalLock(seq, distance, kGimbalLockTolerance, a.y, a, isSum ? sum : diff, isSum, exact);
 }
 
-void eulerWarnings(const EulerSeq& seq, const EulerAngles& e, std::vector<Warning>& out) {
-  if (e.gimbalLock) {
-    out.push_back(gimbalLockWarning(seq, e));
-    return;
-  }
+void eulerWarnings(const EulerSeq& seq, const EulerAngles& e, std::vector<Message>& out) {
   const double d = distanceFromGimbalLock(seq, e.angles.y);
-  if (d <= kNearGimbalLock) {
+  if (e.gimbalLock) {
+    out.push_back(gimbalLockWarning(seq, e, d));
+  } else if (d <= kNearGimbalLock) {
     const double singular = seq.proper() ? (e.angles.y < 0.5 * kPi ? 0 : kPi) : std::copysign(0.5 * kPi, e.angles.y);
-    out.push_back({"NEAR_GIMBAL_LOCK",
-                   "Close to gimbal lock: the second angle is " + deg(e.angles.y) + ", only " + deg(d) +
-                       " from " + deg(singular) +
-                       ". Near there the first and third angles change very fast for a small change of "
-                       "the rotation, and small errors in them matter little."});
+    out.push_back(msg::nearGimbalLock(seq, d, kNearGimbalLock, e.angles.y, singular));
   }
 }
 
-void axisWarnings(double angle, std::vector<Warning>& out) {
-  if (angle == 0)
-    out.push_back({"AXIS_UNDEFINED",
-                   "The rotation angle is 0\u00b0 (no rotation at all): every axis describes it, so the axis "
-                   "is undefined and the one shown is only a placeholder. The rotation vector is zero."});
-  else if (angle <= kAxisTolerance)
-    out.push_back({"AXIS_UNDEFINED", "The rotation angle is only " + messageNumber(angle) +
-                                         " rad, practically no rotation: its axis is then decided by rounding "
-                                         "errors and means almost nothing."});
-  if (angle >= kPi - kAxisTolerance)
-    out.push_back({"AXIS_SIGN_AMBIGUOUS",
-                   std::string(angle == kPi ? "The rotation angle is 180\u00b0"
-                                            : "The rotation angle is within 1e-7 rad of 180\u00b0") +
-                       ": a half turn about the axis u and a half turn about \u2212u are the same rotation, so "
-                       "the sign of the axis (and of the rotation vector) is a free choice."});
+void axisWarnings(double angle, std::vector<Message>& out) {
+  if (angle <= kAxisTolerance) out.push_back(msg::axisUndefined(angle, kAxisTolerance));
+  if (angle >= kPi - kAxisTolerance) out.push_back(msg::axisSignAmbiguous(angle, kAxisTolerance));
 }
 
 // A matrix as typed: kept when it is a rotation, else its nearest rotation,
-// with warnings that say why.
-Mat3 matrixWarnings(const Mat3& m, std::vector<Warning>& out) {
+// with warnings that say why. Typed to `digits` significant digits, a matrix
+// off by no more than that rounding can cause is a rotation as typed
+// (ROUNDED_ROTATION, said calmly) rather than NOT_ORTHOGONAL.
+Mat3 matrixWarnings(const Mat3& m, int digits, std::vector<Message>& out) {
   const MatrixCheck c = checkMatrix(m);
   if (c.isRotation) return m;
-  if (c.orthogonalityError > kRotationTolerance)
-    out.push_back({"NOT_ORTHOGONAL",
-                   "This matrix is not a rotation: its columns are not perpendicular unit vectors "
-                   "(‖RᵀR − I‖ = " + messageNumber(c.orthogonalityError, 6) +
-                       ", a rotation has at most 1e-6). The other forms show the nearest rotation instead."});
+  if (c.orthogonalityError > kRotationTolerance) {
+    const double rounding = digits > 0 ? roundingOrthogonalityBound(digits) : 0;
+    if (c.orthogonalityError <= rounding)
+      out.push_back(msg::roundedRotation(c.orthogonalityError, digits, rounding));
+    else
+      out.push_back(msg::notOrthogonal(c.orthogonalityError, kRotationTolerance));
+  }
   // An orthogonal matrix that fails has det = -1: a reflection, possibly
   // without any NOT_ORTHOGONAL.
-  if (c.determinant < 0)
-    out.push_back({"REFLECTION",
-                   "The determinant is " + messageNumber(c.determinant) +
-                       ", negative: this matrix mirrors space (a reflection), which no rotation does. "
-                       "The other forms show the nearest rotation instead."});
+  if (c.determinant < 0) out.push_back(msg::reflection(c.determinant));
   return nearestRotation(m);
+}
+
+Quat quatWarnings(const Quat& q, int digits, std::vector<Message>& out) {
+  const double n = norm(q);
+  const double tolerance = digits > 0 ? std::fmax(kUnitTolerance, roundingUnitBound(digits)) : kUnitTolerance;
+  if (std::fabs(n - 1) > tolerance) out.push_back(msg::notUnit(n, tolerance));
+  return canonical(normalized(q));
 }
 
 }  // namespace
 
-Analysis analyze(const RotationInput& in, const EulerSeq& report) {
+Analysis analyze(const RotationInput& in, const EulerSeq& report, int digits) {
   Analysis a;
   a.seq = report;
   switch (in.kind) {
     case RotationInput::Kind::Matrix:
-      a.matrix = matrixWarnings(in.matrix, a.warnings);
+      a.matrix = matrixWarnings(in.matrix, digits, a.warnings);
       a.quat = quatFromMatrix(a.matrix);
       break;
-    case RotationInput::Kind::Quat: {
-      const double n = norm(in.quat);
-      if (std::fabs(n - 1) > kUnitTolerance)
-        a.warnings.push_back({"NOT_UNIT", "This quaternion has length " + messageNumber(n, 6) +
-                                              ", not 1. A rotation quaternion has length 1, so RotLab divided it "
-                                              "by its length; every non-zero multiple of q is the same rotation."});
-      a.quat = canonical(normalized(in.quat));
+    case RotationInput::Kind::Quat:
+      a.quat = quatWarnings(in.quat, digits, a.warnings);
       a.matrix = matrixFromQuat(a.quat);
       break;
-    }
     case RotationInput::Kind::Euler:
       a.matrix = matrixFromEuler(in.seq, in.vec);
       a.quat = quatFromEuler(in.seq, in.vec);

@@ -2,11 +2,11 @@
 // forms, and the warnings a student should read, with the reason.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "axis_angle.hpp"
 #include "euler.hpp"
+#include "message.hpp"
 #include "types.hpp"
 
 namespace rotlab {
@@ -15,15 +15,10 @@ namespace rotlab {
 constexpr double kAxisTolerance = 1e-7;             // AXIS_UNDEFINED, AXIS_SIGN_AMBIGUOUS
 constexpr double kNearGimbalLock = 2 * kPi / 180;   // NEAR_GIMBAL_LOCK: within 2 degrees
 constexpr double kUnitTolerance = 1e-9;             // NOT_UNIT: | |q| - 1 | above this
-
-struct Warning {
-  std::string code;
-  std::string message;
-};
-
-// A number for a warning's sentence: %g with the given significant digits,
-// never the words nan or inf, never -0.
-std::string messageNumber(double x, int digits = 3);
+// Within 2^-50 of the singular value the split between first and third
+// angle is not unique to working precision (contract v1.2): the third angle
+// is 0 there.
+constexpr double kLockSplitFree = 0x1p-50;
 
 struct Analysis {
   Mat3 matrix;
@@ -32,7 +27,7 @@ struct Analysis {
   EulerAngles euler;
   AxisAngle axisAngle;
   Vec3 rotvec;
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;  // codes and params (wire/codes/analysis.cjs)
 };
 
 // One rotation as typed. Only the member named by `kind` is read. The input
@@ -47,6 +42,18 @@ struct RotationInput {
   double angle = 0;
 };
 
-Analysis analyze(const RotationInput& input, const EulerSeq& report);
+// How far from orthogonal (‖MᵀM − I‖_F) a rotation typed with `digits`
+// significant digits can come out by rounding alone: each entry of a
+// rotation is at most 1 in size, so rounding moves it by at most
+// δ = ½·10^(1−digits); with M = R + Δ, ‖MᵀM − I‖ = ‖RᵀΔ + ΔᵀR + ΔᵀΔ‖ ≤
+// 2‖Δ‖ + ‖Δ‖² and ‖Δ‖_F ≤ 3δ.
+double roundingOrthogonalityBound(int digits);
+// The same for the length of a quaternion typed with `digits` significant
+// digits: | ‖q + Δ‖ − 1 | ≤ ‖Δ‖ ≤ 2δ.
+double roundingUnitBound(int digits);
+
+// digits: the significant digits typed (the fewest among the entries), or 0
+// when unknown; it decides ROUNDED_ROTATION and NOT_UNIT (contract v1.2).
+Analysis analyze(const RotationInput& input, const EulerSeq& report, int digits = 0);
 
 }  // namespace rotlab

@@ -107,7 +107,7 @@ Interpolated interpolateArc(Method method, const Quat& q0, const Quat& q1, doubl
       m = matrixFromQuat(slerpArc(q0, q1, t, arc));
       break;
   }
-  return {m, checkMatrix(m).isRotation, length};
+  return {m, checkMatrix(m).isRotation, length, method == Method::QuatLerp};
 }
 
 // The rotation a sample stands for: itself, or the nearest one.
@@ -117,8 +117,9 @@ double angleBetween(const Quat& a, const Quat& b) { return axisAngleFromQuat(con
 
 }  // namespace
 
-Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq) {
-  return interpolateArc(method, q0, q1, t, seq, Arc::Shorter);
+Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq,
+                         bool longerArc) {
+  return interpolateArc(method, q0, q1, t, seq, longerArc ? Arc::Longer : Arc::Shorter);
 }
 
 std::vector<CurveSample> interpolationCurve(Method method, const Quat& q0, const Quat& q1, int samples,

@@ -29,9 +29,13 @@ struct Interpolated {
   Mat3 matrix;
   bool isRotation;  // by checkMatrix's rule
   double norm;      // length of the un-normalised quaternion (QuatLerp only)
+  bool hasNorm = false;  // QuatLerp
 };
 
-Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq);
+// longerArc: the other way round, the long way (q1 taken as -q1 where the
+// shorter arc would not, and rotvec-offset by angle - 2 pi).
+Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq,
+                         bool longerArc = false);
 
 // The playground's plots, computed here so the page does no rotation math.
 // One sample of a method's path from q0 (t = 0) to q1 (t = 1).

@@ -1,5 +1,7 @@
 #include "lecture.hpp"
 
+#include "messages.gen.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -28,31 +30,17 @@ VectorInfo vectorInfo(const Vec3& a, const Vec3& b) {
   const ScaledPair p = scaledPair(a, b);
   r.dot = std::ldexp(p.dot, p.ea + p.eb);
   r.cross = ldexp3(p.cross, p.ea + p.eb);
+  r.crossNorm = std::ldexp(norm(p.cross), p.ea + p.eb);
   r.normA = norm(a);
   r.normB = norm(b);
   const bool zeroA = isZero(a), zeroB = isZero(b);
   if (zeroA || zeroB) {
-    r.warnings.push_back(
-        {"ZERO_VECTOR",
-         zeroB ? std::string(zeroA ? "a and b are" : "b is") +
-                     " the zero vector, which has no direction: the angle between a and b is undefined and shown "
-                     "as 0, and there is no direction to project a onto, so the projection is shown as 0 and the "
-                     "rejection is a."
-               : "a is the zero vector, which has no direction: the angle between a and b is undefined and shown "
-                 "as 0 (the projection and the rejection of a are 0 too)."});
+    r.warnings.push_back(msg::zeroVector(zeroA, zeroB));
     r.rejection = a;  // a - 0
     return r;
   }
   r.angle = std::atan2(norm(p.cross), p.dot);
-  if (isZero(p.cross))
-    r.warnings.push_back(
-        p.dot > 0 ? Warning{"PARALLEL",
-                            "a and b point exactly the same way: a \u00d7 b = 0 and the angle is 0. The rejection "
-                            "is 0, and the rotation from a to b is the identity, which needs no axis."}
-                  : Warning{"OPPOSITE",
-                            "a and b point exactly opposite ways: a \u00d7 b = 0 and the angle is 180\u00b0. The "
-                            "cross product gives no axis for the rotation from a to b: every axis perpendicular to "
-                            "a turns it onto b by a half turn, so rotationBetween picks one."});
+  if (isZero(p.cross)) r.warnings.push_back(p.dot > 0 ? msg::parallel() : msg::opposite());
   // With a = 2^ea a', b = 2^eb b': (a.b / b.b) b = 2^ea (a'.b' / b'.b') b',
   // and b x (a x b) / b.b = 2^ea b' x (a' x b') / b'.b', where a' x b' is
   // already there, accurate to an ulp per component even when tiny.
@@ -77,31 +65,12 @@ SkewAxis skewAxis(const Mat3& m) {
   const MatrixCheck c = checkMatrix(m);
   if (!c.isRotation) {
     const double one = s.sinAngle * s.sinAngle + s.cosAngle * s.cosAngle;
-    s.warnings.push_back(
-        {"NOT_ROTATION", "This matrix is not a rotation (\u2016R\u1d40R \u2212 I\u2016 = " +
-                             messageNumber(c.orthogonalityError, 6) + ", determinant " + messageNumber(c.determinant) +
-                             "), so the sine and cosine read from it need not belong to one angle: here "
-                             "sin\u00b2\u03b8 + cos\u00b2\u03b8 = " +
-                             messageNumber(one, 6) +
-                             " instead of 1. RotLab uses the matrix as given, so that you can see what happens."});
+    s.warnings.push_back(msg::matrixNotRotation(c.orthogonalityError, c.determinant, one));
   }
   if (!s.hasAxis)
-    s.warnings.push_back(
-        {"AXIS_UNDEFINED",
-         s.cosAngle > 0
-             ? "R \u2212 R\u1d40 = 0 and the angle is 0: no rotation at all, every axis describes it, so there is "
-               "no axis to read."
-             : "R \u2212 R\u1d40 = 0 although the angle is 180\u00b0: a half turn is its own inverse (R = R\u1d40), "
-               "so R \u2212 R\u1d40 vanishes and cannot show the axis. The axis is still there (up to its sign): "
-               "every non-zero column of R + I points along it, which is how RotLab's axisAngleFromMatrix finds "
-               "it (through the largest diagonal entry)."});
+    s.warnings.push_back(msg::skewZero(!(s.cosAngle > 0)));
   else if (nearHalfTurn(s.angle))
-    s.warnings.push_back(
-        {"NEAR_HALF_TURN",
-         "The angle is within 1e-7 rad of 180\u00b0, so sin \u03b8 is only " + messageNumber(s.sinAngle) +
-             ": R \u2212 R\u1d40 is tiny, and the rounding errors of the entries (about 1e-16 each) turn the "
-             "axis read from it by up to about 1e-16 / sin \u03b8 rad. axisAngleFromMatrix reads the axis from "
-             "the largest diagonal entry of R instead, which stays accurate."});
+    s.warnings.push_back(msg::nearHalfTurn(s.sinAngle, kAxisTolerance));
   return s;
 }
 
@@ -110,11 +79,7 @@ So3Log so3Log(const Mat3& m) {
   l.rotvec = rotvecFromMatrix(m);
   l.hat = hat(l.rotvec);
   if (nearHalfTurn(norm(l.rotvec)))
-    l.warnings.push_back(
-        {"ANGLE_PI",
-         "The rotation is a half turn (within 1e-7 rad of 180\u00b0), where log R is two-valued: r and \u2212r, "
-         "both of length \u03c0, give the same rotation (exp of either is R). Beside the half turn the other "
-         "one, of length 2\u03c0 \u2212 |r|, is almost as short, so a tiny change of R can flip the sign of r."});
+    l.warnings.push_back(msg::logHalfTurn(kAxisTolerance));
   return l;
 }
 
@@ -126,11 +91,7 @@ AngularVelocity angularVelocity(const Quat& q0, const Quat& q1, double dt) {
   v.body = rotvecFromQuat(body) / dt;
   v.angle = axisAngleFromQuat(world).angle;
   if (nearHalfTurn(v.angle))
-    v.warnings.push_back(
-        {"ANGLE_PI",
-         "q0 and q1 are a half turn apart (within 1e-7 rad of 180\u00b0): turning one way round or the other is "
-         "(almost) equally short, so \u03c9 and \u2212\u03c9 both fit, and which one is shown is decided by "
-         "rounding. Two samples this far apart cannot tell the direction of turning: sample more often."});
+    v.warnings.push_back(msg::velocityHalfTurn(kAxisTolerance));
   return v;
 }
 
@@ -144,12 +105,7 @@ SwingTwist swingTwist(const Quat& q0, const Vec3& axis) {
     r.twist = Quat(1, 0, 0, 0);
     r.twistAngle = 0;
     r.swingAngle = kPi;
-    r.warnings.push_back(
-        {"TWIST_UNDEFINED",
-         "The swing is a half turn about an axis perpendicular to the twist axis: then q's w and its part along "
-         "the twist axis are both 0, and every twist fits (a half turn about a perpendicular axis, followed by "
-         "any turn about the twist axis, is again such a half turn). RotLab returns twist = identity and "
-         "swing = q."});
+    r.warnings.push_back(msg::twistUndefined());
     return r;
   }
   // The twist (w, p d) / |(w, p)|, in the sign with w >= 0 (p > 0 at w = 0)
@@ -162,13 +118,7 @@ SwingTwist swingTwist(const Quat& q0, const Vec3& axis) {
   r.swing = multiply(q, conjugate(r.twist));
   r.swingAngle = axisAngleFromQuat(r.swing).angle;
   if (nearHalfTurn(r.swingAngle))
-    r.warnings.push_back(
-        {"TWIST_NEAR_UNDEFINED",
-         "The swing is within 1e-7 rad of a half turn, where the twist is undefined. The twist is still "
-         "determined here, but by two numbers (q's w and its part along the twist axis) of the size of the "
-         "distance to that singularity, so it changes fast: a change of q by 1e-16 can change the twist angle by "
-         "about " +
-             messageNumber(2e-16 / n) + " rad."});
+    r.warnings.push_back(msg::twistNearUndefined(kAxisTolerance, 2e-16 / n));
   return r;
 }
 

@@ -27,9 +27,10 @@ namespace rotlab {
 struct VectorInfo {
   double dot;
   Vec3 cross;
+  double crossNorm;  // ‖a × b‖, the area of the parallelogram
   double normA, normB, angle;
   Vec3 projection, rejection;
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;
 };
 VectorInfo vectorInfo(const Vec3& a, const Vec3& b);
 
@@ -51,7 +52,7 @@ struct SkewAxis {
   double sinAngle, cosAngle, angle;
   bool hasAxis;
   Vec3 axis;  // (0, 0, 0) when !hasAxis
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;
 };
 SkewAxis skewAxis(const Mat3& m);
 
@@ -61,7 +62,7 @@ SkewAxis skewAxis(const Mat3& m);
 struct So3Log {
   Vec3 rotvec;
   Mat3 hat;
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;
 };
 So3Log so3Log(const Mat3& m);
 
@@ -77,7 +78,7 @@ So3Log so3Log(const Mat3& m);
 struct AngularVelocity {
   Vec3 world, body;
   double angle;
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;
 };
 AngularVelocity angularVelocity(const Quat& q0, const Quat& q1, double dt);
 
@@ -96,7 +97,7 @@ AngularVelocity angularVelocity(const Quat& q0, const Quat& q1, double dt);
 struct SwingTwist {
   Quat swing, twist;
   double twistAngle, swingAngle;
-  std::vector<Warning> warnings;
+  std::vector<Message> warnings;
 };
 SwingTwist swingTwist(const Quat& q, const Vec3& axis);
 

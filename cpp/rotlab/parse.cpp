@@ -1,5 +1,7 @@
 #include "parse.hpp"
 
+#include "messages.gen.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -1015,8 +1017,8 @@ Result<T> eitherReading(std::string_view text, bool newlinesEndRows,
   if (read(a, value, true)) return Result<T>::of(value);
   Parser b(text, newlinesEndRows);
   if (read(b, value, false)) return Result<T>::of(value);
-  return Result<T>::fail(b.errorOffset() > a.errorOffset() ? b.error()
-                                                           : a.error());
+  return Result<T>::fail(msg::parseFailed("", "", b.errorOffset() > a.errorOffset() ? b.error()
+                                                           : a.error()));
 }
 
 }  // namespace
@@ -1024,7 +1026,7 @@ Result<T> eitherReading(std::string_view text, bool newlinesEndRows,
 Result<double> parseNumber(std::string_view text) {
   Parser parser(text, false);
   double value = 0;
-  if (!parser.number(value)) return Result<double>::fail(parser.error());
+  if (!parser.number(value)) return Result<double>::fail(msg::parseFailed("", "", parser.error()));
   return Result<double>::of(value);
 }
 
@@ -1032,7 +1034,7 @@ Result<double> parseAngle(std::string_view text, AngleUnit unit) {
   Parser parser(text, false);
   if (unit == AngleUnit::Deg) parser.plainTermsInDegrees();
   double value = 0;
-  if (!parser.number(value)) return Result<double>::fail(parser.error());
+  if (!parser.number(value)) return Result<double>::fail(msg::parseFailed("", "", parser.error()));
   if (unit == AngleUnit::Deg && !parser.sawUnit()) value = value / 180 * kPi;
   return Result<double>::of(value);
 }
@@ -1046,7 +1048,7 @@ Result<Vec3> parseVector(std::string_view text) {
   Parser parser(text, false);
   Vec3 value{};
   if (!parser.vector(value, first == Tok::LBracket))
-    return Result<Vec3>::fail(parser.error());
+    return Result<Vec3>::fail(msg::parseFailed("", "", parser.error()));
   return Result<Vec3>::of(value);
 }
 
@@ -1058,7 +1060,7 @@ Result<Mat3> parseMatrix(std::string_view text) {
     return eitherReading<Mat3>(text, true, read);
   Parser parser(text, true);
   Mat3 value{};
-  if (!parser.matrix(value, false)) return Result<Mat3>::fail(parser.error());
+  if (!parser.matrix(value, false)) return Result<Mat3>::fail(msg::parseFailed("", "", parser.error()));
   return Result<Mat3>::of(value);
 }
 

@@ -1,22 +1,23 @@
-// Result<T>: a value or a message for a person, never an exception.
+// Result<T>: a value or a Message, never an exception.
 //
 // Emscripten 3.1.6 leaks wasm stack and heap on every C++ exception that
 // reaches JavaScript, so the core reports failure by value; the JavaScript
-// wrapper turns a message into an Error.
+// wrapper turns the message's code and params into an Error.
 #pragma once
 
-#include <string>
 #include <utility>
+
+#include "message.hpp"
 
 namespace rotlab {
 
 template <typename T>
 struct Result {
   T value{};
-  std::string error;  // empty on success
+  Message error;  // code None on success
 
-  bool ok() const { return error.empty(); }
-  static Result fail(std::string message) {
+  bool ok() const { return error.code == Code::None; }
+  static Result fail(Message message) {
     Result r;
     r.error = std::move(message);
     return r;

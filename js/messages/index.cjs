@@ -1,0 +1,32 @@
+'use strict';
+// One catalogue of sentences, keyed by message code (wire/codes/*.cjs),
+// English and Chinese side by side, one file per subject. Node's Error and
+// warning `message`s are its English; the page renders the same templates
+// in the reader's language.
+const { fill, pick } = require('./format.cjs');
+
+const SUBJECTS = {
+  arguments: require('./arguments.cjs'),
+  analysis: require('./analysis.cjs'),
+  playground: require('./playground.cjs'),
+  text: require('./text.cjs'),
+};
+
+const LANGUAGES = ['en', 'zh'];
+
+// code → {template: {en, zh}, phrases}
+const CATALOGUE = {};
+for (const subject of Object.values(SUBJECTS))
+  for (const [code, template] of Object.entries(subject.templates))
+    CATALOGUE[code] = { template, phrases: subject.phrases || {} };
+
+// The sentence of a message {code, params} in `lang` (English where the
+// language has none); the code itself if the catalogue does not know it.
+function render(code, params, lang = 'en') {
+  const entry = CATALOGUE[code];
+  if (!entry) return code;
+  const template = entry.template[lang] || entry.template.en;
+  return fill(pick(template, params), params, lang, entry.phrases);
+}
+
+module.exports = { render, CATALOGUE, LANGUAGES };

@@ -1,0 +1,278 @@
+'use strict';
+// The JavaScript half of the wire (cpp/bindings/wire.hpp is the other):
+// how each argument kind is checked for its JavaScript shape and written
+// into io, how results, warnings and errors are read back. The functions
+// themselves are generated from wire/schema.cjs into wire.gen.cjs, straight
+// code with io offsets fixed, so that one call costs about what a wasm call
+// and the result object cost.
+//
+// Shapes are checked here (only JavaScript can tell an array from an
+// object); values — finiteness, zero quaternions, rotation-ness, names of
+// sequences — in C++, once, for every caller.
+
+const { CODES, TOKENS } = require('./wire.gen.cjs');
+const { render } = require('./messages/index.cjs');
+
+const RECEIVED = TOKENS.received;
+
+function received(v) {
+  if (v === null) return ['null', 0];
+  if (Array.isArray(v)) return ['array', v.length];
+  if (ArrayBuffer.isView(v)) return ['typed-array', v.length];
+  const t = typeof v;
+  if (RECEIVED.includes(t)) return [t, 0];
+  return ['other', 0];
+}
+
+// An Error with its code and params (contract v1.2), its message the
+// catalogue's English sentence.
+function rotlabError(code, params) {
+  const e = new Error(render(code, params, 'en'));
+  e.code = code;
+  e.params = params;
+  return e;
+}
+
+function wrongType(fn, argument, expected, v) {
+  const [what, length] = received(v);
+  return rotlabError('WRONG_TYPE', { function: fn, argument, expected, received: what, length });
+}
+
+const isList = (v, n) =>
+  (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
+
+// A message record read from io: its params by the code's schema entry.
+function paramsOf(code, numbers, texts) {
+  const params = {};
+  let n = 0;
+  let t = 0;
+  for (const [name, type] of code.params) {
+    const [base, list] = type.split(':');
+    if (base === 'text') params[name] = texts[t++];
+    else if (base === 'vec3') params[name] = [numbers[n++], numbers[n++], numbers[n++]];
+    else if (base === 'bool') params[name] = numbers[n++] !== 0;
+    else if (base === 'seq') params[name] = SEQ_NAMES[numbers[n++]];
+    else if (base === 'token') params[name] = TOKENS[list][numbers[n++]];
+    else params[name] = numbers[n++];
+  }
+  return params;
+}
+let SEQ_NAMES = null;
+
+// The module's exports themselves, not the glue's wrappers: in Emscripten
+// 3.1.6 Module._f is a wrapper that looks Module.asm's minified name up on
+// every call until its first call replaces it. The wrapper's source names
+// the export; where it cannot be read, the wrapper is used as it is.
+function rawExports(core) {
+  const out = {};
+  for (const key of Object.keys(core)) {
+    if (!key.startsWith('_rl_')) continue;
+    const m = /Module\["asm"\]\["(\w+)"\]/.exec(String(core[key]));
+    out[key] = (m && core.asm && typeof core.asm[m[1]] === 'function' && core.asm[m[1]]) || core[key];
+  }
+  return out;
+}
+
+function makeWire(core) {
+  SEQ_NAMES = require('./wire.gen.cjs').SEQUENCES;
+  const x = rawExports(core);
+  const B = x._rl_io() / 8;
+  const decoder = new TextDecoder();
+  const encoder = new TextEncoder();
+  let arena = x._rl_textArena(256);
+  let arenaSize = 256;
+  let used = 0;
+
+  // UTF-8 of s at the arena's next free byte: [address, length]. ASCII is
+  // copied directly; anything else through TextEncoder.
+  function putUtf8(s) {
+    const need = used + 3 * s.length;
+    if (need > arenaSize) {
+      arena = x._rl_textArena(need);
+      if (!arena) throw rotlabError('OUT_OF_RANGE', { function: 'rl', argument: 'text', value: s.length, min: 0, max: 1 << 28 });
+      arenaSize = need;
+    }
+    const u8 = core.HEAPU8;
+    const start = arena + used;
+    let i = 0;
+    for (; i < s.length; i++) {
+      const c = s.charCodeAt(i);
+      if (c >= 128) break;
+      u8[start + i] = c;
+    }
+    let length = i;
+    if (i < s.length) length = i + encoder.encodeInto(s.slice(i), u8.subarray(start + i, arena + arenaSize)).written;
+    used += length;
+    return [start, length];
+  }
+
+  function string(fn, argument, v) {
+    if (typeof v !== 'string') throw wrongType(fn, argument, 'string', v);
+    // A lone surrogate has no UTF-8 form; the conversion would merge it with
+    // the next character and shift every column in a parser message.
+    if (!v.isWellFormed()) throw rotlabError('BROKEN_TEXT', { function: fn, argument });
+    return v;
+  }
+
+  // The memory as doubles; a view is replaced (it reads as length 0) when
+  // the module's memory grows.
+  let f = core.HEAPF64;
+  const view = () => (f.length === 0 ? (f = core.HEAPF64) : f);
+
+  const w = {
+    view,
+    begin() {
+      used = 0;
+      view();
+    },
+    num(at, fn, argument, v) {
+      if (typeof v !== 'number') throw wrongType(fn, argument, 'number', v);
+      f[at] = v;
+    },
+    bool(at, fn, argument, v) {
+      if (typeof v !== 'boolean') throw wrongType(fn, argument, 'boolean', v);
+      f[at] = v ? 1 : 0;
+    },
+    vec3(at, fn, argument, v) {
+      if (!isList(v, 3)) throw wrongType(fn, argument, 'vector', v);
+      const v0 = v[0], v1 = v[1], v2 = v[2];
+      if (typeof v0 !== 'number' || typeof v1 !== 'number' || typeof v2 !== 'number') {
+        const i = [v0, v1, v2].findIndex((c) => typeof c !== 'number');
+        throw wrongType(fn, `${argument}[${i}]`, 'number', v[i]);
+      }
+      f[at] = v0;
+      f[at + 1] = v1;
+      f[at + 2] = v2;
+    },
+    quat(at, fn, argument, q) {
+      if (q === null || typeof q !== 'object' || Array.isArray(q)) throw wrongType(fn, argument, 'quaternion', q);
+      const qw = q.w, qx = q.x, qy = q.y, qz = q.z;
+      if (typeof qw !== 'number' || typeof qx !== 'number' || typeof qy !== 'number' || typeof qz !== 'number') {
+        // A typed array has no w, x, y, z: it is not a quaternion at all.
+        if (ArrayBuffer.isView(q)) throw wrongType(fn, argument, 'quaternion', q);
+        const k = ['w', 'x', 'y', 'z'].find((c) => typeof q[c] !== 'number');
+        throw wrongType(fn, `${argument}.${k}`, 'number', q[k]);
+      }
+      f[at] = qw;
+      f[at + 1] = qx;
+      f[at + 2] = qy;
+      f[at + 3] = qz;
+    },
+    mat3(at, fn, argument, m) {
+      if (!isList(m, 3)) throw wrongType(fn, argument, 'matrix', m);
+      for (let i = 0; i < 3; i++) {
+        const row = m[i];
+        if (!isList(row, 3)) throw wrongType(fn, `${argument}[${i}]`, 'row', row);
+        w.vec3(at + 3 * i, fn, `${argument}[${i}]`, row);
+      }
+    },
+    // A name of a list: its wire number, or -1 and the string for the core
+    // to say what is wrong with it.
+    choice(at, names, fn, argument, v) {
+      const i = names.get(v);
+      if (i !== undefined) {
+        f[at] = i;
+        return;
+      }
+      const [p, n] = putUtf8(string(fn, argument, v));
+      const g = view();
+      g[at] = -1;
+      g[at + 1] = p;
+      g[at + 2] = n;
+    },
+    text(at, fn, argument, v) {
+      const [p, n] = putUtf8(string(fn, argument, v));
+      const g = view();
+      g[at] = p;
+      g[at + 1] = n;
+    },
+    // An option without a default: presence, then the value.
+    optional(at, fn, argument, v) {
+      if (v === undefined) {
+        f[at] = 0;
+        return;
+      }
+      w.num(at + 1, fn, argument, v);
+      f[at] = 1;
+    },
+    options(fn, argument, v) {
+      if (v === undefined) return {};
+      if (v === null || typeof v !== 'object' || Array.isArray(v) || ArrayBuffer.isView(v))
+        throw wrongType(fn, argument, 'options', v);
+      return v;
+    },
+    input: (at, fn, argument, v) => writeInput(w, at, fn, argument, v),
+    warnings(at) {
+      const out = [];
+      let p = at + 1;
+      for (let i = 0; i < f[at]; i++) {
+        const code = CODES[f[p]];
+        const count = f[p + 1];
+        const params = paramsOf(code, f.subarray(p + 2, p + 2 + count), []);
+        out.push({ code: code.name, params, message: render(code.name, params, 'en') });
+        p += 2 + count;
+      }
+      return out;
+    },
+    list(address, n, stride, read) {
+      const out = new Array(n);
+      for (let i = 0, p = address / 8; i < n; i++, p += stride) out[i] = read(w, f, p);
+      return out;
+    },
+    // The Error of a failed call, from the record wire::fail wrote.
+    failure() {
+      view();
+      const code = CODES[f[B]];
+      const count = f[B + 1];
+      const numbers = Array.from(f.subarray(B + 2, B + 2 + count));
+      const texts = [];
+      const u8 = core.HEAPU8;
+      for (let i = 0, p = B + 3 + count; i < f[B + 2 + count]; i++, p += 2)
+        texts.push(decoder.decode(u8.subarray(f[p], f[p] + f[p + 1])));
+      return rotlabError(code.name, paramsOf(code, numbers, texts));
+    },
+  };
+  return { w, x, B, rotlabError, wrongType };
+}
+
+const INPUT_KINDS = ['matrix', 'quat', 'euler', 'axisAngle', 'rotvec'];
+
+// analyze's input: {matrix} | {quat} | {euler: {seq, angles}} |
+// {axisAngle: {axis, angle}} | {rotvec}, as wire::Reader::input reads it.
+function writeInput(w, at, fn, argument, input) {
+  if (input === null || typeof input !== 'object' || Array.isArray(input) || ArrayBuffer.isView(input))
+    throw wrongType(fn, argument, 'input', input);
+  const keys = Object.keys(input);
+  const unknown = keys.find((k) => !INPUT_KINDS.includes(k));
+  if (unknown !== undefined) throw rotlabError('INPUT_UNKNOWN_KEY', { function: fn, argument, key: unknown });
+  if (keys.length !== 1) throw rotlabError('INPUT_KEY_COUNT', { function: fn, argument, count: keys.length });
+  const kind = keys[0];
+  const value = input[kind];
+  const name = `${argument}.${kind}`;
+  w.view()[at] = INPUT_KINDS.indexOf(kind);
+  let seq = 'XYZ';
+  if (kind === 'matrix') w.mat3(at + 1, fn, name, value);
+  else if (kind === 'quat') w.quat(at + 1, fn, name, value);
+  else if (kind === 'rotvec') w.vec3(at + 1, fn, name, value);
+  else {
+    if (value === null || typeof value !== 'object' || Array.isArray(value)) throw wrongType(fn, name, 'object', value);
+    if (kind === 'euler') {
+      seq = value.seq;
+      w.vec3(at + 1, fn, `${name}.angles`, value.angles);
+    } else {
+      w.vec3(at + 1, fn, `${name}.axis`, value.axis);
+      w.num(at + 4, fn, `${name}.angle`, value.angle);
+    }
+  }
+  w.choice(at + 10, SEQUENCE_INDEX(), fn, `${name}.seq`, seq);
+}
+let sequenceIndex = null;
+function SEQUENCE_INDEX() {
+  if (!sequenceIndex) {
+    const { SEQUENCES } = require('./wire.gen.cjs');
+    sequenceIndex = new Map(SEQUENCES.map((s, i) => [s, i]));
+  }
+  return sequenceIndex;
+}
+
+module.exports = { makeWire, rotlabError, wrongType };
