@@ -34,8 +34,10 @@ void check(bool condition) {
 template <typename T>
 void checkMessage(const Result<T>& r) {
   if (r.ok()) return;
-  check(isValidUtf8(r.error));
-  check(!mentionsNonFinite(r.error));
+  for (const std::string& text : r.error.texts()) {
+    check(isValidUtf8(text));
+    check(!mentionsNonFinite(text));
+  }
 }
 
 }  // namespace

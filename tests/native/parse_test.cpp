@@ -1,5 +1,6 @@
 // Text input (contract v1, "Text input"): what a person types into the page.
 #include "rotlab/parse.hpp"
+#include "message.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,10 +41,14 @@ Mat3 matrix(std::string_view text) {
   return r.value;
 }
 
+// The parser's sentence, carried as the detail of PARSE_FAILED while its
+// errors become codes (transitional).
+std::string detail(const rotlab::Message& m) { return m.texts().size() > 2 ? m.texts()[2] : ""; }
+
 template <typename T>
 std::string errorOf(const Result<T>& r, std::string_view text) {
   EXPECT_FALSE(r.ok()) << "'" << text << "' parsed, but should not";
-  return r.error;
+  return detail(r.error);
 }
 std::string numberError(std::string_view text) {
   return errorOf(parseNumber(text), text);
@@ -221,7 +226,7 @@ TEST(ParseAngle, WithoutASuffixTheWholeValueIsInTheUnit) {
 TEST(ParseAngle, ReportsErrorsLikeParseNumber) {
   const Result<double> r = parseAngle("90 +", AngleUnit::Deg);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(contains(r.error, "column 5")) << r.error;
+  EXPECT_TRUE(contains(detail(r.error), "column 5")) << r.error;
   EXPECT_FALSE(parseAngle("", AngleUnit::Rad).ok());
   EXPECT_FALSE(parseAngle("1e400", AngleUnit::Deg).ok());
 }
@@ -574,8 +579,8 @@ TEST(ParseErrors, EveryMessageIsFitForAStudent) {
                                         std::string(300, '-') + "1"};
   for (const std::string& text : bad) {
     const std::string messages[] = {
-        parseNumber(text).error, parseVector(text).error,
-        parseMatrix(text).error, parseAngle(text, AngleUnit::Deg).error};
+        detail(parseNumber(text).error), detail(parseVector(text).error),
+        detail(parseMatrix(text).error), detail(parseAngle(text, AngleUnit::Deg).error)};
     for (const std::string& m : messages) {
       if (m.empty()) continue;  // that reading accepted it
       EXPECT_FALSE(mentionsNonFinite(m)) << m;
@@ -639,7 +644,8 @@ TEST(ParseHostile, RandomBytesAlwaysGiveAResult) {
     const Result<double> a = parseNumber(text);
     const Result<Vec3> v = parseVector(text);
     const Result<Mat3> m = parseMatrix(text);
-    for (const std::string* e : {&a.error, &v.error, &m.error}) {
+    const std::string ea = detail(a.error), ev = detail(v.error), em = detail(m.error);
+    for (const std::string* e : {&ea, &ev, &em}) {
       EXPECT_TRUE(isValidUtf8(*e));
       EXPECT_FALSE(mentionsNonFinite(*e)) << *e;
     }
@@ -675,7 +681,8 @@ TEST(ParseHostile, RandomExpressionsGiveFiniteValuesOrMessages) {
     for (int i = 0; i < 3 && m.ok(); ++i)
       for (int j = 0; j < 3; ++j)
         EXPECT_TRUE(std::isfinite(at(m.value, i, j))) << text;
-    for (const std::string* e : {&a.error, &v.error, &m.error})
+    const std::string ea = detail(a.error), ev = detail(v.error), em = detail(m.error);
+    for (const std::string* e : {&ea, &ev, &em})
       EXPECT_FALSE(mentionsNonFinite(*e)) << text << ": " << *e;
   }
 }
