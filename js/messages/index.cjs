@@ -20,13 +20,19 @@ for (const subject of Object.values(SUBJECTS))
   for (const [code, template] of Object.entries(subject.templates))
     CATALOGUE[code] = { template, phrases: subject.phrases || {} };
 
+// The function's name that starts an Error's sentence ("quatFromMatrix: ");
+// a page leaves it out, a student did not call the function.
+const FUNCTION_PREFIX = /^\{function\}(: |：)/;
+
 // The sentence of a message {code, params} in `lang` (English where the
 // language has none); the code itself if the catalogue does not know it.
-function render(code, params, lang = 'en') {
+// options.withFunction false: without the leading function name.
+function render(code, params, lang = 'en', options = {}) {
   const entry = CATALOGUE[code];
   if (!entry) return code;
-  const template = entry.template[lang] || entry.template.en;
-  return fill(pick(template, params), params, lang, entry.phrases);
+  let text = pick(entry.template[lang] || entry.template.en, params);
+  if (options.withFunction === false) text = text.replace(FUNCTION_PREFIX, '');
+  return fill(text, params, lang, entry.phrases);
 }
 
 module.exports = { render, CATALOGUE, LANGUAGES };

@@ -80,8 +80,7 @@ export function field(label, { value = '', size = 8, className = 'field', inputm
 // The message of an API error, without the function prefix a student does
 // not need, in the language of t (lib/i18n.js translator; English without).
 export function errorText(e, t) {
-  const m = e && e.message ? String(e.message) : String(e);
-  return translateMessage(m.replace(/^[a-zA-Z]+: /, ''), t);
+  return translateMessage(e, t);
 }
 
 // The parsed values of fields, or null after marking every field that does
