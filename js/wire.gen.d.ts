@@ -141,46 +141,63 @@ export type Message = { [C in MessageCode]: { code: C; params: MessageParams[C];
 
 export interface WireFunctions {
   matrixFromQuat(q: Quat): Mat3;
+  /** m must be a rotation (‖mᵀm − I‖_F ≤ 1e-6, det > 0); the result has w ≥ 0. */
   quatFromMatrix(m: Mat3): Quat;
   matrixFromEuler(seq: Seq, angles: Vec3): Mat3;
+  /** First and third angle in (−π, π]; second in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler); gimbalLock within 1e-7 rad of lock (contract v1.2: the angles still reproduce the rotation, the third is 0 only at lock to working precision). */
   eulerFromMatrix(m: Mat3, seq: Seq): WireEuler;
   quatFromEuler(seq: Seq, angles: Vec3): Quat;
+  /** As eulerFromMatrix. */
   eulerFromQuat(q: Quat, seq: Seq): WireEuler;
   matrixFromAxisAngle(axis: Vec3, angle: number): Mat3;
   axisAngleFromMatrix(m: Mat3): WireAxisAngle;
   quatFromAxisAngle(axis: Vec3, angle: number): Quat;
   axisAngleFromQuat(q: Quat): WireAxisAngle;
   quatFromRotvec(v: Vec3): Quat;
+  /** Length in [0, π]. */
   rotvecFromQuat(q: Quat): Vec3;
   matrixFromRotvec(v: Vec3): Mat3;
   rotvecFromMatrix(m: Mat3): Vec3;
   rotateVector(q: Quat, v: Vec3): Vec3;
+  /** a b: b applied first, then a. Raw quaternions. */
   quatMultiply(a: Quat, b: Quat): Quat;
   quatConjugate(q: Quat): Quat;
+  /** q* / |q|² for any non-zero q. */
   quatInverse(q: Quat): Quat;
   quatNormalize(q: Quat): Quat;
+  /** The minimal rotation taking direction a to direction b; a half turn for opposite directions. */
   rotationBetween(a: Vec3, b: Vec3): Quat;
   rodrigues(axis: Vec3, angle: number, v: Vec3): Vec3;
+  /** Any finite 3×3. */
   checkMatrix(m: Mat3): WireCheck;
+  /** The rotation closest to m in the Frobenius norm (det +1, also when det m ≤ 0). */
   nearestRotation(m: Mat3): Mat3;
+  /** Shorter arc, constant angular speed. */
   slerp(q0: Quat, q1: Quat, t: number): Quat;
   nlerp(q0: Quat, q1: Quat, t: number): Quat;
+  /** options.arc 'longer' sends the quaternion methods and the rotation-vector offset the long way round. */
   interpolate(method: Method, q0: Quat, q1: Quat, t: number, seq?: Seq, options?: { arc?: 'shorter' | 'longer' }): WireInterpolated;
   parseNumber(text: string, options?: { unit?: AngleUnit }): number;
   parseVector(text: string, options?: { unit?: AngleUnit }): Vec3;
   parseMatrix(text: string, options?: { unit?: AngleUnit }): Mat3;
+  /** unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians. */
   parseAngle(text: string, unit: AngleUnit): number;
+  /** options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2). */
   analyze(input: AnalysisInput, options?: { seq?: Seq; digits?: number }): WireAnalysis;
 }
 export interface WirePlayground {
+  /** samples evenly spaced t in [0, 1] (default 121, an integer from 2 to 100000); seq the Euler sequence of euler-lerp (default 'XYZ'); longerArc (default false) sends the quaternion methods and the rotation-vector offset the long way round; point (default [1, 0, 0]) is turned by each sample. */
   interpolationCurve(method: Method, q0: Quat, q1: Quat, options?: { samples?: number; seq?: Seq; longerArc?: boolean; point?: Vec3 }): WireCurveSample[];
   rodriguesSteps(axis: Vec3, angle: number, v: Vec3): WireSteps;
   objectToWorld(r: Quat, t: Vec3, p: Vec3): Vec3;
   worldToObject(r: Quat, t: Vec3, p: Vec3): Vec3;
   vectorInfo(a: Vec3, b: Vec3): WireVectorInfo;
   skewAxis(m: Mat3): WireSkewAxis;
+  /** exp of the pure quaternion (0, v): (cos|v|, sin|v| v/|v|); exactly {w: 1, x: 0, y: 0, z: 0} at v = 0. */
   quatExp(v: Vec3): Quat;
+  /** The vector part of log(q/|q|), of q as given (not of its w ≥ 0 representative): length in [0, π], half the rotation angle. */
   quatLog(q: Quat): Vec3;
+  /** exp: so(3) → SO(3), Rodrigues; the same as matrixFromRotvec. */
   so3Exp(r: Vec3): Mat3;
   so3Log(m: Mat3): WireSo3Log;
   angularVelocity(q0: Quat, q1: Quat, dt: number): WireAngularVelocity;

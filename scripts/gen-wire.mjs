@@ -432,7 +432,8 @@ function tsSource(codeSpec) {
       }
       return `${n}${dflt === undefined ? '' : '?'}: ${TS_ARG[kind]}`;
     });
-    return `  ${name}(${params.join(', ')}): ${tsResult(fn.result)};`;
+    const doc = fn.doc ? `  /** ${fn.doc} */\n` : '';
+    return `${doc}  ${name}(${params.join(', ')}): ${tsResult(fn.result)};`;
   };
   lines.push('', 'export interface WireFunctions {', ...Object.entries(schema.functions).map(fnType), '}');
   lines.push('export interface WirePlayground {', ...Object.entries(schema.playground).map(fnType), '}', '');

@@ -84,6 +84,7 @@ module.exports = {
       },
     },
     vectorInfo: {
+      doc: 'Any finite a, b (zero allowed, with the warning ZERO_VECTOR); crossNorm is ‖a × b‖.',
       cpp: 'VectorInfo',
       fields: {
         dot: 'num',
@@ -98,6 +99,7 @@ module.exports = {
       },
     },
     skewAxis: {
+      doc: 'The axis and angle read off R − Rᵀ and the trace; m any finite matrix (MATRIX_NOT_ROTATION warns, no error).',
       cpp: 'SkewAxis',
       fields: {
         skew: 'mat3',
@@ -109,49 +111,53 @@ module.exports = {
         warnings: 'warnings',
       },
     },
-    so3Log: { cpp: 'So3Log', fields: { rotvec: 'vec3', hat: 'mat3', warnings: 'warnings' } },
+    so3Log: {
+      doc: 'log of a rotation matrix (m must be one): rotvec of length in [0, π] and hat = [rotvec]×.', cpp: 'So3Log', fields: { rotvec: 'vec3', hat: 'mat3', warnings: 'warnings' } },
     angularVelocity: {
+      doc: 'The constant angular velocity turning q0 into q1 in time dt (finite, > 0), along the shorter arc.',
       cpp: 'AngularVelocity',
       fields: { world: 'vec3', body: 'vec3', angle: 'num', warnings: 'warnings' },
     },
     swingTwist: {
+      doc: 'q/|q| = swing twist, twist about axis (non-zero), swing about an axis perpendicular to it.',
       cpp: 'SwingTwist',
       fields: { swing: 'quat', twist: 'quat', twistAngle: 'num', swingAngle: 'num', warnings: 'warnings' },
     },
-    rotvecLerp: { cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3' } },
+    rotvecLerp: {
+      doc: "The lecture's two ways of interpolating rotation vectors, at t.", cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3' } },
   },
 
   // Contract v1.2, in the order of ../shared/api.md.
   functions: {
     matrixFromQuat: { args: [['q', 'quat']], result: 'mat3' },
-    quatFromMatrix: { args: [['m', 'mat3']], result: 'quat' },
+    quatFromMatrix: { doc: 'm must be a rotation (‖mᵀm − I‖_F ≤ 1e-6, det > 0); the result has w ≥ 0.', args: [['m', 'mat3']], result: 'quat' },
     matrixFromEuler: { args: [['seq', 'seq'], ['angles', 'vec3']], result: 'mat3' },
-    eulerFromMatrix: { args: [['m', 'mat3'], ['seq', 'seq']], result: 'euler' },
+    eulerFromMatrix: { doc: 'First and third angle in (−π, π]; second in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler); gimbalLock within 1e-7 rad of lock (contract v1.2: the angles still reproduce the rotation, the third is 0 only at lock to working precision).', args: [['m', 'mat3'], ['seq', 'seq']], result: 'euler' },
     quatFromEuler: { args: [['seq', 'seq'], ['angles', 'vec3']], result: 'quat' },
-    eulerFromQuat: { args: [['q', 'quat'], ['seq', 'seq']], result: 'euler' },
+    eulerFromQuat: { doc: 'As eulerFromMatrix.', args: [['q', 'quat'], ['seq', 'seq']], result: 'euler' },
     matrixFromAxisAngle: { args: [['axis', 'vec3'], ['angle', 'num']], result: 'mat3' },
     axisAngleFromMatrix: { args: [['m', 'mat3']], result: 'axisAngle' },
     quatFromAxisAngle: { args: [['axis', 'vec3'], ['angle', 'num']], result: 'quat' },
     axisAngleFromQuat: { args: [['q', 'quat']], result: 'axisAngle' },
     quatFromRotvec: { args: [['v', 'vec3']], result: 'quat' },
-    rotvecFromQuat: { args: [['q', 'quat']], result: 'vec3' },
+    rotvecFromQuat: { doc: 'Length in [0, π].', args: [['q', 'quat']], result: 'vec3' },
     matrixFromRotvec: { args: [['v', 'vec3']], result: 'mat3' },
     rotvecFromMatrix: { args: [['m', 'mat3']], result: 'vec3' },
 
     rotateVector: { args: [['q', 'quat'], ['v', 'vec3']], result: 'vec3' },
-    quatMultiply: { args: [['a', 'quat'], ['b', 'quat']], result: 'quat' },
+    quatMultiply: { doc: 'a b: b applied first, then a. Raw quaternions.', args: [['a', 'quat'], ['b', 'quat']], result: 'quat' },
     quatConjugate: { args: [['q', 'quat']], result: 'quat' },
-    quatInverse: { args: [['q', 'quat']], result: 'quat' },
+    quatInverse: { doc: 'q* / |q|² for any non-zero q.', args: [['q', 'quat']], result: 'quat' },
     quatNormalize: { args: [['q', 'quat']], result: 'quat' },
-    rotationBetween: { args: [['a', 'vec3'], ['b', 'vec3']], result: 'quat' },
+    rotationBetween: { doc: 'The minimal rotation taking direction a to direction b; a half turn for opposite directions.', args: [['a', 'vec3'], ['b', 'vec3']], result: 'quat' },
     rodrigues: { args: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3']], result: 'vec3' },
 
-    checkMatrix: { args: [['m', 'mat3']], result: 'check' },
-    nearestRotation: { args: [['m', 'mat3']], result: 'mat3' },
+    checkMatrix: { doc: 'Any finite 3×3.', args: [['m', 'mat3']], result: 'check' },
+    nearestRotation: { doc: 'The rotation closest to m in the Frobenius norm (det +1, also when det m ≤ 0).', args: [['m', 'mat3']], result: 'mat3' },
 
-    slerp: { args: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num']], result: 'quat' },
+    slerp: { doc: 'Shorter arc, constant angular speed.', args: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num']], result: 'quat' },
     nlerp: { args: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num']], result: 'quat' },
-    interpolate: {
+    interpolate: { doc: "options.arc 'longer' sends the quaternion methods and the rotation-vector offset the long way round.",
       args: [
         ['method', 'method'],
         ['q0', 'quat'],
@@ -166,9 +172,9 @@ module.exports = {
     parseNumber: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'num' },
     parseVector: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'vec3' },
     parseMatrix: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'mat3' },
-    parseAngle: { args: [['text', 'text'], ['unit', 'unit']], result: 'num' },
+    parseAngle: { doc: 'unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians.', args: [['text', 'text'], ['unit', 'unit']], result: 'num' },
 
-    analyze: {
+    analyze: { doc: 'options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2).',
       args: [['input', 'input'], ['options', { seq: ['seq', 'XYZ'], digits: ['num'] }]],
       result: 'analysis',
     },
@@ -177,6 +183,7 @@ module.exports = {
   // rl.playground: what the page's widgets need beyond the contract.
   playground: {
     interpolationCurve: {
+      doc: "samples evenly spaced t in [0, 1] (default 121, an integer from 2 to 100000); seq the Euler sequence of euler-lerp (default 'XYZ'); longerArc (default false) sends the quaternion methods and the rotation-vector offset the long way round; point (default [1, 0, 0]) is turned by each sample.",
       args: [
         ['method', 'method'],
         ['q0', 'quat'],
@@ -190,9 +197,12 @@ module.exports = {
     worldToObject: { args: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3']], result: 'vec3' },
     vectorInfo: { args: [['a', 'vec3'], ['b', 'vec3']], result: 'vectorInfo' },
     skewAxis: { args: [['m', 'mat3']], result: 'skewAxis' },
-    quatExp: { args: [['v', 'vec3']], result: 'quat' },
-    quatLog: { args: [['q', 'quat']], result: 'vec3' },
-    so3Exp: { args: [['r', 'vec3']], result: 'mat3' },
+    quatExp: {
+      doc: 'exp of the pure quaternion (0, v): (cos|v|, sin|v| v/|v|); exactly {w: 1, x: 0, y: 0, z: 0} at v = 0.', args: [['v', 'vec3']], result: 'quat' },
+    quatLog: {
+      doc: 'The vector part of log(q/|q|), of q as given (not of its w ≥ 0 representative): length in [0, π], half the rotation angle.', args: [['q', 'quat']], result: 'vec3' },
+    so3Exp: {
+      doc: 'exp: so(3) → SO(3), Rodrigues; the same as matrixFromRotvec.', args: [['r', 'vec3']], result: 'mat3' },
     so3Log: { args: [['m', 'mat3']], result: 'so3Log' },
     angularVelocity: { args: [['q0', 'quat'], ['q1', 'quat'], ['dt', 'num']], result: 'angularVelocity' },
     swingTwist: { args: [['q', 'quat'], ['axis', 'vec3']], result: 'swingTwist' },
