@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "expect.hpp"
+#include "message.hpp"
 #include "rotlab/matrix.hpp"
 #include "rotlab/quaternion.hpp"
 
@@ -59,7 +60,7 @@ RotationInput rotvecInput(const Vec3& v) {
 
 std::vector<std::string> codes(const Analysis& a) {
   std::vector<std::string> c;
-  for (const auto& w : a.warnings) c.push_back(w.code);
+  for (const auto& w : a.warnings) c.emplace_back(rotlab::codeName(w.code));
   return c;
 }
 bool has(const Analysis& a, const std::string& code) {
@@ -72,6 +73,35 @@ std::string list(const Analysis& a) {
   return "[" + s + "]";
 }
 
+// A warning carries what its sentence quotes (wire/codes/analysis.cjs): its
+// params in number, none of them NaN (the sentences would write a NaN as "a
+// value too large to show"), and every one finite but the two that may be
+// beyond the double range: NOT_ORTHOGONAL's ||m^T m - I|| and REFLECTION's
+// determinant, of matrices with huge entries.
+int paramCount(rotlab::Code c) {
+  using rotlab::Code;
+  switch (c) {
+    case Code::GIMBAL_LOCK: return 11;  // seq, distance, tolerance, second, angles (3), other (3), sum, exact
+    case Code::NEAR_GIMBAL_LOCK: return 5;
+    case Code::AXIS_UNDEFINED:
+    case Code::AXIS_SIGN_AMBIGUOUS:
+    case Code::NOT_ORTHOGONAL:
+    case Code::NOT_UNIT: return 2;
+    case Code::ROUNDED_ROTATION: return 3;
+    case Code::REFLECTION: return 1;
+    default: return -1;  // not a warning of analyze
+  }
+}
+void expectWellFormed(const rotlab::Message& w) {
+  EXPECT_EQ(w.count(), paramCount(w.code)) << w;
+  EXPECT_TRUE(w.texts().empty()) << w;
+  for (int i = 0; i < w.count(); ++i) {
+    EXPECT_FALSE(std::isnan(w.number(i))) << w;
+    const bool mayOverflow = (w.code == rotlab::Code::NOT_ORTHOGONAL && i == 0) || w.code == rotlab::Code::REFLECTION;
+    if (!mayOverflow) EXPECT_TRUE(std::isfinite(w.number(i))) << i << ": " << w;
+  }
+}
+
 // Every representation in the analysis is the same rotation, r, to 1e-15.
 void expectConsistent(const Analysis& a, const ref::M3& r, const std::string& what) {
   EXPECT_LE(maxDiff(a.matrix, r), 1e-15) << what;
@@ -82,10 +112,7 @@ void expectConsistent(const Analysis& a, const ref::M3& r, const std::string& wh
   EXPECT_LE(maxDiff(ref::round(ref::matrixFromEuler(ref::seq(a.seq.name()), e)), r), 1e-15 + lockSlack) << what;
   EXPECT_LE(maxDiff(rotlab::matrixFromAxisAngle(a.axisAngle.axis, a.axisAngle.angle), r), 1e-15) << what;
   EXPECT_LE(maxDiff(a.rotvec, a.axisAngle.angle * a.axisAngle.axis), 1e-15) << what;
-  for (const auto& w : a.warnings) {
-    EXPECT_FALSE(w.message.empty()) << w.code;
-    EXPECT_FALSE(expect::mentionsNonFinite(w.message)) << w.message;
-  }
+  for (const auto& w : a.warnings) expectWellFormed(w);
 }
 
 // ---- every form of one rotation -----------------------------------------------------
@@ -241,12 +268,29 @@ TEST(Analyze, WarnsAboutAQuaternionThatIsNotUnitAndNormalisesIt) {
   EXPECT_FALSE(has(rotlab::analyze(axisAngleInput(Vec3(0, 0, 5), 1), seqOf("XYZ")), "NOT_UNIT"));
 }
 
-TEST(Analyze, MessagesNeverSayNanOrInfinity) {
-  // Entries at the ends of the double range make ||m^T m - I|| overflow.
+TEST(Analyze, WarningsOfHugeMatricesCarryNumbersNotNaN) {
+  // Entries at the ends of the double range make ||m^T m - I|| overflow: the
+  // warning carries it as +Infinity (which the sentence writes in words),
+  // never as NaN, with the tolerance it exceeds.
   const Mat3 huge = 1e300 * rows({{1, 2, 0}, {0, 1, 3}, {1, 0, 1}});
   const Analysis a = rotlab::analyze(matrixInput(huge), seqOf("XYZ"));
   EXPECT_TRUE(has(a, "NOT_ORTHOGONAL")) << list(a);
-  for (const auto& w : a.warnings) EXPECT_FALSE(expect::mentionsNonFinite(w.message)) << w.message;
+  for (const auto& w : a.warnings) {
+    expectWellFormed(w);
+    if (w.code == rotlab::Code::NOT_ORTHOGONAL) {
+      EXPECT_EQ(w.number(0), rotlab::checkMatrix(huge).orthogonalityError) << w;
+      EXPECT_GT(w.number(0), w.number(1)) << w;
+      EXPECT_EQ(w.number(1), 1e-6) << w;
+    }
+  }
+  // A huge reflection: the determinant beyond range is -Infinity, not NaN.
+  const Mat3 mirror = 1e300 * rows({{1, 0, 0}, {0, 1, 0}, {0, 0, -1}});
+  const Analysis b = rotlab::analyze(matrixInput(mirror), seqOf("XYZ"));
+  ASSERT_TRUE(has(b, "REFLECTION")) << list(b);
+  for (const auto& w : b.warnings) {
+    expectWellFormed(w);
+    if (w.code == rotlab::Code::REFLECTION) EXPECT_EQ(w.number(0), -INFINITY) << w;
+  }
   EXPECT_LE(expect::orthogonalityError(a.matrix), 2e-15);
 }
 

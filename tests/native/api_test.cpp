@@ -1,9 +1,10 @@
 // api/api.hpp: the validated layer. Every function rejects what the contract
 // calls bad input (NaN, +-Infinity, a zero quaternion, a zero axis or
 // vector where a direction is needed, a matrix that is not a rotation or is
-// a reflection, an unknown sequence or method) with a message that names the
-// function and the argument and never says NaN or Infinity; and accepts
-// everything else. (The text parsers are tested in parse_test.cpp.)
+// a reflection, an unknown sequence or method) with a message whose code says
+// what is wrong and whose params name the function and the argument, with
+// numbers (never NaN) for what its sentence quotes; and accepts everything
+// else. (The text parsers are tested in parse_test.cpp.)
 #include "api/api.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <limits>
 
 #include "expect.hpp"
+#include "message.hpp"
 #include "rotlab/quaternion.hpp"
 
 namespace {
@@ -20,7 +22,10 @@ namespace {
 namespace api = rotlab::api;
 using expect::maxDiff;
 using expect::rows;
+using expect::describe;
+using rotlab::Code;
 using rotlab::Mat3;
+using rotlab::Message;
 using rotlab::Quat;
 using rotlab::RotationInput;
 using rotlab::Vec3;
@@ -50,12 +55,12 @@ struct Param {
 struct Function {
   std::string name;
   std::vector<Param> params;
-  std::function<std::string(const Args&)> call;  // the error, "" on success
+  std::function<Message(const Args&)> call;  // the error, code None on success
 };
 
 template <typename T>
-std::string error(const rotlab::Result<T>& r) {
-  return r.ok() ? "" : (r.error.empty() ? "(empty message)" : r.error);
+Message error(const rotlab::Result<T>& r) {
+  return r.error;
 }
 
 RotationInput input(RotationInput::Kind kind, const Args& a) {
@@ -114,7 +119,7 @@ std::vector<Function> functions() {
        {method, q0, q1, t, seq},
        [](const Args& a) { return error(api::interpolate(a.method, a.q0, a.q1, a.x, a.seq)); }},
       {"interpolationCurve",
-       {method, q0, q1, seq, {Slot::V0, "point", Need::Finite}},
+       {method, q0, q1, {Slot::Seq, "options.seq", Need::Name}, {Slot::V0, "options.point", Need::Finite}},
        [](const Args& a) { return error(api::interpolationCurve(a.method, a.q0, a.q1, 5, a.seq, false, a.v0)); }},
       {"rodriguesSteps",
        {axis, angle, {Slot::V1, "v", Need::Finite}},
@@ -152,11 +157,16 @@ std::string rowName(const Function& f) {
   return "analyze" + kind;
 }
 
-// The corruptions of one argument, each with what the message must name.
+// The corruptions of one argument, each with the message it must give: its
+// code, and its texts after the function's name (the argument's name, and a
+// value as typed). Its numbers are checked by `numbers`, given the message
+// and the corrupted arguments; without it the message must carry none.
 struct Corruption {
-  std::string what;     // for the failure message
-  std::string mention;  // what the error message must contain
+  std::string what;  // for the failure message
+  Code code;
+  std::vector<std::string> texts;
   std::function<void(Args&)> apply;
+  std::function<void(const Message&, const Args&)> numbers = nullptr;
 };
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
@@ -171,7 +181,7 @@ std::vector<Corruption> nonFinite(const Param& p) {
       case Slot::Q1:
         for (int c = 0; c < 4; ++c) {
           const std::string comp = std::string(1, "wxyz"[c]);
-          out.push_back({n + "." + comp + " = " + b, n + "." + comp, [=](Args& a) {
+          out.push_back({n + "." + comp + " = " + b, Code::NOT_FINITE, {n + "." + comp}, [=](Args& a) {
                            Quat& q = p.slot == Slot::Q0 ? a.q0 : a.q1;
                            (c == 0 ? q.w : c == 1 ? q.x : c == 2 ? q.y : q.z) = bad;
                          }});
@@ -181,7 +191,8 @@ std::vector<Corruption> nonFinite(const Param& p) {
       case Slot::V1:
         for (int i = 0; i < 3; ++i) {
           const std::string e = n + "[" + std::to_string(i) + "]";
-          out.push_back({e + " = " + b, e, [=](Args& a) { (p.slot == Slot::V0 ? a.v0 : a.v1)[i] = bad; }});
+          out.push_back(
+              {e + " = " + b, Code::NOT_FINITE, {e}, [=](Args& a) { (p.slot == Slot::V0 ? a.v0 : a.v1)[i] = bad; }});
         }
         break;
       case Slot::M:
@@ -189,11 +200,11 @@ std::vector<Corruption> nonFinite(const Param& p) {
           for (int j = 0; j < 3; ++j) {
             // Row-major naming: m[i][j] is row i, column j.
             const std::string e = n + "[" + std::to_string(i) + "][" + std::to_string(j) + "]";
-            out.push_back({e + " = " + b, e, [=](Args& a) { rotlab::at(a.m, i, j) = bad; }});
+            out.push_back({e + " = " + b, Code::NOT_FINITE, {e}, [=](Args& a) { rotlab::at(a.m, i, j) = bad; }});
           }
         break;
       case Slot::X:
-        out.push_back({n + " = " + b, n, [=](Args& a) { a.x = bad; }});
+        out.push_back({n + " = " + b, Code::NOT_FINITE, {n}, [=](Args& a) { a.x = bad; }});
         break;
       default:
         break;
@@ -209,22 +220,27 @@ class ApiValidation : public ::testing::TestWithParam<Function> {
   void expectRejected(const Corruption& c) {
     Args a;
     c.apply(a);
-    const std::string e = f.call(a);
-    ASSERT_FALSE(e.empty()) << f.name << " accepted " << c.what;
-    EXPECT_EQ(e.rfind(f.name + ": ", 0), 0u)
-        << "for " << c.what << " the message does not start with the function: " << e;
-    EXPECT_NE(e.find(c.mention), std::string::npos)
-        << "for " << c.what << " the message does not name " << c.mention << ": " << e;
-    EXPECT_FALSE(expect::mentionsNonFinite(e)) << "for " << c.what << ": " << e;
+    const Message e = f.call(a);
+    ASSERT_TRUE(e) << f.name << " accepted " << c.what;
+    EXPECT_EQ(rotlab::codeName(e.code), rotlab::codeName(c.code)) << "for " << c.what << ": " << e;
+    std::vector<std::string> texts{f.name};
+    texts.insert(texts.end(), c.texts.begin(), c.texts.end());
+    EXPECT_EQ(e.texts(), texts) << "for " << c.what << " the message does not name the function and " << c.texts[0]
+                                << ": " << e;
+    for (int i = 0; i < e.count(); ++i) EXPECT_FALSE(std::isnan(e.number(i))) << "for " << c.what << ": " << e;
+    if (c.numbers)
+      c.numbers(e, a);
+    else
+      EXPECT_EQ(e.count(), 0) << "for " << c.what << ": " << e;
   }
   void expectAccepted(const std::string& what, const std::function<void(Args&)>& apply) {
     Args a;
     apply(a);
-    EXPECT_EQ(f.call(a), "") << f.name << " rejected " << what;
+    EXPECT_EQ(describe(f.call(a)), "None") << f.name << " rejected " << what;
   }
 };
 
-TEST_P(ApiValidation, AcceptsValidArguments) { EXPECT_EQ(f.call(Args{}), ""); }
+TEST_P(ApiValidation, AcceptsValidArguments) { EXPECT_EQ(describe(f.call(Args{})), "None"); }
 
 TEST_P(ApiValidation, RejectsNaNAndInfinityNamingTheArgument) {
   for (const Param& p : f.params)
@@ -234,11 +250,11 @@ TEST_P(ApiValidation, RejectsNaNAndInfinityNamingTheArgument) {
 TEST_P(ApiValidation, RejectsAZeroQuaternionOrVectorWhereOneIsNeeded) {
   for (const Param& p : f.params) {
     if (p.need == Need::Rotation && (p.slot == Slot::Q0 || p.slot == Slot::Q1))
-      expectRejected({std::string(p.name) + " = 0", p.name,
+      expectRejected({std::string(p.name) + " = 0", Code::ZERO_QUATERNION, {p.name},
                       [&](Args& a) { (p.slot == Slot::Q0 ? a.q0 : a.q1) = Quat(0, 0, 0, 0); }});
     if (p.need == Need::Direction)
-      expectRejected(
-          {std::string(p.name) + " = 0", p.name, [&](Args& a) { (p.slot == Slot::V0 ? a.v0 : a.v1) = Vec3(0.0); }});
+      expectRejected({std::string(p.name) + " = 0", Code::ZERO_DIRECTION, {p.name},
+                      [&](Args& a) { (p.slot == Slot::V0 ? a.v0 : a.v1) = Vec3(0.0); }});
   }
 }
 
@@ -263,13 +279,36 @@ TEST_P(ApiValidation, RejectsMatricesThatAreNotRotations) {
   for (const Param& p : f.params) {
     if (p.slot != Slot::M || p.need != Need::Rotation) continue;
     const std::string n = p.name;
-    expectRejected({n + " scaled by 1.001", n + " is not a rotation", [](Args& a) { a.m *= 1.001; }});
-    expectRejected({n + " a shear", n + " is not a rotation", [](Args& a) { rotlab::at(a.m, 0, 2) = 0.1; }});
-    expectRejected({n + " zero", n + " is not a rotation", [](Args& a) { a.m = Mat3(0.0); }});
-    // A huge one: the orthogonality error overflows, the message still has a number or words.
-    expectRejected({n + " 1e300", n + " is not a rotation", [](Args& a) { a.m *= 1e300; }});
-    expectRejected({n + " a reflection", "reflection", [](Args& a) { rotlab::at(a.m, 2, 2) = -1; }});
-    expectRejected({n + " minus identity", "reflection", [](Args& a) { a.m = Mat3(-1.0); }});
+    // NOT_A_ROTATION {error, tolerance, determinant}: the matrix's own
+    // ||m^T m - I|| and determinant, and the contract's tolerance. Its
+    // sentence says "not orthogonal" (quoting the error) when the error
+    // exceeds the tolerance, else "a reflection" (quoting the determinant).
+    auto numbers = [](bool reflection) {
+      return [reflection](const Message& e, const Args& a) {
+        ASSERT_EQ(e.count(), 3) << e;
+        const rotlab::MatrixCheck c = rotlab::checkMatrix(a.m);
+        EXPECT_EQ(e.number(0), c.orthogonalityError) << e;
+        EXPECT_EQ(e.number(1), 1e-6) << e;
+        EXPECT_EQ(e.number(2), c.determinant) << e;
+        if (reflection) {
+          EXPECT_LE(e.number(0), e.number(1)) << e;
+          EXPECT_LT(e.number(2), 0) << e;
+          EXPECT_TRUE(std::isfinite(e.number(2))) << e;
+        } else {
+          EXPECT_GT(e.number(0), e.number(1)) << e;
+        }
+      };
+    };
+    expectRejected({n + " scaled by 1.001", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m *= 1.001; }, numbers(false)});
+    expectRejected(
+        {n + " a shear", Code::NOT_A_ROTATION, {n}, [](Args& a) { rotlab::at(a.m, 0, 2) = 0.1; }, numbers(false)});
+    expectRejected({n + " zero", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m = Mat3(0.0); }, numbers(false)});
+    // A huge one: the orthogonality error overflows to +Infinity (never NaN),
+    // which the sentence writes in words.
+    expectRejected({n + " 1e300", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m *= 1e300; }, numbers(false)});
+    expectRejected(
+        {n + " a reflection", Code::NOT_A_ROTATION, {n}, [](Args& a) { rotlab::at(a.m, 2, 2) = -1; }, numbers(true)});
+    expectRejected({n + " minus identity", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m = Mat3(-1.0); }, numbers(true)});
   }
 }
 
@@ -294,19 +333,11 @@ TEST_P(ApiValidation, RejectsUnknownSequencesAndMethodsQuotingThem) {
                                              ? std::vector<std::string>{"lerp", "", "Slerp", "slerp "}
                                              : std::vector<std::string>{"xYz", "XXY", "XY", "", "abc", "XYZX", "nan"};
     for (const std::string& s : bad) {
-      Corruption c{std::string(p.name) + " = '" + s + "'", std::string(p.name) + " '" + s + "'", [&](Args& a) {
-                     (p.slot == Slot::Method ? a.method : p.slot == Slot::Seq ? a.seq : a.report) = s;
-                   }};
-      if (s == "nan") {
-        // The quoted input itself is the only place the word may appear.
-        Args a;
-        c.apply(a);
-        const std::string e = f.call(a);
-        EXPECT_FALSE(e.empty());
-        EXPECT_NE(e.find("'nan'"), std::string::npos) << e;
-        continue;
-      }
-      expectRejected(c);
+      // The value as typed ("nan" included) is a text, quoted by the sentence.
+      expectRejected({std::string(p.name) + " = '" + s + "'",
+                      p.slot == Slot::Method ? Code::UNKNOWN_METHOD : Code::UNKNOWN_SEQUENCE,
+                      {p.name, s},
+                      [&](Args& a) { (p.slot == Slot::Method ? a.method : p.slot == Slot::Seq ? a.seq : a.report) = s; }});
     }
   }
 }
@@ -355,11 +386,10 @@ TEST(Api, AMatrixWithinToleranceIsUsedAsGiven) {
 TEST(Api, AResultTooLargeToRepresentIsAnErrorThatSaysSo) {
   const auto r = api::quatMultiply(Quat(1e200, 0, 0, 1e200), Quat(1e200, 1e200, 0, 0));
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error.rfind("quatMultiply: ", 0), 0u) << r.error;
-  EXPECT_FALSE(expect::mentionsNonFinite(r.error)) << r.error;
+  EXPECT_EQ(describe(r.error), "RESULT_OVERFLOW quatMultiply");
   const auto v = api::rotateVector(Quat(0.9, 0.1, 0.3, 0.3), Vec3(1.7e308, 1.7e308, 1.7e308));
   if (!v.ok()) {
-    EXPECT_FALSE(expect::mentionsNonFinite(v.error)) << v.error;
+    EXPECT_EQ(describe(v.error), "RESULT_OVERFLOW rotateVector");
   } else {
     EXPECT_TRUE(std::isfinite(v.value.x + v.value.y + v.value.z));
   }
@@ -381,6 +411,38 @@ TEST(Api, AnalyzeAnalysesANonRotationMatrixInsteadOfRejectingIt) {
   const auto r = api::analyze(in, "XYZ", "XYZ");
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.value.matrix, rotlab::nearestRotation(in.matrix));
+}
+
+TEST(Api, InterpolationCurveChecksTheNumberOfSamples) {
+  const Quat q0(1, 0, 0, 0), q1(0.8, 0, 0.6, 0);
+  const Vec3 point(1, 0, 0);
+  for (double samples : {1.0, 0.0, -3.0, 100001.0, 2.5, 1e300}) {
+    const Message e = api::interpolationCurve("slerp", q0, q1, samples, "XYZ", false, point).error;
+    ASSERT_EQ(e.code, Code::OUT_OF_RANGE) << samples << ": " << e;
+    EXPECT_EQ(e.texts(), (std::vector<std::string>{"interpolationCurve", "options.samples"})) << e;
+    ASSERT_EQ(e.count(), 3) << e;  // value, min, max
+    EXPECT_EQ(e.number(0), samples) << e;
+    EXPECT_EQ(e.number(1), 2) << e;
+    EXPECT_EQ(e.number(2), 100000) << e;
+  }
+  for (double samples : {2.0, 121.0, 100000.0}) {
+    const auto r = api::interpolationCurve("slerp", q0, q1, samples, "XYZ", false, point);
+    ASSERT_TRUE(r.ok()) << samples << ": " << r.error;
+    EXPECT_EQ(r.value.size(), std::size_t(samples));
+  }
+}
+
+TEST(Api, AnalyzeChecksDigitsAndInterpolateTheArc) {
+  RotationInput in{RotationInput::Kind::Quat};
+  in.quat = Quat(1, 0, 0, 0);
+  const std::pair<double, std::string> bad[] = {{0, "0"}, {18, "18"}, {2.5, "2.5"}, {-1, "-1"}};
+  for (const auto& [digits, shown] : bad)
+    EXPECT_EQ(describe(api::analyze(in, "XYZ", "XYZ", digits).error), "OUT_OF_RANGE analyze options.digits " + shown + " 1 17");
+  for (double digits : {1.0, 17.0}) EXPECT_TRUE(api::analyze(in, "XYZ", "XYZ", digits).ok()) << digits;
+  const Quat q1(0.8, 0, 0.6, 0);
+  EXPECT_EQ(describe(api::interpolate("slerp", in.quat, q1, 0.5, "XYZ", "long").error),
+            "UNKNOWN_ARC interpolate options.arc long");
+  EXPECT_TRUE(api::interpolate("slerp", in.quat, q1, 0.5, "XYZ", "longer").ok());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "api/batch.hpp"
+#include "message.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/interpolation.hpp"
 #include "rotlab/matrix.hpp"
@@ -21,6 +22,7 @@
 namespace {
 
 namespace batch = rotlab::api::batch;
+using expect::describe;
 using rotlab::Quat;
 using rotlab::Vec3;
 
@@ -73,7 +75,7 @@ TEST(BatchNative, EveryItemIsTheSingleItemResult) {
   const Inputs in = make(3);
   std::vector<double> out(9 * kN), one(9);
   for (const char* seq : {"XYZ", "zyx", "ZXZ", "yxy"}) {
-    ASSERT_EQ(batch::quatFromEuler(seq, in.angles.data(), out.data(), kN), "");
+    ASSERT_EQ(describe(batch::quatFromEuler(seq, in.angles.data(), out.data(), kN)), "None");
     const auto s = rotlab::parseEulerSeq(seq);
     for (std::size_t i = 0; i < kN; ++i) {
       const double* a = &in.angles[3 * i];
@@ -81,18 +83,18 @@ TEST(BatchNative, EveryItemIsTheSingleItemResult) {
       ASSERT_TRUE(sameBits(&out[4 * i], one.data(), 4)) << seq << " item " << i;
     }
   }
-  ASSERT_EQ(batch::matrixFromQuat(in.q0.data(), out.data(), kN), "");
+  ASSERT_EQ(describe(batch::matrixFromQuat(in.q0.data(), out.data(), kN)), "None");
   for (std::size_t i = 0; i < kN; ++i) {
     const rotlab::Mat3 m = rotlab::matrixFromQuat(quat(&in.q0[4 * i]));
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) ASSERT_EQ(std::memcmp(&out[9 * i + 3 * a + b], &(one[0] = rotlab::at(m, a, b) + 0.0), 8), 0) << i;
   }
-  ASSERT_EQ(batch::slerp(in.q0.data(), in.q1.data(), in.t.data(), 0, out.data(), kN), "");
+  ASSERT_EQ(describe(batch::slerp(in.q0.data(), in.q1.data(), in.t.data(), 0, out.data(), kN)), "None");
   for (std::size_t i = 0; i < kN; ++i) {
     put(rotlab::slerp(quat(&in.q0[4 * i]), quat(&in.q1[4 * i]), in.t[i]), one.data());
     ASSERT_TRUE(sameBits(&out[4 * i], one.data(), 4)) << "slerp item " << i;
   }
-  ASSERT_EQ(batch::rotateVectors(in.q0.data(), in.v.data(), out.data(), kN), "");
+  ASSERT_EQ(describe(batch::rotateVectors(in.q0.data(), in.v.data(), out.data(), kN)), "None");
   for (std::size_t i = 0; i < kN; ++i) {
     const Vec3 r = rotlab::rotateVector(quat(&in.q0[4 * i]), Vec3(in.v[3 * i], in.v[3 * i + 1], in.v[3 * i + 2]));
     const double e[3] = {r.x + 0.0, r.y + 0.0, r.z + 0.0};
@@ -103,7 +105,7 @@ TEST(BatchNative, EveryItemIsTheSingleItemResult) {
   for (std::size_t i = 0; i < kN && firstBad == kN; ++i)
     if (!rotlab::checkMatrix(rotlab::fromRowMajor(&in.m[9 * i])).isRotation) firstBad = i;
   std::vector<double> good(in.m.begin(), in.m.begin() + 9 * firstBad);
-  ASSERT_EQ(batch::quatFromMatrix(good.data(), out.data(), firstBad), "");
+  ASSERT_EQ(describe(batch::quatFromMatrix(good.data(), out.data(), firstBad)), "None");
   for (std::size_t i = 0; i < firstBad; ++i) {
     put(rotlab::quatFromMatrix(rotlab::fromRowMajor(&good[9 * i])), one.data());
     ASSERT_TRUE(sameBits(&out[4 * i], one.data(), 4)) << "quatFromMatrix item " << i;
@@ -111,12 +113,43 @@ TEST(BatchNative, EveryItemIsTheSingleItemResult) {
 }
 
 TEST(BatchNative, TheFirstBadItemIsNamed) {
+  // The code, then the function, the array and the item's index (and for a
+  // matrix its orthogonality error, the tolerance and its determinant).
   std::vector<double> q = {1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}, out(36);
-  EXPECT_EQ(batch::matrixFromQuat(q.data(), out.data(), 4), "batch.matrixFromQuat: quats item 2 is the zero quaternion, which is not a rotation");
+  EXPECT_EQ(describe(batch::matrixFromQuat(q.data(), out.data(), 4)),
+            "BATCH_ITEM_ZERO_QUATERNION batch.matrixFromQuat quats 2");
+  EXPECT_EQ(describe(batch::eulerFromQuat(q.data(), "ZYX", out.data(), 4)),
+            "BATCH_ITEM_ZERO_QUATERNION batch.eulerFromQuat quats 2");
   q[5] = NAN;
-  EXPECT_EQ(batch::matrixFromQuat(q.data(), out.data(), 4), "batch.matrixFromQuat: quats item 1 has a value that is not a finite number");
+  EXPECT_EQ(describe(batch::matrixFromQuat(q.data(), out.data(), 4)), "BATCH_ITEM_NOT_FINITE batch.matrixFromQuat quats 1");
   std::vector<double> m = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, -1};
-  EXPECT_NE(batch::quatFromMatrix(m.data(), out.data(), 2).find("matrices item 1 is not a rotation matrix"), std::string::npos);
+  const rotlab::Message reflection = batch::quatFromMatrix(m.data(), out.data(), 2);
+  EXPECT_EQ(describe(reflection), "BATCH_ITEM_NOT_A_ROTATION batch.quatFromMatrix matrices 1 0 1e-06 -1");
+  EXPECT_EQ(reflection.number(3), -1);  // the determinant, exactly
+  m[9] = 1.001;  // not orthogonal: the error, and det 1.001 * -1
+  const rotlab::Message scaled = batch::quatFromMatrix(m.data(), out.data(), 2);
+  ASSERT_EQ(describe(scaled).rfind("BATCH_ITEM_NOT_A_ROTATION batch.quatFromMatrix matrices 1 ", 0), 0u) << scaled;
+  EXPECT_EQ(scaled.number(1), rotlab::checkMatrix(rotlab::fromRowMajor(&m[9])).orthogonalityError);
+  EXPECT_GT(scaled.number(1), scaled.number(2));
+  EXPECT_EQ(scaled.number(3), rotlab::checkMatrix(rotlab::fromRowMajor(&m[9])).determinant);
+  m[4] = INFINITY;
+  EXPECT_EQ(describe(batch::quatFromMatrix(m.data(), out.data(), 2)), "BATCH_ITEM_NOT_FINITE batch.quatFromMatrix matrices 0");
+  // The second array, and t, are named too.
+  const std::vector<double> good = {1, 0, 0, 0, 0, 1, 0, 0}, zero = {1, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(describe(batch::slerp(good.data(), zero.data(), nullptr, 0.5, out.data(), 2)),
+            "BATCH_ITEM_ZERO_QUATERNION batch.slerp q1s 1");
+  const std::vector<double> ts = {0.5, NAN};
+  EXPECT_EQ(describe(batch::slerp(good.data(), good.data(), ts.data(), 0, out.data(), 2)),
+            "BATCH_ITEM_NOT_FINITE batch.slerp t 1");
+  EXPECT_EQ(describe(batch::slerp(good.data(), good.data(), nullptr, NAN, out.data(), 2)), "NOT_FINITE batch.slerp t");
+  const std::vector<double> v = {1, 2, 3, 4, -INFINITY, 6};
+  EXPECT_EQ(describe(batch::rotateVectors(good.data(), v.data(), out.data(), 2)),
+            "BATCH_ITEM_NOT_FINITE batch.rotateVectors vectors 1");
+  const std::vector<double> angles = {0.1, 0.2, 0.3, 0.4, 0.5, NAN};
+  EXPECT_EQ(describe(batch::quatFromEuler("xyz", angles.data(), out.data(), 2)),
+            "BATCH_ITEM_NOT_FINITE batch.quatFromEuler angles 1");
+  EXPECT_EQ(describe(batch::quatFromEuler("xyx ", angles.data(), out.data(), 2)),
+            "UNKNOWN_SEQUENCE batch.quatFromEuler seq xyx ");
 }
 
 }  // namespace

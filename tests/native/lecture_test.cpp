@@ -12,6 +12,7 @@
 
 #include "api/api.hpp"
 #include "expect.hpp"
+#include "message.hpp"
 #include "rotlab/axis_angle.hpp"
 #include "rotlab/lie.hpp"
 #include "rotlab/quaternion.hpp"
@@ -26,22 +27,29 @@ using ref::Q;
 using rotlab::Mat3;
 using rotlab::Quat;
 using rotlab::Vec3;
-using rotlab::Warning;
+using expect::describe;
+using rotlab::Code;
+using rotlab::Message;
 
 constexpr double kPi = rotlab::kPi;
 constexpr double u = DBL_EPSILON / 2;  // unit roundoff, 2^-53
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool has(const std::vector<Warning>& ws, const std::string& code) {
+bool has(const std::vector<Message>& ws, std::string_view code) {
   for (const auto& w : ws)
-    if (w.code == code) return true;
+    if (rotlab::codeName(w.code) == code) return true;
   return false;
 }
-std::string codes(const std::vector<Warning>& ws) {
+std::string codes(const std::vector<Message>& ws) {
   std::string s;
-  for (const auto& w : ws) s += (s.empty() ? "" : " ") + w.code;
+  for (const auto& w : ws) s += (s.empty() ? "" : " ") + std::string(rotlab::codeName(w.code));
   return "[" + s + "]";
+}
+// The error of an API call, as expect::describe writes it ("None" on success).
+template <typename T>
+std::string error(const rotlab::Result<T>& r) {
+  return describe(r.error);
 }
 bool isZero(const Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 double normwise(const Vec3& x, const ref::V3& t) {
@@ -49,11 +57,34 @@ double normwise(const Vec3& x, const ref::V3& t) {
   return double(ref::norm(ref::add(ref::quad(x), ref::scale(t, -1))) / (n == 0 ? 1 : n));
 }
 
-// Every warning is a sentence for a student: no NaN or Infinity in it.
-void expectReadable(const std::vector<Warning>& ws) {
+// Every warning becomes a sentence for a student (js/messages/playground.cjs)
+// from its params: as many as wire/codes/playground.cjs lists, none of them
+// NaN, and all finite but MATRIX_NOT_ROTATION's, which may be beyond the
+// double range for a matrix with huge entries (the sentence then says so in
+// words).
+int paramCount(Code c) {
+  switch (c) {
+    case Code::PARALLEL:
+    case Code::OPPOSITE:
+    case Code::TWIST_UNDEFINED: return 0;
+    case Code::SKEW_ZERO:
+    case Code::LOG_HALF_TURN:
+    case Code::VELOCITY_HALF_TURN: return 1;
+    case Code::ZERO_VECTOR:
+    case Code::NEAR_HALF_TURN:
+    case Code::TWIST_NEAR_UNDEFINED: return 2;
+    case Code::MATRIX_NOT_ROTATION: return 3;
+    default: return -1;  // not a lecture warning
+  }
+}
+void expectReadable(const std::vector<Message>& ws) {
   for (const auto& w : ws) {
-    EXPECT_FALSE(w.message.empty()) << w.code;
-    EXPECT_FALSE(expect::mentionsNonFinite(w.message)) << w.code << ": " << w.message;
+    EXPECT_EQ(w.count(), paramCount(w.code)) << w;
+    EXPECT_TRUE(w.texts().empty()) << w;
+    for (int i = 0; i < w.count(); ++i) {
+      EXPECT_FALSE(std::isnan(w.number(i))) << w;
+      if (w.code != Code::MATRIX_NOT_ROTATION) EXPECT_TRUE(std::isfinite(w.number(i))) << w;
+    }
   }
 }
 
@@ -217,7 +248,10 @@ TEST(VectorInfo, AZeroVectorWarnsAndGivesZerosNotNaN) {
   EXPECT_EQ(zb.rejection, a);  // a - 0
   EXPECT_EQ(za.normB, 3);
   EXPECT_EQ(zb.normA, 3);
-  EXPECT_NE(za.warnings[0].message, zb.warnings[0].message);
+  // Which vector is zero: a, b, or both.
+  EXPECT_EQ(describe(za.warnings[0]), "ZERO_VECTOR 1 0");
+  EXPECT_EQ(describe(zb.warnings[0]), "ZERO_VECTOR 0 1");
+  EXPECT_EQ(describe(zz.warnings[0]), "ZERO_VECTOR 1 1");
 }
 
 TEST(VectorInfo, HugeAndTinyVectorsGiveFiniteAnswersOrSayTheResultIsTooLarge) {
@@ -232,7 +266,7 @@ TEST(VectorInfo, HugeAndTinyVectorsGiveFiniteAnswersOrSayTheResultIsTooLarge) {
   // a . b = 1e400 is beyond double range: an error, not Infinity.
   const auto over = api::vectorInfo(Vec3(1e200, 0, 0), Vec3(1e200, 0, 0));
   ASSERT_FALSE(over.ok());
-  EXPECT_EQ(over.error, "vectorInfo: the result is too large to represent");
+  EXPECT_EQ(error(over), "RESULT_OVERFLOW vectorInfo");
   const auto max = api::vectorInfo(Vec3(DBL_MAX, 0, 0), Vec3(0, 1, 0));
   ASSERT_TRUE(max.ok()) << max.error;
   EXPECT_EQ(max.value.angle, kPi / 2);
@@ -240,8 +274,8 @@ TEST(VectorInfo, HugeAndTinyVectorsGiveFiniteAnswersOrSayTheResultIsTooLarge) {
 }
 
 TEST(VectorInfo, RejectsNonFiniteInputNamingTheComponent) {
-  EXPECT_EQ(api::vectorInfo(Vec3(1, kNaN, 0), Vec3(1, 0, 0)).error, "vectorInfo: a[1] is not a finite number");
-  EXPECT_EQ(api::vectorInfo(Vec3(1, 0, 0), Vec3(0, 0, -kInf)).error, "vectorInfo: b[2] is not a finite number");
+  EXPECT_EQ(error(api::vectorInfo(Vec3(1, kNaN, 0), Vec3(1, 0, 0))), "NOT_FINITE vectorInfo a[1]");
+  EXPECT_EQ(error(api::vectorInfo(Vec3(1, 0, 0), Vec3(0, 0, -kInf))), "NOT_FINITE vectorInfo b[2]");
   EXPECT_TRUE(api::vectorInfo(Vec3(0.0), Vec3(0.0)).ok());
 }
 
@@ -301,8 +335,9 @@ TEST(SkewAxis, IsAccurateOnRotationsAndNearTheIdentity) {
 }
 
 // At an exact half turn R = 2uu^T - I is symmetric, R - R^T = 0, and the
-// axis cannot be read from it: null, with AXIS_UNDEFINED. Beside it (1e-9
-// rad away) there is an axis, with NEAR_HALF_TURN; 1e-6 away no warning.
+// axis cannot be read from it: null, with SKEW_ZERO {halfTurn: true}. Beside
+// it (1e-9 rad away) there is an axis, with NEAR_HALF_TURN; 1e-6 away no
+// warning.
 TEST(SkewAxis, HasNoAxisAtAHalfTurnAndWarnsBesideIt) {
   ref::Rng rng(34);
   for (int n = 0; n < 200; ++n) {
@@ -312,10 +347,13 @@ TEST(SkewAxis, HasNoAxisAtAHalfTurnAndWarnsBesideIt) {
     EXPECT_FALSE(s.hasAxis) << acc::fmt(half);
     EXPECT_EQ(s.axis, Vec3(0.0));
     EXPECT_EQ(s.angle, kPi);
-    EXPECT_EQ(codes(s.warnings), "[AXIS_UNDEFINED]");
+    EXPECT_EQ(codes(s.warnings), "[SKEW_ZERO]");
+    EXPECT_EQ(describe(s.warnings.at(0)), "SKEW_ZERO 1");
     const rotlab::SkewAxis beside = rotlab::skewAxis(ref::round(ref::matrixFromAxisAngle(k, ref::kPi - 1e-9Q)));
     EXPECT_TRUE(beside.hasAxis);
-    EXPECT_EQ(codes(beside.warnings), "[NEAR_HALF_TURN]");
+    ASSERT_EQ(codes(beside.warnings), "[NEAR_HALF_TURN]");
+    EXPECT_EQ(beside.warnings[0].number(0), beside.sinAngle);  // sin θ, as the sentence quotes it
+    EXPECT_EQ(beside.warnings[0].number(1), 1e-7);             // the tolerance
     EXPECT_NEAR(beside.angle, kPi - 1e-9, 1e-15);
     const rotlab::SkewAxis away = rotlab::skewAxis(ref::round(ref::matrixFromAxisAngle(k, ref::kPi - 1e-6Q)));
     EXPECT_TRUE(away.warnings.empty()) << codes(away.warnings);
@@ -332,27 +370,34 @@ TEST(SkewAxis, HasNoAxisAtTheIdentity) {
   EXPECT_FALSE(s.hasAxis);
   EXPECT_EQ(s.angle, 0);
   EXPECT_EQ(s.cosAngle, 1);
-  EXPECT_EQ(codes(s.warnings), "[AXIS_UNDEFINED]");
-  EXPECT_NE(s.warnings[0].message, rotlab::skewAxis(rows({{1, 0, 0}, {0, -1, 0}, {0, 0, -1}})).warnings[0].message);
+  EXPECT_EQ(codes(s.warnings), "[SKEW_ZERO]");
+  // Not a half turn, unlike diag(1, -1, -1): the sentences differ.
+  EXPECT_EQ(describe(s.warnings.at(0)), "SKEW_ZERO 0");
+  EXPECT_EQ(describe(rotlab::skewAxis(rows({{1, 0, 0}, {0, -1, 0}, {0, 0, -1}})).warnings.at(0)), "SKEW_ZERO 1");
 }
 
-// A matrix that is not a rotation is read as given, with NOT_ROTATION, so
+// A matrix that is not a rotation is read as given, with MATRIX_NOT_ROTATION, so
 // that a student sees sin^2 + cos^2 != 1; through the API it is no error.
 TEST(SkewAxis, ANonRotationWarnsInsteadOfFailing) {
   for (const Mat3& m : {rows({{2, 0, 0}, {0, 1, 0}, {0, 0, 1}}), rows({{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}), Mat3(0.0),
                         rows({{1, 0.5, 0}, {0, 1, 0}, {0, 0, 1}}), rows({{0, -2, 0}, {2, 0, 0}, {0, 0, 2}})}) {
     const auto r = api::skewAxis(m);
     ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_TRUE(has(r.value.warnings, "NOT_ROTATION")) << acc::fmt(m) << " " << codes(r.value.warnings);
+    EXPECT_TRUE(has(r.value.warnings, "MATRIX_NOT_ROTATION")) << acc::fmt(m) << " " << codes(r.value.warnings);
     expectReadable(r.value.warnings);
   }
   const auto shear = rotlab::skewAxis(rows({{1, 0.5, 0}, {0, 1, 0}, {0, 0, 1}}));
   EXPECT_EQ(shear.vector, Vec3(0, 0, -0.25));
   EXPECT_EQ(shear.axis, Vec3(0, 0, -1));
-  EXPECT_NE(shear.warnings[0].message.find("1.0625"), std::string::npos) << shear.warnings[0].message;
+  // ||m^T m - I||, det m and sin^2 + cos^2 = 0.25^2 + 1^2, which the sentence quotes.
+  ASSERT_EQ(codes(shear.warnings), "[MATRIX_NOT_ROTATION]");
+  const rotlab::MatrixCheck c = rotlab::checkMatrix(rows({{1, 0.5, 0}, {0, 1, 0}, {0, 0, 1}}));
+  EXPECT_EQ(shear.warnings[0].number(0), c.orthogonalityError) << shear.warnings[0];
+  EXPECT_EQ(shear.warnings[0].number(1), 1) << shear.warnings[0];
+  EXPECT_EQ(shear.warnings[0].number(2), 1.0625) << shear.warnings[0];
   // A rotation within the contract's tolerance is a rotation.
   const Mat3 nearly = rows({{1, 0, 0}, {0, 1, -4e-7}, {0, 4e-7, 1}});
-  EXPECT_FALSE(has(rotlab::skewAxis(nearly).warnings, "NOT_ROTATION"));
+  EXPECT_FALSE(has(rotlab::skewAxis(nearly).warnings, "MATRIX_NOT_ROTATION"));
 }
 
 TEST(SkewAxis, HugeEntriesDoNotOverflow) {
@@ -360,7 +405,7 @@ TEST(SkewAxis, HugeEntriesDoNotOverflow) {
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.value.vector, Vec3(0, 0, DBL_MAX));
   EXPECT_EQ(r.value.skew, rows({{0, -DBL_MAX, 0}, {DBL_MAX, 0, 0}, {0, 0, 0}}));
-  EXPECT_TRUE(has(r.value.warnings, "NOT_ROTATION"));
+  EXPECT_TRUE(has(r.value.warnings, "MATRIX_NOT_ROTATION"));
   expectReadable(r.value.warnings);
   const auto tiny = api::skewAxis(rows({{1e-310, -3e-310, 0}, {0, 0, 0}, {0, 0, 0}}));
   ASSERT_TRUE(tiny.ok()) << tiny.error;
@@ -371,10 +416,10 @@ TEST(SkewAxis, HugeEntriesDoNotOverflow) {
 TEST(SkewAxis, RejectsNonFiniteEntriesNamingThem) {
   Mat3 m(1.0);
   rotlab::at(m, 1, 2) = kNaN;
-  EXPECT_EQ(api::skewAxis(m).error, "skewAxis: m[1][2] is not a finite number");
+  EXPECT_EQ(error(api::skewAxis(m)), "NOT_FINITE skewAxis m[1][2]");
   rotlab::at(m, 1, 2) = 0;
   rotlab::at(m, 2, 0) = -kInf;
-  EXPECT_EQ(api::skewAxis(m).error, "skewAxis: m[2][0] is not a finite number");
+  EXPECT_EQ(error(api::skewAxis(m)), "NOT_FINITE skewAxis m[2][0]");
 }
 
 // ---- quatExp and quatLog -------------------------------------------------------------
@@ -526,16 +571,12 @@ TEST(QuatLog, OfPlusAndMinusOne) {
 }
 
 TEST(QuatExpLog, ValidateTheirArguments) {
-  EXPECT_EQ(api::quatExp(Vec3(0, kNaN, 0)).error, "quatExp: v[1] is not a finite number");
-  EXPECT_EQ(api::quatExp(Vec3(DBL_MAX, DBL_MAX, 0)).error,
-            "quatExp: v is too long: its length is beyond the range of double precision (about 1.8e308)");
+  EXPECT_EQ(error(api::quatExp(Vec3(0, kNaN, 0))), "NOT_FINITE quatExp v[1]");
+  EXPECT_EQ(error(api::quatExp(Vec3(DBL_MAX, DBL_MAX, 0))), "VECTOR_TOO_LONG quatExp v");
   EXPECT_TRUE(api::quatExp(Vec3(1e308, 1e308, 0)).ok());
   EXPECT_TRUE(api::quatExp(Vec3(0.0)).ok());
-  EXPECT_EQ(
-      api::quatLog(Quat(0, 0, 0, 0)).error,
-      "quatLog: q is the zero quaternion, which is not a rotation (use a non-zero one, e.g. {w: 1, x: 0, y: 0, z: "
-      "0})");
-  EXPECT_EQ(api::quatLog(Quat(1, 0, kInf, 0)).error, "quatLog: q.y is not a finite number");
+  EXPECT_EQ(error(api::quatLog(Quat(0, 0, 0, 0))), "ZERO_QUATERNION quatLog q");
+  EXPECT_EQ(error(api::quatLog(Quat(1, 0, kInf, 0))), "NOT_FINITE quatLog q.y");
   EXPECT_TRUE(api::quatLog(Quat(1e-320, 0, 0, -1e-320)).ok());
 }
 
@@ -565,7 +606,7 @@ TEST(So3, HatIsTheCrossProductMatrix) {
   EXPECT_TRUE(l.warnings.empty()) << codes(l.warnings);
 }
 
-// At a half turn log is two-valued: ANGLE_PI at it and within 1e-7 rad of
+// At a half turn log is two-valued: LOG_HALF_TURN at it and within 1e-7 rad of
 // it, not 1e-6 rad away.
 TEST(So3, LogWarnsThatAHalfTurnHasTwoLogs) {
   ref::Rng rng(42);
@@ -573,7 +614,8 @@ TEST(So3, LogWarnsThatAHalfTurnHasTwoLogs) {
     const ref::V3 k = rng.unitVector();
     for (Q t : {ref::kPi, ref::kPi - 1e-12Q, ref::kPi - 5e-8Q}) {
       const rotlab::So3Log l = rotlab::so3Log(ref::round(ref::matrixFromAxisAngle(k, t)));
-      EXPECT_EQ(codes(l.warnings), "[ANGLE_PI]") << ref::str(t);
+      EXPECT_EQ(codes(l.warnings), "[LOG_HALF_TURN]") << ref::str(t);
+      if (!l.warnings.empty()) EXPECT_EQ(describe(l.warnings[0]), "LOG_HALF_TURN 1e-07");
       expectReadable(l.warnings);
     }
     EXPECT_TRUE(rotlab::so3Log(ref::round(ref::matrixFromAxisAngle(k, ref::kPi - 1e-6Q))).warnings.empty());
@@ -583,16 +625,21 @@ TEST(So3, LogWarnsThatAHalfTurnHasTwoLogs) {
 }
 
 TEST(So3, ValidatesItsArguments) {
-  EXPECT_EQ(api::so3Exp(Vec3(kInf, 0, 0)).error, "so3Exp: r[0] is not a finite number");
-  EXPECT_EQ(api::so3Exp(Vec3(-DBL_MAX, 0, -DBL_MAX)).error,
-            "so3Exp: r is too long: its length is beyond the range of double precision (about 1.8e308)");
-  EXPECT_EQ(api::so3Log(rows({{1, 0, 0}, {0, 1, 0}, {0, 0, -1}})).error,
-            "so3Log: m is not a rotation matrix: its determinant is -1, so it is a reflection (a rotation has "
-            "determinant +1)");
-  EXPECT_NE(api::so3Log(Mat3(2.0)).error.find("so3Log: m is not a rotation matrix"), std::string::npos);
+  EXPECT_EQ(error(api::so3Exp(Vec3(kInf, 0, 0))), "NOT_FINITE so3Exp r[0]");
+  EXPECT_EQ(error(api::so3Exp(Vec3(-DBL_MAX, 0, -DBL_MAX))), "VECTOR_TOO_LONG so3Exp r");
+  // A reflection: orthogonal (error 0 within the tolerance 1e-6), determinant -1.
+  EXPECT_EQ(error(api::so3Log(rows({{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}))), "NOT_A_ROTATION so3Log m 0 1e-06 -1");
+  // Not orthogonal: the error quoted is ||m^T m - I|| of m, beyond the tolerance.
+  const Message twice = api::so3Log(Mat3(2.0)).error;
+  ASSERT_EQ(twice.code, Code::NOT_A_ROTATION) << twice;
+  EXPECT_EQ(twice.texts(), (std::vector<std::string>{"so3Log", "m"}));
+  EXPECT_EQ(twice.number(0), rotlab::checkMatrix(Mat3(2.0)).orthogonalityError) << twice;
+  EXPECT_GT(twice.number(0), twice.number(1)) << twice;
+  EXPECT_EQ(twice.number(1), 1e-6) << twice;
+  EXPECT_EQ(twice.number(2), 8) << twice;
   Mat3 m(1.0);
   rotlab::at(m, 0, 1) = kNaN;
-  EXPECT_EQ(api::so3Log(m).error, "so3Log: m[0][1] is not a finite number");
+  EXPECT_EQ(error(api::so3Log(m)), "NOT_FINITE so3Log m[0][1]");
 }
 
 // ---- angularVelocity -----------------------------------------------------------------
@@ -664,7 +711,7 @@ TEST(AngularVelocity, TakesTheShorterArcWhateverTheSigns) {
   EXPECT_LE(rotlab::norm(rotlab::angularVelocity(q0, 3.0 * q0, 1e-3).world), 1e-12);
 }
 
-// Half a turn apart the direction of turning is ambiguous: ANGLE_PI at and
+// Half a turn apart the direction of turning is ambiguous: VELOCITY_HALF_TURN at and
 // within 1e-7 rad of it, none 1e-6 rad away.
 TEST(AngularVelocity, WarnsWhenTheSamplesAreAHalfTurnApart) {
   ref::Rng rng(44);
@@ -674,7 +721,8 @@ TEST(AngularVelocity, WarnsWhenTheSamplesAreAHalfTurnApart) {
     for (Q t : {ref::kPi, ref::kPi - 1e-12Q, ref::kPi - 5e-8Q}) {
       const Quat q1 = ref::round(ref::mul(ref::quatFromAxisAngle(k, t), q0));
       const rotlab::AngularVelocity v = rotlab::angularVelocity(ref::round(q0), q1, 0.1);
-      EXPECT_EQ(codes(v.warnings), "[ANGLE_PI]") << ref::str(t);
+      EXPECT_EQ(codes(v.warnings), "[VELOCITY_HALF_TURN]") << ref::str(t);
+      if (!v.warnings.empty()) EXPECT_EQ(describe(v.warnings[0]), "VELOCITY_HALF_TURN 1e-07");
       EXPECT_LE(rotlab::norm(v.world) * 0.1, kPi * (1 + 2 * u));
       expectReadable(v.warnings);
     }
@@ -685,15 +733,21 @@ TEST(AngularVelocity, WarnsWhenTheSamplesAreAHalfTurnApart) {
 
 TEST(AngularVelocity, ValidatesItsArguments) {
   const Quat q(1, 0, 0, 0), r(0.8, 0.6, 0, 0);
-  EXPECT_EQ(api::angularVelocity(q, r, 0).error, "angularVelocity: dt must be greater than 0 (a time step), got 0");
-  EXPECT_EQ(api::angularVelocity(q, r, -0.0).error, "angularVelocity: dt must be greater than 0 (a time step), got 0");
-  EXPECT_EQ(api::angularVelocity(q, r, -2).error, "angularVelocity: dt must be greater than 0 (a time step), got -2");
-  EXPECT_EQ(api::angularVelocity(q, r, kNaN).error, "angularVelocity: dt is not a finite number");
-  EXPECT_EQ(api::angularVelocity(q, r, kInf).error, "angularVelocity: dt is not a finite number");
-  EXPECT_EQ(api::angularVelocity(Quat(0, 0, 0, 0), r, 1).error.substr(0, 38), "angularVelocity: q0 is the zero quater");
-  EXPECT_EQ(api::angularVelocity(q, Quat(1, kNaN, 0, 0), 1).error, "angularVelocity: q1.x is not a finite number");
+  EXPECT_EQ(error(api::angularVelocity(q, r, 0)), "NOT_POSITIVE angularVelocity dt 0");
+  // -0 is quoted as a zero (the sentence writes it "0").
+  const Message minusZero = api::angularVelocity(q, r, -0.0).error;
+  EXPECT_EQ(minusZero.code, Code::NOT_POSITIVE) << minusZero;
+  EXPECT_EQ(minusZero.texts(), (std::vector<std::string>{"angularVelocity", "dt"}));
+  ASSERT_EQ(minusZero.count(), 1);
+  EXPECT_EQ(minusZero.number(0), 0);
+  EXPECT_EQ(error(api::angularVelocity(q, r, -2)), "NOT_POSITIVE angularVelocity dt -2");
+  EXPECT_EQ(error(api::angularVelocity(q, r, kNaN)), "NOT_FINITE angularVelocity dt");
+  EXPECT_EQ(error(api::angularVelocity(q, r, kInf)), "NOT_FINITE angularVelocity dt");
+  EXPECT_EQ(error(api::angularVelocity(q, r, -kInf)), "NOT_FINITE angularVelocity dt");
+  EXPECT_EQ(error(api::angularVelocity(Quat(0, 0, 0, 0), r, 1)), "ZERO_QUATERNION angularVelocity q0");
+  EXPECT_EQ(error(api::angularVelocity(q, Quat(1, kNaN, 0, 0), 1)), "NOT_FINITE angularVelocity q1.x");
   // A subnormal time step: the velocity is beyond double range.
-  EXPECT_EQ(api::angularVelocity(q, r, 1e-320).error, "angularVelocity: the result is too large to represent");
+  EXPECT_EQ(error(api::angularVelocity(q, r, 1e-320)), "RESULT_OVERFLOW angularVelocity");
   EXPECT_TRUE(api::angularVelocity(q, q, 1e-320).ok());
   EXPECT_TRUE(api::angularVelocity(Quat(1e300, 0, 0, 1e300), Quat(1e-300, 1e-300, 0, 0), 1e300).ok());
 }
@@ -833,7 +887,11 @@ TEST(SwingTwist, BesideTheSingularityItStaysAccurateToItsCondition) {
     const rotlab::SwingTwist st = rotlab::swingTwist(q, axis);
     const SwingTwistTruth t = swingTwistTruth(q, axis);
     auto where = [&] { return "q = " + acc::fmt(q) + ", axis = " + acc::fmt(axis); };
-    EXPECT_EQ(codes(st.warnings), "[TWIST_NEAR_UNDEFINED]") << where();
+    ASSERT_EQ(codes(st.warnings), "[TWIST_NEAR_UNDEFINED]") << where();
+    // The tolerance, and the sensitivity of the twist angle to a change of
+    // q by 1e-16: 2e-16 / |(w, v.d)|.
+    EXPECT_EQ(st.warnings[0].number(0), 1e-7) << st.warnings[0];
+    EXPECT_NEAR(st.warnings[0].number(1) * double(t.n), 2e-16, 1e-21) << where() << " " << st.warnings[0];
     recompose.add(ref::maxError(rotlab::multiply(st.swing, st.twist), ref::normalize(ref::quad(q))), where);
     scaledTwist.add(double(t.n) * ref::angleError(st.twistAngle, t.twistAngle), where);
     EXPECT_LE(std::fabs(glm::dot(vectorPart(st.swing), rotlab::unit(axis))), 0x1p-51) << where();
@@ -852,10 +910,9 @@ TEST(SwingTwist, BesideTheSingularityItStaysAccurateToItsCondition) {
 }
 
 TEST(SwingTwist, ValidatesItsArguments) {
-  EXPECT_EQ(api::swingTwist(Quat(1, 0, 0, 0), Vec3(0.0)).error,
-            "swingTwist: axis is the zero vector, which has no direction");
-  EXPECT_EQ(api::swingTwist(Quat(1, 0, 0, 0), Vec3(0, kNaN, 1)).error, "swingTwist: axis[1] is not a finite number");
-  EXPECT_EQ(api::swingTwist(Quat(0, 0, 0, 0), Vec3(0, 0, 1)).error.substr(0, 33), "swingTwist: q is the zero quatern");
+  EXPECT_EQ(error(api::swingTwist(Quat(1, 0, 0, 0), Vec3(0.0))), "ZERO_DIRECTION swingTwist axis");
+  EXPECT_EQ(error(api::swingTwist(Quat(1, 0, 0, 0), Vec3(0, kNaN, 1))), "NOT_FINITE swingTwist axis[1]");
+  EXPECT_EQ(error(api::swingTwist(Quat(0, 0, 0, 0), Vec3(0, 0, 1))), "ZERO_QUATERNION swingTwist q");
   const auto r = api::swingTwist(Quat(1e300, 1e300, 1e300, 1e300), Vec3(1e-300, 0, 0));
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_NEAR(r.value.twistAngle, kPi / 2, 4 * u);
@@ -918,12 +975,10 @@ TEST(RotvecLerp, OffsetTurnsAtAConstantRateFromR0ToR1AlongTheShorterArc) {
 }
 
 TEST(RotvecLerp, ValidatesItsArguments) {
-  EXPECT_EQ(api::rotvecLerp(Vec3(0.0), Vec3(1, 0, 0), kNaN).error, "rotvecLerp: t is not a finite number");
-  EXPECT_EQ(api::rotvecLerp(Vec3(0, 0, kInf), Vec3(1, 0, 0), 0).error, "rotvecLerp: r0[2] is not a finite number");
-  EXPECT_EQ(api::rotvecLerp(Vec3(0.0), Vec3(DBL_MAX, DBL_MAX, 0), 0.5).error,
-            "rotvecLerp: r1 is too long: its length is beyond the range of double precision (about 1.8e308)");
-  EXPECT_EQ(api::rotvecLerp(Vec3(1e300, 0, 0), Vec3(-1e300, 0, 0), 1e10).error,
-            "rotvecLerp: the result is too large to represent");
+  EXPECT_EQ(error(api::rotvecLerp(Vec3(0.0), Vec3(1, 0, 0), kNaN)), "NOT_FINITE rotvecLerp t");
+  EXPECT_EQ(error(api::rotvecLerp(Vec3(0, 0, kInf), Vec3(1, 0, 0), 0)), "NOT_FINITE rotvecLerp r0[2]");
+  EXPECT_EQ(error(api::rotvecLerp(Vec3(0.0), Vec3(DBL_MAX, DBL_MAX, 0), 0.5)), "VECTOR_TOO_LONG rotvecLerp r1");
+  EXPECT_EQ(error(api::rotvecLerp(Vec3(1e300, 0, 0), Vec3(-1e300, 0, 0), 1e10)), "RESULT_OVERFLOW rotvecLerp");
   EXPECT_TRUE(api::rotvecLerp(Vec3(1e300, 0, 0), Vec3(-1e300, 0, 0), 0.25).ok());
 }
 
