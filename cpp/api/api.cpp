@@ -246,6 +246,7 @@ Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::strin
       break;
   }
   const auto r = c.seq(report, "options.seq");
+  if (digits) c.finite(*digits, "options.digits");
   if (c.ok() && digits && !(*digits >= 1 && *digits <= 17 && *digits == std::floor(*digits)))
     c.fail(msg::outOfRange("analyze", "options.digits", *digits, 1, 17));
   if (!c.ok()) return c.failure<Analysis>();
@@ -259,6 +260,7 @@ Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, con
   const auto m = c.method(method, "method");
   c.rotation(q0, "q0").rotation(q1, "q1").finite(point, "options.point");
   const auto s = c.seq(seq, "options.seq");
+  c.finite(samples, "options.samples");
   if (c.ok() && !(samples >= 2 && samples <= 100000 && samples == std::floor(samples)))
     c.fail(msg::outOfRange("interpolationCurve", "options.samples", samples, 2, 100000));
   if (!c.ok()) return c.failure<std::vector<CurveSample>>();
