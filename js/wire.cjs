@@ -14,6 +14,8 @@ const { CODES, TOKENS } = require('./wire.gen.cjs');
 const { render } = require('./messages/index.cjs');
 
 const RECEIVED = TOKENS.received;
+// Characters of one text argument (its UTF-8 must fit the core's arena).
+const MAX_TEXT = 1 << 26;
 
 function received(v) {
   if (v === null) return ['null', 0];
@@ -83,14 +85,15 @@ function makeWire(core) {
   let arenaSize = 256;
   let used = 0;
 
-  // UTF-8 of s at the arena's next free byte: [address, length]. ASCII is
-  // copied directly; anything else through TextEncoder.
-  function putUtf8(s) {
+  // UTF-8 of s at the arena's next free byte: [offset in the arena,
+  // length]. ASCII is copied directly; anything else through TextEncoder.
+  function putUtf8(s, fn, argument) {
     const need = used + 3 * s.length;
     if (need > arenaSize) {
-      arena = x._rl_textArena(need);
-      if (!arena) throw rotlabError('OUT_OF_RANGE', { function: 'rl', argument: 'text', value: s.length, min: 0, max: 1 << 28 });
-      arenaSize = need;
+      const size = Math.max(need, 2 * arenaSize);
+      arena = x._rl_textArena(size);
+      if (!arena) throw rotlabError('TEXT_TOO_LONG', { function: fn, argument, length: s.length, max: MAX_TEXT });
+      arenaSize = size;
     }
     const u8 = core.HEAPU8;
     const start = arena + used;
@@ -102,12 +105,14 @@ function makeWire(core) {
     }
     let length = i;
     if (i < s.length) length = i + encoder.encodeInto(s.slice(i), u8.subarray(start + i, arena + arenaSize)).written;
+    const offset = used;
     used += length;
-    return [start, length];
+    return [offset, length];
   }
 
   function string(fn, argument, v) {
     if (typeof v !== 'string') throw wrongType(fn, argument, 'string', v);
+    if (v.length > MAX_TEXT) throw rotlabError('TEXT_TOO_LONG', { function: fn, argument, length: v.length, max: MAX_TEXT });
     // A lone surrogate has no UTF-8 form; the conversion would merge it with
     // the next character and shift every column in a parser message.
     if (!v.isWellFormed()) throw rotlabError('BROKEN_TEXT', { function: fn, argument });
@@ -174,14 +179,14 @@ function makeWire(core) {
         f[at] = i;
         return;
       }
-      const [p, n] = putUtf8(string(fn, argument, v));
+      const [p, n] = putUtf8(string(fn, argument, v), fn, argument);
       const g = view();
       g[at] = -1;
       g[at + 1] = p;
       g[at + 2] = n;
     },
     text(at, fn, argument, v) {
-      const [p, n] = putUtf8(string(fn, argument, v));
+      const [p, n] = putUtf8(string(fn, argument, v), fn, argument);
       const g = view();
       g[at] = p;
       g[at + 1] = n;

@@ -24,6 +24,7 @@ const CODES = [null, {"name":"GIMBAL_LOCK","params":[["seq","seq"],["distance","
   {"name":"NOT_UNIT","params":[["norm","num"],["tolerance","num"]]},
   {"name":"WRONG_TYPE","params":[["function","text"],["argument","text"],["expected","token:shape"],["received","token:received"],["length","int"]]},
   {"name":"BROKEN_TEXT","params":[["function","text"],["argument","text"]]},
+  {"name":"TEXT_TOO_LONG","params":[["function","text"],["argument","text"],["length","int"],["max","int"]]},
   {"name":"INPUT_UNKNOWN_KEY","params":[["function","text"],["argument","text"],["key","text"]]},
   {"name":"INPUT_KEY_COUNT","params":[["function","text"],["argument","text"],["count","int"]]},
   {"name":"NOT_FINITE","params":[["function","text"],["argument","text"]]},

@@ -105,6 +105,7 @@ export interface MessageParams {
   NOT_UNIT: { "norm": number; "tolerance": number };
   WRONG_TYPE: { "function": string; "argument": string; "expected": 'number' | 'vector' | 'quaternion' | 'matrix' | 'row' | 'string' | 'object' | 'options' | 'boolean' | 'input' | 'float64array'; "received": 'null' | 'undefined' | 'array' | 'typed-array' | 'object' | 'string' | 'number' | 'boolean' | 'function' | 'other'; "length": number };
   BROKEN_TEXT: { "function": string; "argument": string };
+  TEXT_TOO_LONG: { "function": string; "argument": string; "length": number; "max": number };
   INPUT_UNKNOWN_KEY: { "function": string; "argument": string; "key": string };
   INPUT_KEY_COUNT: { "function": string; "argument": string; "count": number };
   NOT_FINITE: { "function": string; "argument": string };

@@ -11,6 +11,7 @@
 namespace wire {
 
 double io[kIoSize];
+std::vector<char> textArena(256);
 std::vector<double> list;
 
 const std::string_view kSequences[24] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX",
@@ -75,10 +76,10 @@ extern "C" {
 // Where io starts (a byte address).
 EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_io() { return reinterpret_cast<std::uintptr_t>(wire::io); }
 
-// Room for n bytes of text arguments, at the address returned (moved when it
-// grows, so js/wire.cjs asks before each call that writes text).
+// Room for n bytes of text arguments, at the address returned: it moves
+// when it grows (keeping what is written), so the arguments give offsets.
 EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_textArena(double n) {
-  static std::vector<char> arena(256);
+  auto& arena = wire::textArena;
   if (n > static_cast<double>(arena.size())) {
     if (!(n <= 1 << 30)) return 0;
     arena.resize(static_cast<std::size_t>(n));

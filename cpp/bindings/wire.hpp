@@ -31,6 +31,8 @@ using rotlab::Vec3;
 
 constexpr int kIoSize = 512;
 extern double io[kIoSize];
+// The UTF-8 of the call's text arguments, one after the other.
+extern std::vector<char> textArena;
 
 // The names of a choice (wire/schema.cjs's lists), by wire number.
 extern const std::string_view kSequences[24];
@@ -82,11 +84,13 @@ struct Reader {
     const std::string_view typed = text();
     return i >= 0 && i < N ? names[static_cast<std::size_t>(i)] : typed;
   }
+  // Where in the text arena (an offset: the arena may move while later
+  // arguments of the same call are written) and how many bytes.
   std::string_view text() {
-    const auto* s = reinterpret_cast<const char*>(static_cast<std::uintptr_t>(p[0]));
+    const auto offset = static_cast<std::size_t>(p[0]);
     const auto n = static_cast<std::size_t>(p[1]);
     p += 2;
-    return {s, n};
+    return {textArena.data() + offset, n};
   }
   // An option without a default: presence, then the value.
   std::optional<double> optionalNum() {

@@ -14,6 +14,10 @@ module.exports = {
       en: '{function}: {argument} contains a broken character (a lone UTF-16 surrogate)',
       zh: '{function}：{argument} 含有一个损坏的字符（单独的 UTF-16 代理项）',
     },
+    TEXT_TOO_LONG: {
+      en: '{function}: {argument} is too long ({length} characters; at most {max})',
+      zh: '{function}：{argument} 太长（{length} 个字符；最多 {max} 个）',
+    },
     INPUT_UNKNOWN_KEY: {
       en: "{function}: {argument} has an unknown key {key|quoted}; use one of matrix, quat, euler, axisAngle, rotvec",
       zh: '{function}：{argument} 含有未知的键 {key|quoted}；请使用以下键之一：matrix、quat、euler、axisAngle、rotvec',

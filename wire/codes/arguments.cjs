@@ -36,6 +36,7 @@ module.exports = {
       params: { function: 'text', argument: 'text', expected: 'token:shape', received: 'token:received', length: 'int' },
     },
     BROKEN_TEXT: { from: 'js', params: { function: 'text', argument: 'text' } },
+    TEXT_TOO_LONG: { from: 'js', params: { function: 'text', argument: 'text', length: 'int', max: 'int' } },
     INPUT_UNKNOWN_KEY: { from: 'js', params: { function: 'text', argument: 'text', key: 'text' } },
     INPUT_KEY_COUNT: { from: 'js', params: { function: 'text', argument: 'text', count: 'int' } },
     NOT_FINITE: { params: { function: 'text', argument: 'text' } },
