@@ -1,6 +1,8 @@
 #include "doubledouble.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace rotlab::dd {
 
@@ -95,7 +97,120 @@ DD atanUnit(DD t) {
   return add(kAtanTable[k], add(u, {u.hi * tail, 0}));
 }
 
+// twoSum when |a| >= |b| or a = 0 (Dekker's fast two-sum): 3 flops.
+DD fastTwoSum(double a, double b) {
+  const double s = a + b;
+  return {s, b - (s - a)};
+}
+
+// atan(S / B) for double-doubles 0 < S <= B (not normalised to one ratio
+// first): hi + lo and a bound on the error. With c = k / 64 the nearest to
+// S / B, atan(S / B) = atan(c) + atan(u), u = (S - c B) / (B + c S),
+// |u| <= 1/128 (1 + 2^-50). Error, relative to the result r:
+//   - S - c B and B + c S: c B and c S exactly (timesTableStep), their sums by
+//     two-sums (exact) plus tails of at most four terms each, each term
+//     below 2^-52 B: rounding them costs under 2^-102 B, under 2^-94 r for
+//     k >= 1 (r >= atan(1/128) > 2^-7.01); for k = 0 both are S and B exactly;
+//   - u as uh + ul (one correction of the quotient by a two-product): under
+//     2^-100 |u|;
+//   - the series u - u^3/3 + ... + u^9/9 on uh: truncation below
+//     |u|^11 / 11 < 2^-73 |u|, its rounding (the correction is below
+//     2^-15 |u|, evaluated to 8 ulps of itself) below 2^-66 |u|;
+//   - atan(c) from the table to 2^-106, the final sums below 2^-67 |u|;
+// and |u| <= 1.001 r (k = 0: u = S / B <= 1/128; k >= 1: |u| <= 1/128 <=
+// r). In all, under 2^-65 r.
+// c x exactly, as an unevaluated sum, for c = k / 64 (k <= 64, 7 bits): x
+// split into halves of 26 and 27 bits (Veltkamp), each product exact.
+DD timesTableStep(double c, double x) {
+  constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  const double t = kSplit * x, h = t - (t - x);
+  return {c * h, c * (x - h)};
+}
+
+Approx atanRatio(DD S, DD B) {
+  const int k = static_cast<int>(S.hi / B.hi * 64 + 0.5);
+  const double c = k * 0x1p-6;
+  const DD cb = timesTableStep(c, B.hi), cs = timesTableStep(c, S.hi);
+  const DD n = twoSum(S.hi, -cb.hi), d = twoSum(B.hi, cs.hi);
+  const DD num = twoSum(n.hi, ((n.lo + S.lo) - cb.lo) - c * B.lo);
+  const DD den = fastTwoSum(d.hi, ((d.lo + B.lo) + cs.lo) + c * S.lo);
+  // The quotient by one reciprocal and one correction: uh within 2 ulps,
+  // the residual num - uh den exact but for roundings below 2^-104 num.
+  const double inv = 1 / den.hi, uh = num.hi * inv;
+  const DD p = twoProd(uh, den.hi);
+  const double ul = ((((num.hi - p.hi) - p.lo) + num.lo) - uh * den.lo) * inv;
+  const double z = uh * uh;
+  const double series = uh * z * (-1.0 / 3 + z * (1.0 / 5 + z * (-1.0 / 7 + z * (1.0 / 9))));
+  const DD t = kAtanTable[k];
+  const DD s = twoSum(t.hi, uh);
+  const DD r = fastTwoSum(s.hi, ((s.lo + t.lo) + ul) + series);
+  return {r.hi, r.lo, 0x1p-65 * r.hi};
+}
+
+// pi - a, pi / 2 - a for 0 <= a <= pi / 2: the result is at least a, so a's
+// relative error bound holds for it; the added roundings are below 2^-104.
+Approx minus(DD c, const Approx& a) {
+  const DD s = twoSum(c.hi, -a.hi);
+  const DD r = fastTwoSum(s.hi, (s.lo + c.lo) - a.lo);
+  return {r.hi, r.lo, a.err + 0x1p-103 * std::fabs(r.hi)};
+}
+
+bool inFastRange(double a) { return a >= 0x1p-500 && a <= 0x1p500; }
+
 }  // namespace
+
+bool atan2Fast(DD y, DD x, Approx& out) {
+  const DD ay = y.hi < 0 ? neg(y) : y, ax = x.hi < 0 ? neg(x) : x;
+  if (!inFastRange(ay.hi) || !inFastRange(ax.hi)) return false;  // also zeros, infinities, NaN
+  const bool steep = ay.hi > ax.hi;
+  Approx a = steep ? atanRatio(ax, ay) : atanRatio(ay, ax);
+  if (steep) a = minus(kHalfPi, a);
+  if (x.hi < 0) a = minus(kPi, a);
+  out = y.hi < 0 ? Approx{-a.hi, -a.lo, a.err} : a;
+  return true;
+}
+
+Approx sum(const Approx& a, const Approx& b) {
+  const DD s = twoSum(a.hi, b.hi);
+  const DD r = fastTwoSum(s.hi, (s.lo + a.lo) + b.lo);
+  return {r.hi, r.lo, a.err + b.err + 0x1p-103 * (std::fabs(a.hi) + std::fabs(b.hi))};
+}
+
+Approx wrapAngle(const Approx& a) {
+  constexpr DD k2Pi = {2 * kPi.hi, 2 * kPi.lo};
+  if (a.hi > kPi.hi || a.hi <= -kPi.hi) {
+    const double turn = a.hi > 0 ? -1 : 1;
+    // a.hi - 2 pi's high part is exact (Sterbenz: |a.hi| in [pi, 2 pi]).
+    const DD r = fastTwoSum(a.hi + turn * k2Pi.hi, a.lo + turn * k2Pi.lo);
+    return {r.hi, r.lo, a.err + 0x1p-103 * std::fabs(a.hi)};
+  }
+  return a;
+}
+
+bool rounded(const Approx& a, double& out) {
+  const DD r = fastTwoSum(a.hi, a.lo);
+  std::uint64_t bits;
+  std::memcpy(&bits, &r.hi, sizeof bits);
+  // A power of two (or 0, or subnormal) has a narrower interval below it:
+  // left to the slow path.
+  if ((bits & 0x000fffffffffffffULL) == 0 || (bits & 0x7ff0000000000000ULL) == 0) return false;
+  const std::uint64_t top = bits & 0x7ff0000000000000ULL;
+  double scale;
+  std::memcpy(&scale, &top, sizeof scale);  // 2^exponent of r.hi
+  // r.hi is the nearest double to all of [r - err, r + err] when that
+  // interval lies strictly inside (r.hi - ulp / 2, r.hi + ulp / 2); twice
+  // the bound absorbs the rounding of this sum.
+  if (!(std::fabs(r.lo) + 2 * a.err < 0x1p-53 * scale)) return false;
+  out = r.hi;
+  return true;
+}
+
+double atan2Rounded(DD y, DD x) {
+  Approx a;
+  double r;
+  if (atan2Fast(y, x, a) && rounded(a, r)) return r;
+  return atan2(y, x).hi;
+}
 
 DD atan2(DD y, DD x) {
   // Zeros, infinities and NaN: the libm's exact conventions.
@@ -106,7 +221,8 @@ DD atan2(DD y, DD x) {
   const bool steep = ay.hi > ax.hi;
   const DD big = steep ? ay : ax, small = steep ? ax : ay;
   const int e = std::ilogb(big.hi);
-  const DD b = {std::ldexp(big.hi, -e), std::ldexp(big.lo, -e)}, s = {std::ldexp(small.hi, -e), std::ldexp(small.lo, -e)};
+  const DD b = {std::ldexp(big.hi, -e), std::ldexp(big.lo, -e)},
+           s = {std::ldexp(small.hi, -e), std::ldexp(small.lo, -e)};
   DD a = atanUnit(div(s, b));
   if (steep) a = add(kHalfPi, neg(a));
   if (x.hi < 0) a = add(kPi, neg(a));

@@ -76,4 +76,41 @@ constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
 DD atan2(DD y, DD x);
 inline DD atan2(double y, double x) { return atan2(DD{y, 0}, DD{x, 0}); }
 
+// Ziv's method (Ziv 1991, "Fast evaluation of elementary mathematical
+// functions with correctly rounded last bit"): a fast evaluation to about
+// 2^-65 with a stated error bound, and the slow atan2 above only where the
+// bound does not decide the rounding (about 1 call in 500).
+//
+// hi + lo within err of the exact value: an Approx.
+struct Approx {
+  double hi, lo, err;
+};
+
+// atan2(y, x) of normalised double-doubles (|lo| <= ulp(hi) / 2) in about
+// 100 flops, no division by libm and no library calls (doubledouble.cpp
+// bounds its error); false, and nothing computed, for a zero, a part outside
+// [2^-500, 2^500] or a non-finite one, which the slow path takes.
+bool atan2Fast(DD y, DD x, Approx& out);
+
+// a + b, with the sum's error; and the angle moved into (-pi, pi] by 2 pi.
+Approx sum(const Approx& a, const Approx& b);
+Approx wrapAngle(const Approx& a);
+
+// Ziv's rounding test: true, with the double nearest to every number within
+// a.err of a.hi + a.lo, when that double is one and the same.
+bool rounded(const Approx& a, double& out);
+
+// The double nearest atan2(y, x): the fast path when its test passes, the
+// slow atan2 otherwise; the same double either way but for hard cases
+// (within 2^-66 of a midpoint), where the slow path's own error decides.
+double atan2Rounded(DD y, DD x);
+inline double atan2Rounded(double y, double x) { return atan2Rounded(DD{y, 0}, DD{x, 0}); }
+
+// sqrt(a^2 + b^2) in double-double, for the cosine parts of Euler angles
+// (no rounded hypot); its error, about 2^-104 relative, is the sqrt's.
+inline DD length(double a, double b) {
+  const DD aa = twoProd(a, a), bb = twoProd(b, b);
+  return sqrt(add(aa, bb));
+}
+
 }  // namespace rotlab::dd

@@ -11,8 +11,11 @@ namespace rotlab {
 
 namespace {
 
-// atan2 correctly rounded (doubledouble.hpp).
-double atan2(double y, double x) { return dd::atan2(y, x).hi; }
+using dd::DD;
+
+// Every angle is atan2 correctly rounded, by Ziv's method (doubledouble.hpp):
+// the fast path decides about 499 calls in 500, the double-double atan2 the rest.
+using dd::atan2Rounded;
 
 // Complex numbers in double-double: the quaternion path's P and Q and
 // their products, rounded only once, in the atan2.
@@ -25,11 +28,28 @@ Complex mul(Complex a, Complex b) {
   return {sub(dd::mul(a.re, b.re), dd::mul(a.im, b.im)), dd::add(dd::mul(a.re, b.im), dd::mul(a.im, b.re))};
 }
 Complex conj(Complex a) { return {a.re, neg(a.im)}; }
-double arg(Complex a) { return dd::atan2(a.im, a.re).hi; }
+double arg(Complex a) { return atan2Rounded(a.im, a.re); }
 dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
 dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
-// The length of (a, b) in double-double, for a cosine part (no rounded hypot).
-dd::DD length(double a, double b) { return abs({{a, 0}, {b, 0}}); }
+
+// arg(x y) (sign +1) or arg(x conj y) (sign -1) in (-pi, pi]: arg x + sign
+// arg y from the fast atan2s when the rounding test decides the sum (away
+// from +-pi, where the wrap could go either way), the product's arg
+// otherwise; the same double either way (but for hard cases).
+double argOfProduct(Complex x, Complex y, double sign, bool fast, const dd::Approx& ax, const dd::Approx& ay) {
+  double out;
+  if (fast) {
+    const dd::Approx s = dd::wrapAngle(dd::sum(ax, {sign * ay.hi, sign * ay.lo, ay.err}));
+    if (std::fabs(s.hi) < 3.14159 && dd::rounded(s, out)) return out;
+  }
+  return arg(mul(x, sign > 0 ? y : conj(y)));
+}
+
+// The distance from lock, atan2(vanishing part, other part) in [0, pi/2]:
+// a few ulps are plenty for a distance (musl's atan, kernels.hpp).
+double lockDistanceOf(double vanishing, double other) {
+  return kernel::atan2OrLibm(std::fabs(vanishing), std::fabs(other));
+}
 
 // (-pi, pi]: atan2 may return -pi, and negating an angle may make one.
 double wrap(double a) { return (a <= -kPi ? a + 2 * kPi : a) + 0.0; }
@@ -91,11 +111,11 @@ Quat scaledToUnitRange(Quat q) {
 
 // The contract's result from intrinsic angles (a, b, c): wrapped into
 // (-pi, pi], reversed for an extrinsic sequence, with the lock flag.
-EulerAngles result(const EulerSeq& seq, double a, double b, double c) {
+EulerAngles result(const EulerSeq& seq, double a, double b, double c, double lockDistance) {
   a = wrap(a);
   c = wrap(c);
   b += 0.0;
-  return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance};
+  return {seq.intrinsic ? Vec3(a, b, c) : Vec3(c, b, a), lockDistance <= kGimbalLockTolerance, lockDistance};
 }
 
 // The middle angle at gimbal lock. With the third angle returned as 0 (the
@@ -184,88 +204,122 @@ char axisLetter(const EulerSeq& seq, int index) { return seq.name()[index]; }
 //                arg P = (a - e c)/2,          arg Q = (a + e c)/2
 // So a = arg(PQ) and c = arg(P conj Q) (proper) or e arg(Q conj P)
 // (Tait-Bryan): one atan2 each, already in (-pi, pi]. At gimbal lock one of P
-// and Q vanishes and only the other's argument is defined.
-EulerAngles eulerFromQuat(const Quat& q0, const EulerSeq& seq) {
+// and Q vanishes and only the other's argument is defined; the distance from
+// lock is 2 atan2 of the shorter length over the longer.
+namespace {
+
+struct QuatParts {
+  int i, j, k;
+  double e;
+  Complex p, r;  // P and Q
+  dd::DD twice;  // 2 (w q_j + e q_i q_k) = |q|^2 sin b / 2 (Tait-Bryan)
+};
+
+QuatParts quatParts(const Quat& q0, const EulerSeq& seq) {
   const Quat q = scaledToUnitRange(q0);
   int ax[3];
   intrinsicOrder(seq, ax);
-  const int i = ax[0], j = ax[1], k = seq.proper() ? 3 - i - j : ax[2];
-  const double e = parity(i, j, k);
-  const double w = q.w, qi = component(q, i), qj = component(q, j), qk = e * component(q, k);
-
-  using dd::DD;
-  Complex p, r;
-  double b;
+  QuatParts s;
+  s.i = ax[0], s.j = ax[1], s.k = seq.proper() ? 3 - s.i - s.j : ax[2];
+  s.e = parity(s.i, s.j, s.k);
+  const double w = q.w, qi = component(q, s.i), qj = component(q, s.j), qk = s.e * component(q, s.k);
   // sin b = 2 (w q_j + e q_i q_k) (Tait-Bryan): full relative precision near
   // b = 0; cos b = |P||Q| near b = +-pi/2.
-  const DD twice = dd::mul(dd::add(dd::twoProd(w, qj), dd::twoProd(qi, qk)), 2.0);
+  s.twice = dd::mul(dd::add(dd::twoProd(w, qj), dd::twoProd(qi, qk)), 2.0);
   if (seq.proper()) {
-    p = {{w, 0}, {qi, 0}};
-    r = {{qj, 0}, {qk, 0}};
-    b = 2 * dd::atan2(abs(r), abs(p)).hi;
+    s.p = {{w, 0}, {qi, 0}};
+    s.r = {{qj, 0}, {qk, 0}};
   } else {
     // Sums and differences held exactly.
-    p = {dd::twoSum(w, -qj), dd::twoSum(qi, -qk)};
-    r = {dd::twoSum(w, qj), dd::twoSum(qi, qk)};
-    b = dd::atan2(twice, dd::mul(abs(p), abs(r))).hi;
+    s.p = {dd::twoSum(w, -qj), dd::twoSum(qi, -qk)};
+    s.r = {dd::twoSum(w, qj), dd::twoSum(qi, qk)};
   }
+  return s;
+}
 
-  double a, c;
-  if (distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance) {
-    // Which of P, Q vanished: Q when beta is near 0.
-    const bool qVanished = seq.proper() ? b < 0.5 * kPi : b < 0;
-    const double pp = arg(mul(p, p)), rr = arg(mul(r, r));
-    // The sum or difference that is still defined goes into the angle that is
-    // kept; the one returned as 0 is the contract's third, which for an
-    // extrinsic sequence is the intrinsic first.
-    if (seq.intrinsic) {
-      a = qVanished ? pp : rr;
-      c = 0;
-    } else {
-      a = 0;
-      c = seq.proper() ? (qVanished ? pp : -rr) : e * (qVanished ? -pp : rr);
-    }
-    // The parts of lockedMiddleAngle from q (times |q|^2), each a product
-    // with the factor that vanished, so an exactly locked q gives b exactly
-    // singular: Tait-Bryan e R_ik = 2 (w q_j + q_i e q_k), R_ii = Re(P conj Q),
-    // R_kk = Re(P Q); proper e R_ik = 2 Re(conj(P) Q), -e R_ki = 2 Re(P Q),
-    // R_ii = |P|^2 - |Q|^2.
-    if (seq.proper()) {
-      const Complex pr = seq.intrinsic ? mul(conj(p), r) : mul(p, r);
-      b = lockedMiddleAngle(seq, b, dd::mul(pr.re, 2.0), sub(norm2(p), norm2(r)));
-    } else {
-      b = lockedMiddleAngle(seq, b, twice, (seq.intrinsic ? mul(p, conj(r)) : mul(p, r)).re);
-    }
+// Within kZeroThirdAngleDistance of lock: the sum or difference that is
+// still defined goes into the angle that is kept; the one returned as 0 is
+// the contract's third, which for an extrinsic sequence is the intrinsic
+// first. The middle angle is lockedMiddleAngle's, from q (times |q|^2), each
+// part a product with the factor that vanished, so an exactly locked q gives
+// b exactly singular: Tait-Bryan e R_ik = 2 (w q_j + q_i e q_k),
+// R_ii = Re(P conj Q), R_kk = Re(P Q); proper e R_ik = 2 Re(conj(P) Q),
+// -e R_ki = 2 Re(P Q), R_ii = |P|^2 - |Q|^2.
+void lockedFromQuat(const EulerSeq& seq, const QuatParts& s, double& a, double& b, double& c) {
+  // Which of P, Q vanished: Q when beta is near 0.
+  const bool qVanished = seq.proper() ? b < 0.5 * kPi : b < 0;
+  const double pp = arg(mul(s.p, s.p)), rr = arg(mul(s.r, s.r));
+  if (seq.intrinsic) {
+    a = qVanished ? pp : rr;
+    c = 0;
   } else {
-    a = arg(mul(p, r));
-    c = seq.proper() ? arg(mul(p, conj(r))) : e * arg(mul(r, conj(p)));
+    a = 0;
+    c = seq.proper() ? (qVanished ? pp : -rr) : s.e * (qVanished ? -pp : rr);
   }
-  return result(seq, a, b, c);
+  if (seq.proper()) {
+    const Complex pr = seq.intrinsic ? mul(conj(s.p), s.r) : mul(s.p, s.r);
+    b = lockedMiddleAngle(seq, b, dd::mul(pr.re, 2.0), sub(norm2(s.p), norm2(s.r)));
+  } else {
+    b = lockedMiddleAngle(seq, b, s.twice, (seq.intrinsic ? mul(s.p, conj(s.r)) : mul(s.p, s.r)).re);
+  }
+}
+
+}  // namespace
+
+EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq) {
+  const QuatParts s = quatParts(q, seq);
+  const dd::DD np = abs(s.p), nr = abs(s.r);
+  const double delta = 2 * lockDistanceOf(std::fmin(np.hi, nr.hi), std::fmax(np.hi, nr.hi));
+  double a, c, b = seq.proper() ? 2 * atan2Rounded(nr, np) : atan2Rounded(s.twice, dd::mul(np, nr));
+  if (delta <= kZeroThirdAngleDistance) {
+    lockedFromQuat(seq, s, a, b, c);
+  } else {
+    // arg(PQ) = arg P + arg Q, arg(P conj Q) = arg P - arg Q: two fast
+    // atan2s serve both angles (argOfProduct).
+    dd::Approx ap{}, ar{};
+    const bool fast = dd::atan2Fast(s.p.im, s.p.re, ap) && dd::atan2Fast(s.r.im, s.r.re, ar);
+    a = argOfProduct(s.p, s.r, 1, fast, ap, ar);
+    c = seq.proper() ? argOfProduct(s.p, s.r, -1, fast, ap, ar) : s.e * argOfProduct(s.r, s.p, -1, fast, ar, ap);
+  }
+  return result(seq, a, b, c, delta);
 }
 
 namespace {
 
-// Within this of lock the Tait-Bryan combination comes from the 2x2 block.
-// Farther out the direct a and c reproduce m as well, and each is closer to
-// its own exact value (the halving below adds a rounding).
+// Within this of lock the combination of first and third angle that lock
+// keeps comes from the 2x2 block. Farther out the direct a and c reproduce m
+// as well, and each is closer to its own exact value (the halving below
+// adds a rounding).
 constexpr double kNearLockCombination = 0.01;
 
 double circularDistance(double x, double y) { return std::fabs(std::remainder(x - y, 2 * kPi)); }
 
 // Replaces the combination of a and c that the 2x2 block (rows and columns
-// j, k) determines well. In the axes relabelled to (i, j, k) the matrix is
-// Rx(A) Ry(B) Rz(C) with (A, B, C) = e (a, b, c), and
-//   M10 + M21 = (1 + sin B) sin(A + C), M11 - M20 = (1 + sin B) cos(A + C),
-//   M21 - M10 = (1 - sin B) sin(A - C), M11 + M20 = (1 - sin B) cos(A - C);
+// j, k) determines well. Near lock a and c are each only known to about
+// eps / delta when m's small entries carry absolute rather than relative
+// errors (a matrix computed in double), but that combination is known to
+// eps. In the axes relabelled to (i, j, k) the matrix is Rx(A) Ry(B) Rz(C)
+// (Tait-Bryan) or Rx(A) Ry(B) Rx(C) (proper) with (A, B, C) = e (a, b, c),
+// and
+//   Tait-Bryan  M10 + M21 = (1 + sin B) sin(A + C), M11 - M20 = (1 + sin B) cos(A + C),
+//               M21 - M10 = (1 - sin B) sin(A - C), M11 + M20 = (1 - sin B) cos(A - C);
+//   proper      M21 - M12 = (1 + cos B) sin(A + C), M11 + M22 = (1 + cos B) cos(A + C),
+//               M21 + M12 = (1 - cos B) sin(A - C), M11 - M22 = (1 - cos B) cos(A - C);
 // the factor that is near 2 says which one to use.
-void fixTaitBryanCombination(const Mat3& m, int i, int j, int k, double e, double b, double& a, double& c) {
+void fixCombination(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, double b, double& a, double& c) {
   const int ax[3] = {i, j, k};
   auto M = [&](int p, int q) { return at(m, ax[p], ax[q]); };
   double sum = a + c, diff = a - c;
-  if (e * b > 0)
-    sum = e * dd::atan2(dd::twoSum(M(1, 0), M(2, 1)), dd::twoSum(M(1, 1), -M(2, 0))).hi;
-  else
-    diff = e * dd::atan2(dd::twoSum(M(2, 1), -M(1, 0)), dd::twoSum(M(1, 1), M(2, 0))).hi;
+  if (seq.proper()) {
+    if (b < 0.5 * kPi)
+      sum = e * atan2Rounded(dd::twoSum(M(2, 1), -M(1, 2)), dd::twoSum(M(1, 1), M(2, 2)));
+    else
+      diff = e * atan2Rounded(dd::twoSum(M(2, 1), M(1, 2)), dd::twoSum(M(1, 1), -M(2, 2)));
+  } else if (e * b > 0) {
+    sum = e * atan2Rounded(dd::twoSum(M(1, 0), M(2, 1)), dd::twoSum(M(1, 1), -M(2, 0)));
+  } else {
+    diff = e * atan2Rounded(dd::twoSum(M(2, 1), -M(1, 0)), dd::twoSum(M(1, 1), M(2, 0)));
+  }
   // Halving is ambiguous by pi; the direct a (off by far less) decides.
   double a2 = 0.5 * (sum + diff), c2 = 0.5 * (sum - diff);
   if (circularDistance(a2 + kPi, a) < circularDistance(a2, a)) {
@@ -274,6 +328,27 @@ void fixTaitBryanCombination(const Mat3& m, int i, int j, int k, double e, doubl
   }
   a = std::remainder(a2, 2 * kPi);
   c = std::remainder(c2, 2 * kPi);
+}
+
+// Within kZeroThirdAngleDistance of lock the rotation is taken as
+// R_i(a') R_j(b) (intrinsic, third angle 0), whose column j is
+// cos a' e_j + e sin a' e_k; or R_j(b) R_k(c') (extrinsic: the intrinsic
+// first angle is 0), whose row j gives c'. The middle angle is
+// lockedMiddleAngle's.
+void lockedFromMatrix(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, double& a, double& b,
+                      double& c) {
+  auto r = [&](int row, int col) { return at(m, row, col); };
+  if (seq.intrinsic) {
+    a = atan2Rounded(e * r(k, j), r(j, j));
+    c = 0;
+  } else {
+    a = 0;
+    c = seq.proper() ? atan2Rounded(-e * r(j, k), r(j, j)) : atan2Rounded(e * r(j, i), r(j, j));
+  }
+  if (seq.proper())
+    b = lockedMiddleAngle(seq, b, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
+  else
+    b = lockedMiddleAngle(seq, b, {e * r(i, k), 0}, {seq.intrinsic ? r(i, i) : r(k, k), 0});
 }
 
 }  // namespace
@@ -287,9 +362,8 @@ void fixTaitBryanCombination(const Mat3& m, int i, int j, int k, double e, doubl
 //               R_ij = -e cos b sin c, R_ii = cos b cos c
 //   proper      R_ii = cos b;  R_ji = sin a sin b, R_ki = -e cos a sin b;
 //               R_ij = sin b sin c, R_ik = e sin b cos c
-// At gimbal lock the rotation is R_i(a') R_j(b) (intrinsic, third angle 0),
-// whose column j is cos a' e_j + e sin a' e_k; or R_j(b) R_k(c') (extrinsic:
-// the intrinsic first angle is 0), whose row j gives c'.
+// The part of b that vanishes at lock (cos b, sin b) is the length of the two
+// entries beside b's other part, and gives the distance from lock.
 EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
   int ax[3];
   intrinsicOrder(seq, ax);
@@ -297,38 +371,29 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
   const double e = parity(i, j, k);
   auto r = [&](int row, int col) { return at(m, row, col); };
 
-  double a, b, c;
+  double a, b, c, delta;
   if (seq.proper()) {
-    b = dd::atan2(length(r(j, i), r(k, i)), {r(i, i), 0}).hi;
-    a = atan2(r(j, i), -e * r(k, i));
-    c = atan2(r(i, j), e * r(i, k));
+    const DD sine = dd::length(r(j, i), r(k, i));
+    b = atan2Rounded(sine, {r(i, i), 0});
+    delta = lockDistanceOf(sine.hi, r(i, i));
   } else {
-    b = dd::atan2({e * r(i, k), 0}, length(r(i, i), r(i, j))).hi;
-    a = atan2(-e * r(j, k), r(k, k));
-    c = atan2(-e * r(i, j), r(i, i));
+    const DD cosine = dd::length(r(i, i), r(i, j));
+    b = atan2Rounded({e * r(i, k), 0}, cosine);
+    delta = lockDistanceOf(cosine.hi, r(i, k));
   }
-  if (distanceFromGimbalLock(seq, b) <= kGimbalLockTolerance) {
-    if (seq.intrinsic) {
-      a = atan2(e * r(k, j), r(j, j));
-      c = 0;
+  if (delta <= kZeroThirdAngleDistance) {
+    lockedFromMatrix(m, seq, i, j, k, e, a, b, c);
+  } else {
+    if (seq.proper()) {
+      a = atan2Rounded(r(j, i), -e * r(k, i));
+      c = atan2Rounded(r(i, j), e * r(i, k));
     } else {
-      a = 0;
-      c = seq.proper() ? atan2(-e * r(j, k), r(j, j)) : atan2(e * r(j, i), r(j, j));
+      a = atan2Rounded(-e * r(j, k), r(k, k));
+      c = atan2Rounded(-e * r(i, j), r(i, i));
     }
-    if (seq.proper())
-      b = lockedMiddleAngle(seq, b, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
-    else
-      b = lockedMiddleAngle(seq, b, {e * r(i, k), 0}, {seq.intrinsic ? r(i, i) : r(k, k), 0});
-  } else if (!seq.proper() && distanceFromGimbalLock(seq, b) < kNearLockCombination) {
-    // Near lock a and c are each only known to about eps / cos b (the
-    // input's rounding), but one combination, a + c or a - c, is known to
-    // eps: it is the angle of the 2x2 block of rows and columns j, k. Taken
-    // from the block, matrixFromEuler(eulerFromMatrix(m)) stays within
-    // about 1.4e-15 of m instead of 4e-14 (measured). Proper sequences do not need
-    // it: their direct formulas already reproduce m to 7e-16 there.
-    fixTaitBryanCombination(m, i, j, k, e, b, a, c);
+    if (delta < kNearLockCombination) fixCombination(m, seq, i, j, k, e, b, a, c);
   }
-  return result(seq, a, b, c);
+  return result(seq, a, b, c, delta);
 }
 
 }  // namespace rotlab

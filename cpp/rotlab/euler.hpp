@@ -18,9 +18,19 @@
 
 namespace rotlab {
 
-// Within this of its singular value the second angle is "locked": the split
-// between first and third angle is not unique, and the third is returned as 0.
+// Gimbal lock (contract v1.2). Let delta be how far the rotation's own middle
+// angle is from its singular value (EulerAngles::lockDistance). Within
+// kGimbalLockTolerance the result is flagged locked: first and third angle
+// are then ill-conditioned (a change of the rotation by eps moves them by up
+// to eps / delta, while the combination that survives at lock, their sum or
+// difference, stays put). The angles returned reproduce the rotation to a few
+// ulps everywhere, inside the band too.
 constexpr double kGimbalLockTolerance = 1e-7;
+// Within this of lock the split is not unique to working precision (the
+// rotation does not tell the third angle apart from 0 by more than an ulp or
+// two), and the third angle is returned as 0: that costs at most about
+// 2 delta, here 2^-49, and the middle angle is the one that costs least.
+constexpr double kZeroThirdAngleDistance = 0x1p-50;
 
 struct EulerSeq {
   int axes[3];     // 0 = x, 1 = y, 2 = z, in the order the string names them
@@ -35,7 +45,17 @@ std::optional<EulerSeq> parseEulerSeq(std::string_view s);
 
 struct EulerAngles {
   Vec3 angles;
-  bool gimbalLock;
+  bool gimbalLock;  // lockDistance <= kGimbalLockTolerance
+  // delta in radians, in [0, pi/2]: the distance of the rotation's own middle
+  // angle from its nearest singular value (pi/2 or -pi/2 for Tait-Bryan, the
+  // nearer of 0 and pi for proper Euler), for every result. Computed from the
+  // parts that vanish at lock, as atan2(vanishing, other): the length of the
+  // two matrix entries beside the sine entry, or the shorter of the
+  // quaternion path's P and Q (euler.cpp); so it keeps its relative
+  // precision next to lock, where pi/2 - |b| would be only ulp(pi/2) = 2e-16
+  // accurate. Within about an ulp of the returned middle angle's distance
+  // (distanceFromGimbalLock), but for the fitted middle angle at lock.
+  double lockDistance;
 };
 
 Mat3 matrixFromEuler(const EulerSeq& seq, const Vec3& angles);

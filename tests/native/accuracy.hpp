@@ -297,12 +297,14 @@ inline std::vector<Quat> eulerInputQuats(const ref::Seq& s, Regime r, unsigned l
 }
 
 // Where the lock decision of the core and of the reference may differ by
-// rounding (the second angle within a factor 2 of the 1e-7 threshold), the
-// answer is legitimately either; those inputs are left out. Everywhere else
-// the answer is determined by the (rounded) input.
+// rounding (the second angle within a factor 2 of the 1e-7 threshold, or of
+// the 2^-50 within which the third angle is 0: contract v1.2), the answer is
+// legitimately either; those inputs are left out. Everywhere else the answer
+// is determined by the (rounded) input.
 inline bool decided(const ref::Seq& s, Q b) {
   const Q d = ref::distanceFromGimbalLock(s, b);
-  return d <= 5e-8Q || d >= 2e-7Q * 0.99Q;
+  const bool zeroThirdDecided = d <= 0x1p-51Q || d >= 0x1p-49Q;
+  return zeroThirdDecided && (d <= 5e-8Q || d >= 2e-7Q * 0.99Q);
 }
 
 inline Err eulerErr(const rotlab::EulerAngles& e, const ref::Euler& t) {

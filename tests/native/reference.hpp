@@ -413,6 +413,7 @@ inline Q distanceFromGimbalLock(const Seq& s, Q b) {
 struct Euler {
   Q angles[3];
   bool gimbalLock;
+  Q lockDistance;  // of the rotation's own middle angle, from its singular value
 };
 
 // Euler angles of R for sequence s, by direct atan2 formulas. An extrinsic
@@ -423,12 +424,15 @@ struct Euler {
 //               R_ij = -e cos b sin c, R_ii = cos b cos c;
 //   proper:     R_ii = cos b, R_ji = sin a sin b, R_ki = -e cos a sin b,
 //               R_ij = sin b sin c, R_ik = e sin b cos c.
-// When locked (second angle within 1e-7 of singular), the contract's third
-// angle is 0 (and the middle angle the one that then reproduces R best). Intrinsic: c = 0, R = R_i(a) R_j(b), column j gives
+// Contract v1.2: locked (the flag) when the second angle is within 1e-7 of
+// singular; the third angle is 0 only within 2^-50 of it (where the split is
+// not unique to working precision), with the middle angle that then
+// reproduces R best. Intrinsic: c = 0, R = R_i(a) R_j(b), column j gives
 // a = atan2(e R_kj, R_jj). Extrinsic: the intrinsic first is 0,
 // R = R_j(b) R_k(c), row j gives c = atan2(e R_ji, R_jj) (Tait-Bryan) or
-// atan2(-e R_jk, R_jj) (proper).
-inline Euler eulerFromMatrix(const M3& m, const Seq& s, Q lockTolerance = 1e-7Q) {
+// atan2(-e R_jk, R_jj) (proper). Elsewhere, in the lock band too, the direct
+// formulas: the split that reproduces R.
+inline Euler eulerFromMatrix(const M3& m, const Seq& s, Q lockTolerance = 1e-7Q, Q zeroThirdTolerance = 0x1p-50Q) {
   const auto& R = m.a;
   int ax[3];
   for (int n = 0; n < 3; ++n) ax[n] = s.intrinsic ? s.axes[n] : s.axes[2 - n];
@@ -440,8 +444,9 @@ inline Euler eulerFromMatrix(const M3& m, const Seq& s, Q lockTolerance = 1e-7Q)
   } else {
     b = atan2q(e * R[i][k], hypotq(R[i][i], R[i][j]));
   }
-  const bool lock = distanceFromGimbalLock(s, b) <= lockTolerance;
-  // Locked, the middle angle is the one that best reproduces R with the
+  const Q delta = distanceFromGimbalLock(s, b);
+  const bool locked = delta <= lockTolerance, lock = delta <= zeroThirdTolerance;
+  // Within 2^-50, the middle angle is the one that best reproduces R with the
   // contract's third angle 0: R_j(b)'s row i (intrinsic) or column k / i
   // (extrinsic, Tait-Bryan / proper) nearest to R's, within the range.
   if (lock && s.proper())
@@ -462,8 +467,8 @@ inline Euler eulerFromMatrix(const M3& m, const Seq& s, Q lockTolerance = 1e-7Q)
     c = atan2q(-e * R[i][j], R[i][i]);
   }
   a = wrap(a), c = wrap(c);
-  if (s.intrinsic) return {{a, b, c}, lock};
-  return {{c, b, a}, lock};
+  if (s.intrinsic) return {{a, b, c}, locked, delta};
+  return {{c, b, a}, locked, delta};
 }
 
 // ---- errors ----------------------------------------------------------------

@@ -88,11 +88,12 @@ TEST_P(ReferenceEuler, LockedExtractionReproducesTheRotation) {
       const ref::M3 m = ref::matrixFromEuler(s, a);
       const ref::Euler e = ref::eulerFromMatrix(m, s);
       ASSERT_TRUE(e.gimbalLock);
-      EXPECT_EQ(double(e.angles[2]), 0.0);
-      // The rotation with the third angle folded into the first is exact at
-      // lock and off by about |b - singular| beside it.
-      const double slack = double(ref::distanceFromGimbalLock(s, b)) * 2;
-      EXPECT_LE(maxDiff(ref::matrixFromEuler(s, e.angles), m), kQuad + slack) << GetParam();
+      EXPECT_EQ(double(e.lockDistance), double(ref::distanceFromGimbalLock(s, b)));
+      // Contract v1.2: the third angle is 0 only at lock (within 2^-50), where
+      // the rotation with it folded into the first is exact; beside it the
+      // direct formulas reproduce the rotation too.
+      if (ref::distanceFromGimbalLock(s, b) == 0) EXPECT_EQ(double(e.angles[2]), 0.0);
+      EXPECT_LE(maxDiff(ref::matrixFromEuler(s, e.angles), m), kQuad) << GetParam();
     }
   }
 }
