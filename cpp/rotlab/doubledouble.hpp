@@ -79,7 +79,7 @@ inline DD atan2(double y, double x) { return atan2(DD{y, 0}, DD{x, 0}); }
 // Ziv's method (Ziv 1991, "Fast evaluation of elementary mathematical
 // functions with correctly rounded last bit"): a fast evaluation to about
 // 2^-65 with a stated error bound, and the slow atan2 above only where the
-// bound does not decide the rounding (about 1 call in 500).
+// bound does not decide the rounding (1 call in 3000 on random arguments).
 //
 // hi + lo within err of the exact value: an Approx.
 struct Approx {

@@ -220,6 +220,7 @@ TEST_P(EulerAllSequences, ExactAtGimbalLock) {
     for (const auto& [e, what] : {std::pair{rotlab::eulerFromMatrix(m, seq), "matrix " + acc::fmt(m)},
                                   std::pair{rotlab::eulerFromQuat(q, seq), "quat " + acc::fmt(q)}}) {
       EXPECT_TRUE(e.gimbalLock) << name << " " << what;
+      EXPECT_EQ(e.lockDistance, 0.0) << name << " " << what;
       EXPECT_EQ(e.angles.z, 0.0) << name << " " << what;  // the contract's third angle, for every sequence
       EXPECT_FALSE(std::signbit(e.angles.z)) << name << " " << what;
       EXPECT_NEAR(e.angles.y, singularValueNear(seq, e.angles.y), 1e-15) << name << " " << what;
@@ -236,29 +237,93 @@ TEST_P(EulerAllSequences, SecondAngleIsExactlySingularForAnExactlyLockedQuaterni
   }
 }
 
-TEST_P(EulerAllSequences, LockedWithinTheToleranceOfGimbalLock) {
-  // 1e-10 and 5e-8 from lock: locked, third angle 0; the rotation is then
-  // reproduced up to the part that a zero third angle cannot express, at
-  // most the distance from lock (the middle angle of the rotation itself,
-  // instead of the best one, missed by up to twice that).
+// Distances from lock that contract v1.2 tells apart: exactly at it; at and
+// beside 2^-50, within which the third angle is 0 (either answer is right
+// within a factor 2 of it, so 2^-51 and 2^-49 are decided); inside the 1e-7
+// band; at and beside its edge; outside.
+const Q kBandDistances[] = {0,      0x1p-51Q, 0x1p-50Q * (1 - 1e-3Q), 0x1p-50Q * (1 + 1e-3Q), 0x1p-49Q, 1e-12Q,
+                            1e-10Q, 1e-8Q,    1e-7Q * (1 - 1e-3Q),    1e-7Q * (1 + 1e-3Q),    1e-6Q};
+
+// The reproduction bound: three angles each rounded to ulp(pi) / 2 move a
+// rotation by at most 3 * 2.2e-16, the input's rounding adds an ulp of 1;
+// with the third angle returned as 0 (distance d <= 2^-50 from lock) the
+// part it carried, up to 2 d, is lost too.
+double reproductionBound(const rotlab::EulerAngles& e) {
+  return 1e-15 + (e.angles.z == 0 && e.lockDistance <= 0x1p-49 ? 2 * e.lockDistance : 0);
+}
+
+// The v1.2 rule for one result, against the quad reference of its input:
+// flag, zero third angle, ranges, lockDistance and reproduction.
+void expectLockRule(const std::string& name, const EulerSeq& seq, const rotlab::EulerAngles& e, const ref::M3& truth,
+                    const std::string& what) {
+  const ref::Euler t = ref::eulerFromMatrix(truth, ref::seq(name));
+  const double d = double(t.lockDistance);
+  EXPECT_EQ(e.gimbalLock, d <= 1e-7) << name << " " << what << " distance " << d;
+  if (d <= 0x1p-51) EXPECT_EQ(e.angles.z, 0.0) << name << " " << what << " distance " << d;
+  if (d >= 0x1p-49) EXPECT_NE(e.angles.z, 0.0) << name << " " << what << " distance " << d;
+  EXPECT_TRUE(inRange(seq, e.angles)) << name << " " << acc::fmt(e.angles) << " " << what;
+  EXPECT_LE(std::fabs(e.lockDistance - d), 8e-16 * d + 1e-30) << name << " " << what << " distance " << d;
+  EXPECT_LE(reproductionError(name, e.angles, truth), reproductionBound(e)) << name << " " << what << " distance " << d;
+}
+
+TEST_P(EulerAllSequences, InsideTheLockBandReproducesTheRotation) {
   ref::Rng rng(6);
-  for (Q d : {1e-10Q, -1e-10Q, 5e-8Q, -5e-8Q}) {
-    const std::vector<Q> singular =
-        rseq.proper() ? std::vector<Q>{0, ref::kPi} : std::vector<Q>{-ref::kPi / 2, ref::kPi / 2};
+  const std::vector<Q> singular =
+      rseq.proper() ? std::vector<Q>{0, ref::kPi} : std::vector<Q>{-ref::kPi / 2, ref::kPi / 2};
+  for (Q d : kBandDistances)
     for (Q b0 : singular)
-      for (int n = 0; n < 50; ++n) {
-        const Q a[3] = {rng.uniform(-kPi, kPi), b0 + d, rng.uniform(-kPi, kPi)};
-        const acc::EulerCase c = acc::eulerCase(rseq, a);
-        const Mat3 m = ref::round(c.matrix);
-        const Quat q = ref::round(c.quat);
-        for (const auto& e : {rotlab::eulerFromMatrix(m, seq), rotlab::eulerFromQuat(q, seq)}) {
-          EXPECT_TRUE(e.gimbalLock) << name << " " << acc::fmt(m);
-          EXPECT_EQ(e.angles.z, 0.0) << name << " " << acc::fmt(m);
-          EXPECT_LE(reproductionError(name, e.angles, c.matrix), 1e-15 + 1.01 * double(fabsq(d)))
-              << name << " " << acc::fmt(m);
+      for (Q side : {1, -1})
+        for (int n = 0; n < 20; ++n) {
+          const Q a[3] = {rng.uniform(-kPi, kPi), b0 + side * d, rng.uniform(-kPi, kPi)};
+          const acc::EulerCase c = acc::eulerCase(rseq, a);
+          const Mat3 m = ref::round(c.matrix);
+          const Quat q = ref::round(c.quat);
+          expectLockRule(name, seq, rotlab::eulerFromMatrix(m, seq), ref::quad(m), "matrix " + acc::fmt(m));
+          expectLockRule(name, seq, rotlab::eulerFromQuat(q, seq), ref::matrixFromQuat(ref::quad(q)),
+                         "quat " + acc::fmt(q));
         }
+}
+
+TEST_P(EulerAllSequences, InsideTheLockBandReproducesAMatrixWithAbsoluteErrors) {
+  // A matrix from a quaternion, computed in double, carries absolute errors of
+  // an ulp in its small entries (2 (q_i q_k - w q_j) cancels; and, perturbed
+  // by up to 2^-53 here, in every entry), so next to lock first and third angle are each off by up
+  // to eps / distance; the combination that lock keeps comes from the 2x2
+  // block, and the rotation is reproduced all the same.
+  ref::Rng rng(8);
+  const std::vector<double> singular =
+      seq.proper() ? std::vector<double>{0, kPi} : std::vector<double>{-kPi / 2, kPi / 2};
+  for (double d : {0.0, 1e-15, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4})
+    for (double b0 : singular)
+      for (int n = 0; n < 20; ++n) {
+        const Vec3 angles(rng.uniform(-kPi, kPi), b0 + (b0 > 0 ? -d : d), rng.uniform(-kPi, kPi));
+        Mat3 m = rotlab::matrixFromQuat(rotlab::quatFromEuler(seq, angles));
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) rotlab::at(m, i, j) += rng.uniform(-1, 1) * 0x1p-53;
+        const rotlab::EulerAngles e = rotlab::eulerFromMatrix(m, seq);
+        EXPECT_TRUE(inRange(seq, e.angles)) << name << " " << acc::fmt(m);
+        // m itself is off the rotations by up to about 5e-16 (its rounding and
+        // the perturbation), which no angles can reproduce.
+        EXPECT_LE(reproductionError(name, e.angles, ref::quad(m)), reproductionBound(e) + 1e-15)
+            << name << " " << acc::fmt(m);
       }
-  }
+}
+
+TEST_P(EulerAllSequences, LockDistanceIsTheRotationsOwnDistanceFromLock) {
+  // For every result, not only in the band: to a few ulps of itself (an atan
+  // of parts rounded once each, within an ulp; 8e-16 relative), or to the
+  // reference's own rounding (1e-30) where the core's is exactly 0.
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Mat3& m : acc::eulerInputMatrices(rseq, r, 3)) {
+      const ref::Euler t = ref::eulerFromMatrix(ref::quad(m), rseq);
+      const double d = double(t.lockDistance);
+      EXPECT_LE(std::fabs(rotlab::eulerFromMatrix(m, seq).lockDistance - d), 8e-16 * d + 1e-30)
+          << name << " " << acc::fmt(m);
+      const Quat q = rotlab::quatFromMatrix(m);
+      const double dq = double(ref::eulerFromMatrix(ref::matrixFromQuat(ref::quad(q)), rseq).lockDistance);
+      EXPECT_LE(std::fabs(rotlab::eulerFromQuat(q, seq).lockDistance - dq), 8e-16 * dq + 1e-30)
+          << name << " " << acc::fmt(q);
+    }
 }
 
 TEST(EulerLock, TheFlagFollowsTheReturnedMiddleAngleForAnAcceptedNonRotation) {
@@ -266,7 +331,8 @@ TEST(EulerLock, TheFlagFollowsTheReturnedMiddleAngleForAnAcceptedNonRotation) {
   // m's own middle angle, and the best-fitting one would leave the lock band:
   // m's own is returned, and the flag says locked. For every sequence, and
   // for the quaternion path too, the flag is the returned angle's.
-  const Mat3 ms[] = {expect::rows({{5e-7, 0, 1}, {0, 1, 0}, {-1, 0, 0}}), expect::rows({{1, 0, 0}, {0, 1, 0}, {0, 5e-7, 1}})};
+  const Mat3 ms[] = {expect::rows({{5e-7, 0, 1}, {0, 1, 0}, {-1, 0, 0}}),
+                     expect::rows({{1, 0, 0}, {0, 1, 0}, {0, 5e-7, 1}})};
   const auto x = rotlab::eulerFromMatrix(ms[0], *rotlab::parseEulerSeq("xyz"));
   EXPECT_TRUE(x.gimbalLock);
   EXPECT_EQ(x.angles.z, 0.0);
