@@ -467,10 +467,11 @@ def describe(case):
 
 
 def contract_floor(case, angles):
-    """For Euler angles returned locked (third angle 0, the contract's rule
-    within 1e-7 of gimbal lock): the least error any first and middle angle
-    can reach with the third 0 and the middle in the contract's range, by a
-    local search in 50 digits from the returned ones (or None)."""
+    """For Euler angles returned with the third angle 0 (contract v1.2's rule
+    within 2^-50 of gimbal lock; v1 had it in the whole 1e-7 band): the least
+    error any first and middle angle can reach with the third 0 and the middle
+    in the contract's range, by a local search in 50 digits from the returned
+    ones (or None)."""
     seq = case["seq"]
     if angles[2] != 0:
         return None
@@ -559,7 +560,8 @@ def write_markdown(table, cases, meta, path):
         A("A peer's worst error is below RotLab's, both taken over the cases the peer supports (for GLM's single Euler sequence, say, RotLab's `xyz` cases only). "
           "Largest ratio first; *material* marks a ratio above 2 (the rest differ by about an ulp, where which library wins a worst case is partly luck of rounding). "
           "The input is RotLab's worst case among them, with the peer's error on that same input. "
-          "*contract* marks a row whose worst input RotLab returns locked: within 1e-7 rad of gimbal lock the contract (api.md) has the third angle returned as 0, "
+          "*contract* marks a row whose worst input RotLab returns with the third angle 0: the contract (api.md, v1.2) has it so where the rotation is within 2⁻⁵⁰ rad of gimbal lock "
+          "(the split is not unique to working precision there; in the rest of the 1e-7 band the angles reproduce the rotation), "
           "and a rotation that is not exactly locked then cannot be reproduced exactly by any first and middle angle; the least error they can reach (a local search in 50 digits, the middle angle in the contract's range) is given, and RotLab's is that. "
           "The peers return three free angles there.")
         A("")
@@ -639,7 +641,7 @@ def write_markdown(table, cases, meta, path):
     A("/usr/bin/python3 accuracy/report.py --quick   # fewer cases, docs untouched")
     A("```")
     A("")
-    A("accuracy/report.py makes the cases, runs accuracy/peers.cjs (RotLab through the wasm module's contract v1 functions, three.js, gl-matrix) and build/accuracy/peers_native (accuracy/peers_native.cpp: GLM, Eigen), calls scipy itself, and evaluates the reference in parallel processes.")
+    A("accuracy/report.py makes the cases, runs accuracy/peers.cjs (RotLab through the wasm module's contract functions, three.js, gl-matrix) and build/accuracy/peers_native (accuracy/peers_native.cpp: GLM, Eigen), calls scipy itself, and evaluates the reference in parallel processes.")
     A("")
     with open(path, "w") as f:
         f.write("\n".join(L))
@@ -754,7 +756,7 @@ def main():
     for row, lib, v, ratio in bad:
         if ratio > 2:
             floor = floors.get(str(v["rotlabWorstCase"]))
-            note = f" (locked by the contract; least possible {fmt(floor)})" if floor is not None and floor >= 0.99 * v["rotlabWorst"] else ""
+            note = f" (third angle 0 by the contract; least possible {fmt(floor)})" if floor is not None and floor >= 0.99 * v["rotlabWorst"] else ""
             print(f"  {OP_LABEL[row['op']]}, {row['cls']}: {LIB_NAME[lib]} {fmt(v['peerWorst'])} < RotLab {fmt(v['rotlabWorst'])} at case {v['rotlabWorstCase']}{note}")
 
     with open(os.path.join(BUILD, "results.json"), "w") as f:

@@ -1,8 +1,9 @@
 'use strict';
-// Contract v1, Euler angles: matrixFromEuler, quatFromEuler, eulerFromMatrix,
+// Contract v1.2, Euler angles: matrixFromEuler, quatFromEuler, eulerFromMatrix,
 // eulerFromQuat over all 24 sequence strings; intrinsic vs extrinsic against
 // products of elementary rotations; returned ranges; gimbal lock at and beside
-// every singular value.
+// every singular value (v1.2: the angles reproduce the rotation inside the
+// 1e-7 band too; the third is 0 only within 2^-50 of lock).
 
 const { loadRotLab } = require('../..');
 const h = require('./helpers');
@@ -96,18 +97,32 @@ describe.each(ALL_SEQS)('sequence %s', (seq) => {
     describe.each(singular)('gimbal lock at second angle %s', (label, s0, side) => {
       const [a, c] = [0.7, -1.1];
 
-      test.each([0, 1e-10, 5e-8, 0.99e-7])('%p rad off: locked, third angle 0, reproduces the rotation', (off) => {
-        const b = s0 + side * off;
-        const r = extract(rl, make([a, b, c]));
+      test('exactly at lock: locked, third angle 0, reproduces the rotation', () => {
+        // s0 is the double nearest the singular value, within 2^-50 of it:
+        // there the split is not unique to working precision (contract v1.2).
+        const r = extract(rl, make([a, s0, c]));
         expect(r.gimbalLock).toBe(true);
         expect(r.angles[2] === 0).toBe(true);
         h.expectEulerRanges(seq, r.angles);
-        expect(Math.abs(r.angles[1] - b)).toBeLessThanOrEqual(2 * off + 1e-15);
-        // With the third angle forced to 0 the part of the rotation it carried
-        // across the lock, off |sin c|, cannot be expressed; the middle angle
-        // is chosen so that nothing more is lost (cos c > 0 here: in range).
-        expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 1.01 * off * Math.abs(Math.sin(c)) + 1e-14);
+        expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, s0, c]), 1e-15);
       });
+
+      test.each([1e-12, 1e-10, 1e-8, 0.99e-7])(
+        '%p rad off: locked, and the angles reproduce the rotation (contract v1.2)',
+        (off) => {
+          const b = s0 + side * off;
+          const r = extract(rl, make([a, b, c]));
+          expect(r.gimbalLock).toBe(true);
+          h.expectEulerRanges(seq, r.angles);
+          // Beyond 2^-49 of lock the split is the one that reproduces the
+          // rotation, not a zero third angle. It is ill-conditioned (first and
+          // third angle move by up to eps / off), but their combination, and
+          // so the rotation, is kept to working precision.
+          expect(r.angles[2] === 0).toBe(false);
+          expect(Math.abs(r.angles[1] - b)).toBeLessThanOrEqual(1e-15);
+          expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 1e-14);
+        },
+      );
 
       test.each([1.01e-7, 2e-7, 1e-6, 1e-3])('%p rad off: not locked, the angles come back', (off) => {
         const b = s0 + side * off;
