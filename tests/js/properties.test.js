@@ -58,10 +58,9 @@ describe('round trips through every form', () => {
       fc.property(unitQuat, seqArb, (q, seq) => {
         const e = rl.eulerFromQuat(q, seq);
         ok(h.eulerInRanges(seq, e.angles), `Euler angles ${e.angles} out of range for ${seq}`);
-        // At lock (within 1e-7 of the singular value) the third angle is
-        // set to 0, which costs O(1e-7).
-        const tol = e.gimbalLock ? 3e-7 : 1e-13;
-        if (e.gimbalLock) ok(e.angles[2] === 0, `locked, but third angle ${e.angles[2]}`);
+        // Contract v1.2: locked or not, the angles reproduce the rotation (the
+        // third angle is 0 only within 2^-50 of lock, where that costs an ulp).
+        const tol = 1e-13;
         nearUpToSign(rl.quatFromEuler(seq, e.angles), q, tol);
         nearUpToSign(h.eulerQuat(seq, e.angles), q, tol);
       }),
@@ -75,7 +74,7 @@ describe('round trips through every form', () => {
         const m = h.quatMatrix(q);
         const e = rl.eulerFromMatrix(m, seq);
         ok(h.eulerInRanges(seq, e.angles), `Euler angles ${e.angles} out of range for ${seq}`);
-        const tol = e.gimbalLock ? 3e-7 : 1e-13;
+        const tol = 1e-13; // contract v1.2: in the lock band too
         near(rl.matrixFromEuler(seq, e.angles), m, tol);
         near(h.eulerMatrix(seq, e.angles), m, tol);
       }),
