@@ -289,46 +289,44 @@ namespace {
 
 // Within this of lock the combination of first and third angle that lock
 // keeps comes from the 2x2 block. Farther out the direct a and c reproduce m
-// as well, and each is closer to its own exact value (the halving below
-// adds a rounding).
+// as well, and each is closer to its own exact value.
 constexpr double kNearLockCombination = 0.01;
 
-double circularDistance(double x, double y) { return std::fabs(std::remainder(x - y, 2 * kPi)); }
-
-// Replaces the combination of a and c that the 2x2 block (rows and columns
-// j, k) determines well. Near lock a and c are each only known to about
-// eps / delta when m's small entries carry absolute rather than relative
-// errors (a matrix computed in double), but that combination is known to
-// eps. In the axes relabelled to (i, j, k) the matrix is Rx(A) Ry(B) Rz(C)
-// (Tait-Bryan) or Rx(A) Ry(B) Rx(C) (proper) with (A, B, C) = e (a, b, c),
-// and
+// Replaces a by the one that gives the combination, a + c or a - c, that the
+// 2x2 block (rows and columns j, k) determines well. Near lock a and c are
+// each only known to about eps / delta when m's small entries carry absolute
+// rather than relative errors (a matrix computed in double), but that
+// combination is known to eps. In the axes relabelled to (i, j, k) the matrix
+// is Rx(A) Ry(B) Rz(C) (Tait-Bryan) or Rx(A) Ry(B) Rx(C) (proper) with
+// (A, B, C) = e (a, b, c), and
 //   Tait-Bryan  M10 + M21 = (1 + sin B) sin(A + C), M11 - M20 = (1 + sin B) cos(A + C),
 //               M21 - M10 = (1 - sin B) sin(A - C), M11 + M20 = (1 - sin B) cos(A - C);
 //   proper      M21 - M12 = (1 + cos B) sin(A + C), M11 + M22 = (1 + cos B) cos(A + C),
 //               M21 + M12 = (1 - cos B) sin(A - C), M11 - M22 = (1 - cos B) cos(A - C);
-// the factor that is near 2 says which one to use.
-void fixCombination(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, double b, double& a, double& c) {
+// the factor that is near 2 says which one to use. The combination stays in
+// double-double until a = combination -+ c (c the direct one, as returned)
+// is wrapped and rounded, once: a + c or a - c is then off by half an ulp of
+// a at most.
+void fixCombination(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, double b, double& a, double c) {
   const int ax[3] = {i, j, k};
   auto M = [&](int p, int q) { return at(m, ax[p], ax[q]); };
-  double sum = a + c, diff = a - c;
+  const bool isSum = seq.proper() ? b < 0.5 * kPi : e * b > 0;
+  DD y, x;
   if (seq.proper()) {
-    if (b < 0.5 * kPi)
-      sum = e * atan2Rounded(dd::twoSum(M(2, 1), -M(1, 2)), dd::twoSum(M(1, 1), M(2, 2)));
-    else
-      diff = e * atan2Rounded(dd::twoSum(M(2, 1), M(1, 2)), dd::twoSum(M(1, 1), -M(2, 2)));
-  } else if (e * b > 0) {
-    sum = e * atan2Rounded(dd::twoSum(M(1, 0), M(2, 1)), dd::twoSum(M(1, 1), -M(2, 0)));
+    y = isSum ? dd::twoSum(M(2, 1), -M(1, 2)) : dd::twoSum(M(2, 1), M(1, 2));
+    x = isSum ? dd::twoSum(M(1, 1), M(2, 2)) : dd::twoSum(M(1, 1), -M(2, 2));
   } else {
-    diff = e * atan2Rounded(dd::twoSum(M(2, 1), -M(1, 0)), dd::twoSum(M(1, 1), M(2, 0)));
+    y = isSum ? dd::twoSum(M(1, 0), M(2, 1)) : dd::twoSum(M(2, 1), -M(1, 0));
+    x = isSum ? dd::twoSum(M(1, 1), -M(2, 0)) : dd::twoSum(M(1, 1), M(2, 0));
   }
-  // Halving is ambiguous by pi; the direct a (off by far less) decides.
-  double a2 = 0.5 * (sum + diff), c2 = 0.5 * (sum - diff);
-  if (circularDistance(a2 + kPi, a) < circularDistance(a2, a)) {
-    a2 += kPi;
-    c2 += kPi;
-  }
-  a = std::remainder(a2, 2 * kPi);
-  c = std::remainder(c2, 2 * kPi);
+  const DD combination = dd::mul(dd::atan2(y, x), e);
+  DD first = dd::add(combination, {isSum ? -c : c, 0});
+  // Into [-pi, pi] (result() makes a rounded -pi pi).
+  if (first.hi > kPi)
+    first = dd::add(first, {-2 * dd::kPi.hi, -2 * dd::kPi.lo});
+  else if (first.hi < -kPi)
+    first = dd::add(first, {2 * dd::kPi.hi, 2 * dd::kPi.lo});
+  a = first.hi;
 }
 
 // Within kZeroThirdAngleDistance of lock the rotation is taken as
@@ -392,7 +390,7 @@ EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
       a = atan2Rounded(-e * r(j, k), r(k, k));
       c = atan2Rounded(-e * r(i, j), r(i, i));
     }
-    if (delta < kNearLockCombination) fixCombination(m, seq, i, j, k, e, b, a, c);
+    if (delta < kNearLockCombination) fixCombination(m, seq, i, j, k, e, b, a, wrap(c));
   }
   return result(seq, a, b, c, delta);
 }
