@@ -97,7 +97,7 @@ class Check {
     return allFinite(s.at) && allFinite(s.point) && allFinite(s.angularSpeed) && allFinite(s.determinant);
   }
   static bool allFinite(const VectorInfo& v) {
-    return allFinite(v.dot) && allFinite(v.cross) && allFinite(v.normA) && allFinite(v.normB) &&
+    return allFinite(v.dot) && allFinite(v.cross) && allFinite(v.crossNorm) && allFinite(v.normA) && allFinite(v.normB) &&
            allFinite(v.angle) && allFinite(v.projection) && allFinite(v.rejection);
   }
   static bool allFinite(const SkewAxis& s) {

@@ -5,8 +5,6 @@
 #include <cstdlib>
 
 #include "api/batch.hpp"
-#include "api/check.hpp"
-#include "rotlab/quaternion.hpp"
 
 namespace wire {
 
@@ -60,7 +58,7 @@ int fail(const rotlab::Message& error) {
   double* p = io;
   *p++ = static_cast<double>(error.code);
   *p++ = error.count();
-  for (int i = 0; i < error.count(); ++i) *p++ = error.number(i);
+  for (int i = 0; i < error.count(); ++i) *p++ = error.number(i) + 0.0;  // no -0 in params either
   *p++ = static_cast<double>(failureTexts.size());
   for (const auto& t : failureTexts) {
     *p++ = static_cast<double>(reinterpret_cast<std::uintptr_t>(t.data()));
@@ -89,12 +87,3 @@ EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_textArena(double n) {
 
 }  // extern "C"
 
-extern "C" EMSCRIPTEN_KEEPALIVE int rl_experimentMultiply() {
-  wire::Reader in;
-  const auto a = in.quat();
-  const auto b = in.quat();
-  if (!rotlab::api::finite4(a.w, a.x, a.y, a.z) || !rotlab::api::finite4(b.w, b.x, b.y, b.z)) return 1;
-  wire::Writer w;
-  w.put(rotlab::multiply(a, b));
-  return 0;
-}

@@ -34,12 +34,12 @@ Message gimbalLockWarning(const EulerSeq& seq, const EulerAngles& e, double dist
     return s;
   };
   const bool isSum = gap(sum) <= gap(diff);
-  const bool exact = distance <= kLockSplitFree;
+  const bool exact = distance <= kZeroThirdAngleDistance;
   return msg::gimbalLock(seq, distance, kGimbalLockTolerance, a.y, a, isSum ? sum : diff, isSum, exact);
 }
 
 void eulerWarnings(const EulerSeq& seq, const EulerAngles& e, std::vector<Message>& out) {
-  const double d = distanceFromGimbalLock(seq, e.angles.y);
+  const double d = e.lockDistance;
   if (e.gimbalLock) {
     out.push_back(gimbalLockWarning(seq, e, d));
   } else if (d <= kNearGimbalLock) {

@@ -15,10 +15,6 @@ namespace rotlab {
 constexpr double kAxisTolerance = 1e-7;             // AXIS_UNDEFINED, AXIS_SIGN_AMBIGUOUS
 constexpr double kNearGimbalLock = 2 * kPi / 180;   // NEAR_GIMBAL_LOCK: within 2 degrees
 constexpr double kUnitTolerance = 1e-9;             // NOT_UNIT: | |q| - 1 | above this
-// Within 2^-50 of the singular value the split between first and third
-// angle is not unique to working precision (contract v1.2): the third angle
-// is 0 there.
-constexpr double kLockSplitFree = 0x1p-50;
 
 struct Analysis {
   Mat3 matrix;

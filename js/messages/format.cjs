@@ -20,11 +20,16 @@
 
 const WORDS = {
   huge: { en: 'a value too large to show', zh: '一个大到无法显示的值' },
+  nan: { en: 'a value that is not a number', zh: '一个不是数的值' },
+};
+const word = (x, lang) => {
+  const w = Number.isNaN(x) ? WORDS.nan : WORDS.huge;
+  return w[lang] || w.en;
 };
 
 // C's %.<p>g, which the sentences used when the core wrote them.
 function formatG(x, p, lang) {
-  if (!Number.isFinite(x)) return WORDS.huge[lang] || WORDS.huge.en;
+  if (!Number.isFinite(x)) return word(x, lang);
   if (x === 0) return '0';
   const [mantissa, exp] = x.toExponential(p - 1).split('e');
   const e = Number(exp);
@@ -64,7 +69,7 @@ function formatValue(value, format, lang, phrases, name, params) {
     return String(value);
   }
   if (/^g\d+$/.test(format)) return formatG(value, digits, lang);
-  if (format === 'e') return Number.isFinite(value) ? value.toExponential() : WORDS.huge[lang] || WORDS.huge.en;
+  if (format === 'e') return Number.isFinite(value) ? value.toExponential() : word(value, lang);
   if (/^deg\d+$/.test(format)) return `${formatG(degrees(value), digits, lang)}°`;
   if (/^degs\d+$/.test(format)) return `[${value.map((a) => `${formatG(degrees(a), digits, lang)}°`).join(', ')}]`;
   if (format === 'axis1') return seqAxis(value, 0);
