@@ -2,6 +2,8 @@
 # npm test: installs what is missing, builds, and runs every suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+echo "== generated wire files up to date (wire/ -> scripts/gen-wire.mjs)"
+node scripts/gen-wire.mjs --check
 bash scripts/setup.sh browser
 echo "== native build and GoogleTest (ctest)"
 bash scripts/build.sh native

@@ -29,8 +29,8 @@ module.exports = {
       ],
     },
     NEAR_GIMBAL_LOCK: {
-      en: 'Close to gimbal lock: the second angle is {second|deg4}, only {distance|deg4} from {singular|deg4} (a warning within {margin|deg4}). Near there the first and third angles change very fast for a small change of the rotation, and small errors in them matter little.',
-      zh: '接近万向节死锁：第二个角为 {second|deg4}，离 {singular|deg4} 只差 {distance|deg4}（相差不到 {margin|deg4} 时提示）。在那附近，旋转稍有变化，第一个角和第三个角就变化很快，而它们的小误差对旋转影响很小。',
+      en: 'Close to gimbal lock of {seq}: the second angle is {second|deg4}, only {distance|deg4} from {singular|deg4} (a warning within {margin|deg4}). Near there the first and third angles change very fast for a small change of the rotation, and small errors in them matter little.',
+      zh: '接近 {seq} 的万向节死锁：第二个角为 {second|deg4}，离 {singular|deg4} 只差 {distance|deg4}（相差不到 {margin|deg4} 时提示）。在那附近，旋转稍有变化，第一个角和第三个角就变化很快，而它们的小误差对旋转影响很小。',
     },
     AXIS_UNDEFINED: {
       en: [

@@ -2,9 +2,15 @@
 // rl.playground's functions for the lecture widgets (cpp/rotlab/lecture.hpp,
 // cpp/rotlab/lie.hpp): their shapes as JavaScript sees them, their values
 // against the independent formulas of helpers.js, and their errors for
-// hostile input. Results never hold NaN, Infinity or -0.
+// hostile input. Results never hold NaN, Infinity or -0. Warnings are
+// {code, params, message} (contract v1.2 for the page's functions too: codes
+// and params in wire/codes/playground.cjs, sentences in js/messages), and
+// every Error carries code and params. Also interpolate's options.arc, which
+// moved the page's longer arc into the core.
 
 const { loadRotLab } = require('../..');
+const { render } = require('../../js/messages/index.cjs');
+const playgroundCodes = require('../../wire/codes/playground.cjs').codes;
 const h = require('./helpers');
 
 const { PI, Q } = h;
@@ -25,6 +31,14 @@ function numbers(x, out = []) {
   else if (x && typeof x === 'object') for (const [k, v] of Object.entries(x)) if (k !== 'warnings') numbers(v, out);
   return out;
 }
+function caught(fn) {
+  try {
+    fn();
+  } catch (e) {
+    return e;
+  }
+  return undefined;
+}
 function expectClean(result) {
   for (const x of numbers(result)) {
     expect(Number.isFinite(x)).toBe(true);
@@ -35,13 +49,21 @@ const isVec3 = (v) => Array.isArray(v) && v.length === 3 && v.every((x) => typeo
 const isMat3 = (m) => Array.isArray(m) && m.length === 3 && m.every(isVec3);
 const isQuat = (q) => q && typeof q === 'object' && !Array.isArray(q) && ['w', 'x', 'y', 'z'].every((k) => typeof q[k] === 'number');
 const codes = (r) => r.warnings.map((w) => w.code);
+const warning = (r, code) => r.warnings.find((w) => w.code === code);
+const AXIS_TOLERANCE = 1e-7; // analysis.hpp kAxisTolerance: the half-turn band of the lecture warnings
 function expectWarnings(r) {
   expect(Array.isArray(r.warnings)).toBe(true);
   for (const w of r.warnings) {
-    expect(Object.keys(w).sort()).toEqual(['code', 'message']);
+    expect(Object.keys(w).sort()).toEqual(['code', 'message', 'params']);
     expect(w.code).toMatch(/^[A-Z_]+$/);
+    expect(Object.keys(playgroundCodes)).toContain(w.code);
+    expect(Object.getPrototypeOf(w.params)).toBe(Object.prototype);
+    expect(Object.keys(w.params).sort()).toEqual(Object.keys(playgroundCodes[w.code].params).sort());
+    // Numbers (an overflowing sum of squares may be Infinity: the sentence has words for it), never NaN.
+    for (const v of Object.values(w.params)) expect(typeof v === 'boolean' || (typeof v === 'number' && !Number.isNaN(v))).toBe(true);
     expect(w.message.length).toBeGreaterThan(20);
-    expect(w.message).not.toMatch(/NaN|Infinity|\bnan\b|\binf\b/);
+    expect(w.message).toBe(render(w.code, w.params, 'en'));
+    expect(w.message).not.toMatch(/NaN|Infinity|\bnan\b|\binf\b|\{\w+(\|[\w:.]+)?\}/);
   }
 }
 
@@ -100,6 +122,10 @@ describe('every lecture function', () => {
           error = e;
         }
         expect(error).toBeInstanceOf(Error);
+        expect(error.code).toMatch(/^[A-Z][A-Z0-9_]*$/);
+        expect(error.params.function).toBe(name);
+        expect(error.params.argument === arg || error.params.argument.startsWith(`${arg}[`) || error.params.argument.startsWith(`${arg}.`)).toBe(true);
+        expect(error.message).toBe(render(error.code, error.params, 'en'));
         expect(error.message.startsWith(`${name}: ${arg}`)).toBe(true);
         expect(error.message).not.toMatch(/NaN|Infinity|undefined is|null is/);
       }
@@ -115,7 +141,8 @@ describe('every lecture function', () => {
 describe('vectorInfo', () => {
   test('has the documented shape', () => {
     const r = p.vectorInfo([1, 2, 3], [4, 5, 6]);
-    expect(Object.keys(r).sort()).toEqual(['angle', 'cross', 'dot', 'normA', 'normB', 'projection', 'rejection', 'warnings']);
+    expect(Object.keys(r).sort()).toEqual(['angle', 'cross', 'crossNorm', 'dot', 'normA', 'normB', 'projection', 'rejection', 'warnings']);
+    expect(typeof r.crossNorm).toBe('number');
     for (const k of ['cross', 'projection', 'rejection']) expect(isVec3(r[k])).toBe(true);
     expectWarnings(r);
     expect(r.warnings).toEqual([]);
@@ -127,6 +154,7 @@ describe('vectorInfo', () => {
     const r = p.vectorInfo(a, b);
     expect(r.dot).toBe(32);
     expect(r.cross).toEqual([-3, 6, -3]);
+    expect(r.crossNorm).toBe(Math.sqrt(54));
     expect(r.normA).toBeCloseTo(Math.sqrt(14), 15);
     expect(r.normB).toBeCloseTo(Math.sqrt(77), 14);
     expect(r.angle).toBeCloseTo(Math.atan2(Math.sqrt(54), 32), 15);
@@ -156,14 +184,51 @@ describe('vectorInfo', () => {
     expect(Math.abs(r.rejection[0]) + Math.abs(r.rejection[1])).toBeLessThan(1e-28);
   });
 
+  test('crossNorm is ‖a × b‖, accurate where the cross product keeps its digits and without overflow on the way', () => {
+    for (const [a, b] of [
+      [[1, 0, 0], [0, 1, 0]],
+      [[0.3, -0.2, 0.9], [-1, 2, 0.5]],
+      [[1, 1e-12, 0], [1, 0, 0]],
+      [[1e200, 0, 0], [0, 1e100, 0]],
+      [[1e-200, 0, 0], [0, 1e-100, 0]],
+      [[3e-310, 0, 0], [0, 4e10, 3e10]],
+    ]) {
+      const r = p.vectorInfo(a, b);
+      expect(Math.abs(r.crossNorm - h.norm(r.cross))).toBeLessThanOrEqual(2e-16 * h.norm(r.cross));
+      // |a × b| = |a| |b| sin(angle)
+      expect(Math.abs(r.crossNorm - r.normA * r.normB * Math.sin(r.angle))).toBeLessThanOrEqual(1e-15 * r.normA * r.normB);
+      expectClean(r);
+    }
+    expect(p.vectorInfo([1, 2, 3], [2, 4, 6]).crossNorm).toBe(0);
+    expect(p.vectorInfo([0, 0, 0], [2, 4, 6]).crossNorm).toBe(0);
+    expect(p.vectorInfo([1e-300, 0, 0], [0, 1e-300, 0]).crossNorm).toBe(0); // underflows, like cross
+    expect(p.vectorInfo([1e300, 0, 0], [0, 1e-300, 1e-300]).crossNorm).toBeCloseTo(Math.SQRT2, 14);
+  });
+
+  test('crossNorm beyond the double range, with every cross component finite: RESULT_OVERFLOW, never Infinity', () => {
+    // a × b = [0, -1.5e308, 1.5e308]: finite components, length 2.1e308.
+    let r;
+    let error;
+    try {
+      r = p.vectorInfo([1.5e154, 0, 0], [0, 1e154, 1e154]);
+    } catch (e) {
+      error = e;
+    }
+    if (r) expect(Number.isFinite(r.crossNorm)).toBe(true);
+    expect(error && error.code).toBe('RESULT_OVERFLOW');
+    expect(error.params).toEqual({ function: 'vectorInfo' });
+  });
+
   test('PARALLEL and OPPOSITE when a x b is exactly zero, as rotationBetween sees it', () => {
     const par = p.vectorInfo([1, 2, 3], [2, 4, 6]);
     expect(codes(par)).toEqual(['PARALLEL']);
+    expect(par.warnings[0].params).toEqual({});
     expect(par.angle).toBe(0);
     expect(par.rejection).toEqual([0, 0, 0]);
     expect(rl.rotationBetween([1, 2, 3], [2, 4, 6])).toEqual(Q(1, 0, 0, 0));
     const opp = p.vectorInfo([1, 2, 3], [-0.5, -1, -1.5]);
     expect(codes(opp)).toEqual(['OPPOSITE']);
+    expect(opp.warnings[0].params).toEqual({});
     expect(opp.angle).toBe(PI);
     expect(rl.rotationBetween([1, 2, 3], [-0.5, -1, -1.5]).w).toBe(0);
     expectWarnings(par);
@@ -176,6 +241,10 @@ describe('vectorInfo', () => {
     const za = p.vectorInfo([0, 0, 0], [1, 2, 2]);
     const zb = p.vectorInfo([1, 2, 2], [0, 0, 0]);
     const zz = p.vectorInfo([0, 0, 0], [-0, -0, -0]);
+    expect(za.warnings[0].params).toEqual({ a: true, b: false });
+    expect(zb.warnings[0].params).toEqual({ a: false, b: true });
+    expect(zz.warnings[0].params).toEqual({ a: true, b: true });
+    expect(new Set([za, zb, zz].map((r) => r.warnings[0].message)).size).toBe(3);
     for (const r of [za, zb, zz]) {
       expect(codes(r)).toEqual(['ZERO_VECTOR']);
       expect(r.angle).toBe(0);
@@ -201,6 +270,7 @@ describe('vectorInfo', () => {
     expect(sub.angle).toBeCloseTo(PI / 4, 15);
     expectClean(sub);
     expect(() => p.vectorInfo([1e200, 0, 0], [1e200, 0, 0])).toThrow('vectorInfo: the result is too large to represent');
+    expect(caught(() => p.vectorInfo([1e200, 0, 0], [1e200, 0, 0]))).toMatchObject({ code: 'RESULT_OVERFLOW', params: { function: 'vectorInfo' } });
     expect(p.vectorInfo([1.7e308, 0, 0], [0, 1, 0]).rejection).toEqual([1.7e308, 0, 0]);
   });
 });
@@ -230,17 +300,22 @@ describe('skewAxis', () => {
     }
   });
 
-  test('no axis at 0 and at exactly 180 degrees, where R - R^T vanishes', () => {
+  test('no axis at 0 and at exactly 180 degrees, where R - R^T vanishes: SKEW_ZERO {halfTurn}', () => {
     const id = p.skewAxis(h.I3());
     expect(id.axis).toBeNull();
     expect(id.angle).toBe(0);
-    expect(codes(id)).toEqual(['AXIS_UNDEFINED']);
+    expect(codes(id)).toEqual(['SKEW_ZERO']);
+    expect(id.warnings[0].params).toEqual({ halfTurn: false });
     const half = p.skewAxis(h.halfTurnMatrix([1, 2, 2]));
     expect(half.axis).toBeNull();
     expect(half.vector).toEqual([0, 0, 0]);
     expect(half.angle).toBe(PI);
-    expect(codes(half)).toEqual(['AXIS_UNDEFINED']);
+    expect(codes(half)).toEqual(['SKEW_ZERO']);
+    expect(half.warnings[0].params).toEqual({ halfTurn: true });
     expect(half.warnings[0].message).not.toBe(id.warnings[0].message);
+    expect(half.warnings[0].message).toMatch(/180°/);
+    expectWarnings(id);
+    expectWarnings(half);
     expectClean(half);
   });
 
@@ -250,24 +325,33 @@ describe('skewAxis', () => {
     expect(r.axis).not.toBeNull();
     expect(r.axis).toBeNear(axis, 1e-6);
     expect(codes(r)).toEqual(['NEAR_HALF_TURN']);
+    expectWarnings(r);
+    expect(r.warnings[0].params).toEqual({ sinAngle: r.sinAngle, tolerance: AXIS_TOLERANCE });
+    expect(r.warnings[0].params.sinAngle).toBeNear(1e-9, 1e-15);
     expect(codes(p.skewAxis(h.axisAngleMatrix(axis, PI - 1e-5)))).toEqual([]);
   });
 
-  test('a matrix that is not a rotation is used as given, with NOT_ROTATION', () => {
+  test('a matrix that is not a rotation is used as given, with MATRIX_NOT_ROTATION {error, determinant, sumOfSquares}', () => {
     const shear = [
       [1, 0.5, 0],
       [0, 1, 0],
       [0, 0, 1],
     ];
     const r = p.skewAxis(shear);
-    expect(codes(r)).toEqual(['NOT_ROTATION']);
+    expect(codes(r)).toEqual(['MATRIX_NOT_ROTATION']);
+    expectWarnings(r);
     expect(r.vector).toEqual([0, 0, -0.25]);
     expect(r.axis).toEqual([0, 0, -1]);
     expect(r.cosAngle).toBe(1);
-    expect(r.warnings[0].message).toContain('1.0625');
+    const c = rl.checkMatrix(shear);
+    expect(r.warnings[0].params).toEqual({ error: c.orthogonalityError, determinant: c.determinant, sumOfSquares: 1.0625 });
+    expect(r.warnings[0].message).toContain('1.06');
     for (const m of [h.diag(2, 2, 2), h.diag(1, 1, -1), h.diag(0, 0, 0), h.mscale(h.Rx(0.3), 1e300)]) {
       const s = p.skewAxis(m);
-      expect(codes(s)).toContain('NOT_ROTATION');
+      expect(codes(s)).toContain('MATRIX_NOT_ROTATION');
+      const w = warning(s, 'MATRIX_NOT_ROTATION');
+      const squares = s.sinAngle ** 2 + s.cosAngle ** 2;
+      if (Number.isFinite(squares)) expect(w.params.sumOfSquares).toBeNear(s.sinAngle ** 2 + s.cosAngle ** 2, 1e-15 * (1 + s.sinAngle ** 2 + s.cosAngle ** 2));
       expectClean(s);
       expectWarnings(s);
     }
@@ -287,6 +371,7 @@ describe('skewAxis', () => {
 
   test('non-finite entries are an error naming the entry', () => {
     expect(() => p.skewAxis([[1, 0, 0], [0, 1, NaN], [0, 0, 1]])).toThrow('skewAxis: m[1][2] is not a finite number');
+    expect(caught(() => p.skewAxis([[1, 0, 0], [0, 1, NaN], [0, 0, 1]]))).toMatchObject({ code: 'NOT_FINITE', params: { function: 'skewAxis', argument: 'm[1][2]' } });
   });
 });
 
@@ -380,10 +465,11 @@ describe('so3Exp and so3Log', () => {
     expectClean(p.so3Log(h.I3()));
   });
 
-  test('ANGLE_PI at and beside a half turn, where log is two-valued', () => {
+  test('LOG_HALF_TURN {tolerance} at and beside a half turn, where log is two-valued', () => {
     for (const m of [h.halfTurnMatrix([1, 2, 2]), h.axisAngleMatrix([0, 1, 0], PI - 1e-9)]) {
       const l = p.so3Log(m);
-      expect(codes(l)).toEqual(['ANGLE_PI']);
+      expect(codes(l)).toEqual(['LOG_HALF_TURN']);
+      expect(l.warnings[0].params).toEqual({ tolerance: AXIS_TOLERANCE });
       expectWarnings(l);
       expect(h.norm(l.rotvec)).toBeLessThanOrEqual(PI);
       // exp(-r) is the same rotation.
@@ -432,9 +518,12 @@ describe('angularVelocity', () => {
     expect(p.angularVelocity(q0, q0, 1e-3).world).toEqual([0, 0, 0]);
   });
 
-  test('ANGLE_PI when the samples are half a turn apart', () => {
+  test('VELOCITY_HALF_TURN {tolerance} when the samples are half a turn apart', () => {
     const v = p.angularVelocity(Q(1, 0, 0, 0), Q(0, 0, 1, 0), 0.1);
-    expect(codes(v)).toEqual(['ANGLE_PI']);
+    expect(codes(v)).toEqual(['VELOCITY_HALF_TURN']);
+    expect(v.warnings[0].params).toEqual({ tolerance: AXIS_TOLERANCE });
+    expect(codes(p.angularVelocity(Q(1, 0, 0, 0), h.qAxisAngle([0, 1, 0], PI - 0.5e-7), 0.1))).toEqual(['VELOCITY_HALF_TURN']);
+    expect(codes(p.angularVelocity(Q(1, 0, 0, 0), h.qAxisAngle([0, 1, 0], PI - 1e-5), 0.1))).toEqual([]);
     expect(v.angle).toBe(PI);
     expect(h.norm(v.world) * 0.1).toBeCloseTo(PI, 14);
     expectWarnings(v);
@@ -444,6 +533,8 @@ describe('angularVelocity', () => {
   test('dt must be finite and greater than 0', () => {
     for (const dt of [0, -0, -1, -1e-300]) expect(() => p.angularVelocity(q0, q0, dt)).toThrow(/^angularVelocity: dt must be greater than 0 \(a time step\), got -?[0-9e.+-]+$/);
     expect(() => p.angularVelocity(q0, q0, 0)).toThrow('angularVelocity: dt must be greater than 0 (a time step), got 0');
+    for (const dt of [0, -1]) expect(caught(() => p.angularVelocity(q0, q0, dt))).toMatchObject({ code: 'NOT_POSITIVE', params: { function: 'angularVelocity', argument: 'dt', value: dt } });
+    expect(caught(() => p.angularVelocity(q0, q0, NaN))).toMatchObject({ code: 'NOT_FINITE', params: { function: 'angularVelocity', argument: 'dt' } });
     for (const dt of [NaN, Infinity, -Infinity]) expect(() => p.angularVelocity(q0, q0, dt)).toThrow('angularVelocity: dt is not a finite number');
     expect(() => p.angularVelocity(q0, q0, '0.1')).toThrow('angularVelocity: dt must be a number, got a string');
     expect(() => p.angularVelocity(q0, Q(0.8, 0.6, 0, 0), 1e-320)).toThrow('angularVelocity: the result is too large to represent');
@@ -498,6 +589,7 @@ describe('swingTwist', () => {
     expect(q.w).toBe(0);
     const st = p.swingTwist(q, [0, 0, 1]);
     expect(codes(st)).toEqual(['TWIST_UNDEFINED']);
+    expect(st.warnings[0].params).toEqual({});
     expect(st.twist).toEqual(Q(1, 0, 0, 0));
     expect(st.twistAngle).toBe(0);
     expect(st.swingAngle).toBe(PI);
@@ -511,6 +603,11 @@ describe('swingTwist', () => {
       const q = h.qmul(swing, h.qAxisAngle([0, 0, 1], 0.8));
       const st = p.swingTwist(q, [0, 0, 1]);
       expect(codes(st)).toEqual(['TWIST_NEAR_UNDEFINED']);
+      const w = st.warnings[0].params;
+      expect(w.tolerance).toBe(AXIS_TOLERANCE);
+      // A change of 1e-16 in q moves the twist angle by about 2e-16 / |(w, p)| ≈ 2e-16 / 1e-9 / 2.
+      expect(w.sensitivity).toBeGreaterThan(5e-8);
+      expect(w.sensitivity).toBeLessThan(1e-6);
       expect(recompose(st)).toBeNear(q, EXACT);
       expect(st.swingAngle).toBeCloseTo(PI - 1e-9, 12);
       expect(Math.abs(st.twistAngle - 0.8)).toBeLessThan(1e-6);
@@ -568,5 +665,129 @@ describe('rotvecLerp', () => {
     expect(() => p.rotvecLerp([1e300, 0, 0], [-1e300, 0, 0], 1e10)).toThrow('rotvecLerp: the result is too large to represent');
     expectClean(p.rotvecLerp([1e300, 0, 0], [-1e300, 0, 0], 0.25));
     expectClean(p.rotvecLerp([1e-300, 0, 0], [0, 5e-324, 0], 1e300));
+  });
+});
+
+// interpolate(method, q0, q1, t, seq, {arc}): the longer arc, which the page
+// used to make in JavaScript, now from the core. Only the quaternion methods
+// and the rotation-vector offset have another arc; matrix-lerp, euler-lerp
+// and rotvec-lerp interpolate numbers that have no "other way round".
+describe("interpolate's options.arc", () => {
+  const q0 = h.qAxisAngle([1, 2, 2], 0.4);
+  const turn = 1.1; // q1 = q0 turned by 1.1 rad about u (in the object's axes)
+  const u = h.unit([0, -1, 3]);
+  const q1 = h.qmul(q0, h.qAxisAngle(u, turn));
+  const R0 = h.quatMatrix(q0);
+  // R0 turned by angle about u: the rotation at parameter t of an arc that turns by `total`.
+  const along = (total, t) => h.mul(R0, h.axisAngleMatrix(u, total * t));
+  const ARC_METHODS = ['slerp', 'nlerp', 'quat-lerp', 'rotvec-offset'];
+  const NO_ARC = ['matrix-lerp', 'euler-lerp', 'rotvec-lerp'];
+  const at = (method, t, arc, a = q0, b = q1) => rl.interpolate(method, a, b, t, 'ZYX', arc === undefined ? undefined : { arc });
+
+  test.each(ARC_METHODS)('%s: the longer arc turns the other way round, by 2 pi - angle, from q0 to q1', (method) => {
+    for (const t of [0, 0.25, 0.5, 0.75, 1]) {
+      const shorter = at(method, t, 'shorter');
+      const longer = at(method, t, 'longer');
+      expect(shorter.isRotation && longer.isRotation).toBe(true);
+      expectClean(longer);
+      if (method === 'slerp' || method === 'rotvec-offset') {
+        // constant speed: exactly along the arcs
+        expect(shorter.matrix).toBeNear(along(turn, t), 1e-14);
+        expect(longer.matrix).toBeNear(along(turn - 2 * PI, t), 1e-14);
+      }
+      // The ends are q0 and q1 either way.
+      if (t === 0 || t === 1) expect(longer.matrix).toBeNear(shorter.matrix, 1e-14);
+    }
+    // Midway the two arcs are half a turn apart: the shorter at turn / 2, the longer at turn / 2 - pi.
+    expect(at(method, 0.5, 'longer').matrix).toBeNear(along(turn / 2 - PI, 1), 1e-14);
+    expect(at(method, 0.5, 'shorter').matrix).toBeNear(along(turn / 2, 1), 1e-14);
+  });
+
+  test.each(ARC_METHODS)('%s: every sample of the longer arc lies on it (the turn about u from q0, beyond the shorter arc)', (method) => {
+    for (let k = 1; k < 10; k++) {
+      const m = at(method, k / 10, 'longer').matrix;
+      // R0^T m is a turn about u (or -u) by an angle in the longer arc, (turn, 2 pi) the other way.
+      const rel = h.mul(h.transpose(R0), m);
+      const rv = rl.rotvecFromMatrix(rel);
+      const signed = h.dot(rv, u);
+      expect(h.norm(h.cross(rv, u))).toBeLessThan(1e-13);
+      // The longer arc goes through negative angles from 0 down to turn - 2 pi.
+      const angle = signed > 0 ? signed - 2 * PI : signed;
+      expect(angle).toBeLessThan(1e-13);
+      expect(angle).toBeGreaterThan(turn - 2 * PI - 1e-13);
+    }
+  });
+
+  test('quat-lerp on the longer arc: the norm of (1 - t) q0 - t q1', () => {
+    for (const t of [0.25, 0.5, 0.9]) {
+      const r = at('quat-lerp', t, 'longer');
+      const c0 = h.qunit(q0);
+      const c1 = h.qunit(q1);
+      const sign = h.qdot(c0, c1) < 0 ? 1 : -1;
+      expect(r.norm).toBeNear(h.qnorm(h.Q((1 - t) * c0.w + sign * t * c1.w, (1 - t) * c0.x + sign * t * c1.x, (1 - t) * c0.y + sign * t * c1.y, (1 - t) * c0.z + sign * t * c1.z)), 1e-15);
+      expect(r.norm).toBeLessThan(at('quat-lerp', t, 'shorter').norm);
+    }
+  });
+
+  test.each(ARC_METHODS)('%s: the arcs do not depend on the signs of q0 and q1', (method) => {
+    for (const arc of ['shorter', 'longer'])
+      for (const [a, b] of [
+        [h.qneg(q0), q1],
+        [q0, h.qneg(q1)],
+        [h.qscale(q0, -3), h.qscale(q1, 0.5)],
+      ])
+        expect(rl.interpolate(method, a, b, 0.3, 'ZYX', { arc }).matrix).toBeNear(at(method, 0.3, arc).matrix, 1e-14);
+  });
+
+  test.each(NO_ARC)('%s: has no other arc, so options.arc changes nothing', (method) => {
+    for (const t of [0, 0.3, 0.5, 1]) expect(at(method, t, 'longer')).toEqual(at(method, t, 'shorter'));
+  });
+
+  test('the default is the shorter arc: no options, {}, {arc: undefined}; seq may be left out before options', () => {
+    for (const method of [...ARC_METHODS, ...NO_ARC]) {
+      const shorter = at(method, 0.3, 'shorter');
+      expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX')).toEqual(shorter);
+      expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX', {})).toEqual(shorter);
+      expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX', { arc: undefined })).toEqual(shorter);
+      expect(rl.interpolate(method, q0, q1, 0.3, undefined, { arc: 'longer' })).toEqual(rl.interpolate(method, q0, q1, 0.3, 'XYZ', { arc: 'longer' }));
+    }
+  });
+
+  test('interpolationCurve with longerArc follows interpolate with arc longer', () => {
+    for (const method of [...ARC_METHODS, ...NO_ARC]) {
+      const curve = p.interpolationCurve(method, q0, q1, { samples: 5, seq: 'ZYX', longerArc: true });
+      curve.forEach((s, i) => {
+        const r = at(method, i / 4, 'longer');
+        expect(s.t).toBe(i / 4);
+        expect(s.matrix).toEqual(r.matrix);
+      });
+    }
+  });
+
+  test.each([
+    ["'long'", { arc: 'long' }, 'UNKNOWN_ARC', { value: 'long' }],
+    ["'Longer'", { arc: 'Longer' }, 'UNKNOWN_ARC', { value: 'Longer' }],
+    ["''", { arc: '' }, 'UNKNOWN_ARC', { value: '' }],
+    ['a number', { arc: 1 }, 'WRONG_TYPE', { expected: 'string', received: 'number' }],
+    ['null', { arc: null }, 'WRONG_TYPE', { expected: 'string', received: 'null' }],
+    ['a boolean', { arc: true }, 'WRONG_TYPE', { expected: 'string', received: 'boolean' }],
+  ])('arc %s: an Error %s naming options.arc', (what, options, code, params) => {
+    const e = caught(() => rl.interpolate('slerp', q0, q1, 0.5, 'XYZ', options));
+    expect(e).toBeInstanceOf(Error);
+    expect(e.code).toBe(code);
+    expect(e.params).toMatchObject({ function: 'interpolate', argument: 'options.arc', ...params });
+    expect(e.message).toBe(render(e.code, e.params, 'en'));
+    expect(rl.interpolate('slerp', q0, q1, 0.5)).toEqual(at('slerp', 0.5, 'shorter'));
+  });
+
+  test.each([
+    ['null', null, 'null'],
+    ['a string', 'longer', 'string'],
+    ['a number', 1, 'number'],
+    ['an array', ['longer'], 'array'],
+  ])('options %s: WRONG_TYPE naming options', (what, options, received) => {
+    const e = caught(() => rl.interpolate('slerp', q0, q1, 0.5, 'XYZ', options));
+    expect(e.code).toBe('WRONG_TYPE');
+    expect(e.params).toMatchObject({ function: 'interpolate', argument: 'options', expected: 'options', received });
   });
 });
