@@ -38,7 +38,7 @@ import type {
   MessageParams,
 } from './wire.gen';
 
-export type { Message, MessageCode, MessageParams };
+export * from './wire.gen';
 export type EulerResult = WireEuler;
 export type AxisAngle = WireAxisAngle;
 export type MatrixCheck = WireCheck;
