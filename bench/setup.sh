@@ -2,7 +2,8 @@
 # Installs and builds what `npm run bench` and `npm run accuracy` need, on a
 # fresh clone too: scripts/setup.sh with the extra Debian packages below
 # (as root; otherwise it prints the apt line and stops) and npm ci,
-# the wasm module, and the native programs in build/bench and build/accuracy.
+# the wasm module, the native programs in build/bench and build/accuracy,
+# and the streaming floor build/bench/floor.wasm.
 # Usage: bench/setup.sh [bench|accuracy|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,7 +38,14 @@ build() {
   fi
 }
 
-if [[ $what != accuracy ]]; then build build/bench/native_bench bench/native_bench.cpp "${core[@]}"; fi
+if [[ $what != accuracy ]]; then
+  build build/bench/native_bench bench/native_bench.cpp "${core[@]}"
+  # The streaming floor (bench/floor.cpp): a standalone wasm module.
+  if [[ ! -f build/bench/floor.wasm || bench/floor.cpp -nt build/bench/floor.wasm ]]; then
+    echo "bench/setup: building build/bench/floor.wasm"
+    NODE_PATH=/usr/share/nodejs emcc -O3 -msimd128 --no-entry -sSTANDALONE_WASM -sALLOW_MEMORY_GROWTH=1 bench/floor.cpp -o build/bench/floor.wasm
+  fi
+fi
 if [[ $what != bench ]]; then
   build build/accuracy/peers_native accuracy/peers_native.cpp -I/usr/include/eigen3
 fi

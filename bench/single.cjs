@@ -205,4 +205,4 @@ if (require.main === module) {
   });
 }
 
-module.exports = { run };
+module.exports = { run, print };

@@ -3,7 +3,8 @@
 //
 // Zero-copy buffers (alloc) live in wasm memory and are passed as pointers:
 // nothing is copied. Plain Float64Arrays are copied into reusable scratch
-// space in wasm memory and the result copied back out: one copy each way.
+// space in wasm memory and the result copied back out: one copy each way,
+// a cache-sized chunk at a time.
 
 function makeBatch(core) {
   const live = new Set();
@@ -14,13 +15,20 @@ function makeBatch(core) {
   class Buffer {
     #length;
     #ptr;
+    #block;
     #view = null;
     constructor(length) {
       // wasm32 memory is at most 4 GiB; malloc also refuses what it cannot give.
-      const ptr = length * 8 < 2 ** 32 ? core.allocDoubles(length) : 0;
-      if (!ptr && length > 0) throw new Error(`batch.alloc: out of memory for ${length} numbers`);
+      // malloc's blocks are only 8-byte aligned, and the kernels move two
+      // numbers at a time (16-byte SIMD loads and stores): from an 8-byte
+      // boundary every fourth of them straddles a cache line. So the block
+      // is 7 numbers longer and the buffer starts at its first 64-byte
+      // (cache line) boundary.
+      const block = length * 8 + 56 < 2 ** 32 ? core.allocDoubles(length + 7) : 0;
+      if (!block) throw new Error(`batch.alloc: out of memory for ${length} numbers`);
       this.#length = length;
-      this.#ptr = ptr;
+      this.#block = block;
+      this.#ptr = block + ((64 - (block % 64)) % 64);
       live.add(this);
     }
     get length() {
@@ -38,7 +46,7 @@ function makeBatch(core) {
     free() {
       if (!live.has(this)) throw new Error('batch: this buffer has already been freed');
       live.delete(this);
-      core.freeDoubles(this.#ptr);
+      core.freeDoubles(this.#block);
       this.#view = null;
     }
   }
@@ -66,7 +74,7 @@ function makeBatch(core) {
   // would be detached if a scratch allocation grew the memory.
   const inWasmMemory = (x) => isArray(x) && x.buffer === core.HEAPF64.buffer;
 
-  // An input argument: its pointer in wasm memory and its item count.
+  // An input argument: the array or buffer, its numbers per item and item count.
   function input(fn, name, x, per, slot) {
     if (x instanceof Buffer) {
       if (!live.has(x)) throw new Error(`batch.${fn}: ${name} is a buffer that has been freed`);
@@ -74,14 +82,7 @@ function makeBatch(core) {
       throw new Error(`batch.${fn}: ${name} must be a Float64Array or a buffer from rl.batch.alloc`);
     }
     if (x.length % per !== 0) throw new Error(`batch.${fn}: ${name} has length ${x.length}, which is not a multiple of ${per}`);
-    return { x: inWasmMemory(x) ? x.slice() : x, n: x.length / per, slot, fn };
-  }
-
-  // Copies plain arrays in (after every allocation, since one may grow memory).
-  function pointers(args) {
-    const ptrs = args.map((a) => (a.x instanceof Buffer ? a.x.ptr : scratchSlot(a.fn, a.slot, a.x.length).ptr));
-    for (let i = 0; i < args.length; i++) if (!(args[i].x instanceof Buffer)) core.HEAPF64.set(args[i].x, ptrs[i] / 8);
-    return ptrs;
+    return { x: inWasmMemory(x) ? x.slice() : x, per, n: x.length / per, slot, fn };
   }
 
   function sameCount(fn, args, names) {
@@ -89,21 +90,52 @@ function makeBatch(core) {
       if (args[i].n !== args[0].n) throw new Error(`batch.${fn}: ${names[i]} has ${args[i].n} items but ${names[0]} has ${args[0].n}`);
   }
 
-  // Runs call(ptrs..., outPtr) and delivers the result into out or a new array.
+  function checkOut(fn, out, n, length) {
+    if (out === undefined) return;
+    if (!(out instanceof Buffer) && !isArray(out)) throw new Error(`batch.${fn}: out must be a Float64Array or a buffer from rl.batch.alloc`);
+    if (out instanceof Buffer && !live.has(out)) throw new Error(`batch.${fn}: out is a buffer that has been freed`);
+    if (out.length !== length) throw new Error(`batch.${fn}: out has length ${out.length}, but ${n} items need ${length}`);
+    if (inWasmMemory(out)) throw new Error(`batch.${fn}: pass the buffer itself as out, not its .array`);
+  }
+
+  // Plain arrays go through wasm memory in chunks of about this many bytes
+  // (inputs and output together): a chunk copied in is still in the core's
+  // cache (L2) when the kernel reads it, and its results when they are
+  // copied out, so the copies cost one pass over the caller's arrays
+  // instead of two more over main memory, and the scratch space stays small.
+  const CHUNK_BYTES = 1 << 18;
+
+  // Items first .. first + count of every argument and of out, through
+  // scratch for the plain arrays; call(ptrs..., outPtr, count) is the core's
+  // status. Scratch is allocated before anything is copied (an allocation
+  // may grow, and so replace, the memory's ArrayBuffer).
+  function runPart(fn, args, outPer, out, call, first, count) {
+    const ptrs = args.map((a) => (a.x instanceof Buffer ? a.x.ptr + 8 * first * a.per : scratchSlot(fn, a.slot, count * a.per).ptr));
+    const outPtr = out instanceof Buffer ? out.ptr + 8 * first * outPer : scratchSlot(fn, 3, count * outPer).ptr;
+    const heap = core.HEAPF64;
+    args.forEach((a, i) => {
+      if (!(a.x instanceof Buffer)) heap.set(count === a.n ? a.x : a.x.subarray(first * a.per, (first + count) * a.per), ptrs[i] / 8);
+    });
+    const status = call(...ptrs, outPtr, count);
+    if (status === 0 && !(out instanceof Buffer)) out.set(heap.subarray(outPtr / 8, outPtr / 8 + count * outPer), first * outPer);
+    return status;
+  }
+
+  // Runs the core over all n items and delivers the result into out or a new array.
   function run(fn, args, n, outPer, out, call) {
     const length = n * outPer;
-    if (out !== undefined) {
-      if (!(out instanceof Buffer) && !isArray(out)) throw new Error(`batch.${fn}: out must be a Float64Array or a buffer from rl.batch.alloc`);
-      if (out instanceof Buffer && !live.has(out)) throw new Error(`batch.${fn}: out is a buffer that has been freed`);
-      if (out.length !== length) throw new Error(`batch.${fn}: out has length ${out.length}, but ${n} items need ${length}`);
-      if (inWasmMemory(out)) throw new Error(`batch.${fn}: pass the buffer itself as out, not its .array`);
-    }
-    const outPtr = out instanceof Buffer ? out.ptr : scratchSlot(fn, 3, length).ptr;
-    const ptrs = pointers(args);
-    if (call(...ptrs, outPtr) !== 0) throw new Error(core.lastError());
-    if (out instanceof Buffer) return out;
+    checkOut(fn, out, n, length);
     const result = out || new Float64Array(length);
-    result.set(core.HEAPF64.subarray(outPtr / 8, outPtr / 8 + length));
+    const perItem = 8 * (outPer + args.reduce((k, a) => k + a.per, 0));
+    const chunk = args.every((a) => a.x instanceof Buffer) && result instanceof Buffer ? n : Math.max(64, Math.floor(CHUNK_BYTES / perItem));
+    // At least one part, also for n = 0 (the core still checks seq).
+    for (let first = 0; first === 0 || first < n; first += chunk) {
+      if (runPart(fn, args, outPer, result, call, first, Math.min(chunk, n - first)) === 0) continue;
+      // The core names the bad item by its index in the part it was given:
+      // all the items again in one part, for the message with the caller's index.
+      if (first > 0 && runPart(fn, args, outPer, result, call, 0, n) === 0) throw new Error(`batch.${fn}: internal error: a part failed alone but not with the rest`);
+      throw new Error(core.lastError());
+    }
     return result;
   }
 
@@ -120,40 +152,40 @@ function makeBatch(core) {
     quatFromEuler(seq, angles, out) {
       const fn = 'quatFromEuler';
       const a = input(fn, 'angles', angles, 3, 0);
-      return run(fn, [a], a.n, 4, out, (pa, po) => core.batchQuatFromEuler(seqArg(fn, seq), pa, po, a.n));
+      return run(fn, [a], a.n, 4, out, (pa, po, k) => core.batchQuatFromEuler(seqArg(fn, seq), pa, po, k));
     },
     eulerFromQuat(quats, seq, out) {
       const fn = 'eulerFromQuat';
       const q = input(fn, 'quats', quats, 4, 0);
-      return run(fn, [q], q.n, 3, out, (pq, po) => core.batchEulerFromQuat(pq, seqArg(fn, seq), po, q.n));
+      return run(fn, [q], q.n, 3, out, (pq, po, k) => core.batchEulerFromQuat(pq, seqArg(fn, seq), po, k));
     },
     matrixFromQuat(quats, out) {
       const fn = 'matrixFromQuat';
       const q = input(fn, 'quats', quats, 4, 0);
-      return run(fn, [q], q.n, 9, out, (pq, po) => core.batchMatrixFromQuat(pq, po, q.n));
+      return run(fn, [q], q.n, 9, out, (pq, po, k) => core.batchMatrixFromQuat(pq, po, k));
     },
     quatFromMatrix(matrices, out) {
       const fn = 'quatFromMatrix';
       const m = input(fn, 'matrices', matrices, 9, 0);
-      return run(fn, [m], m.n, 4, out, (pm, po) => core.batchQuatFromMatrix(pm, po, m.n));
+      return run(fn, [m], m.n, 4, out, (pm, po, k) => core.batchQuatFromMatrix(pm, po, k));
     },
     slerp(q0s, q1s, t, out) {
       const fn = 'slerp';
       const a = input(fn, 'q0s', q0s, 4, 0);
       const b = input(fn, 'q1s', q1s, 4, 1);
       sameCount(fn, [a, b], ['q1s', 'q0s'].reverse());
-      if (typeof t === 'number') return run(fn, [a, b], a.n, 4, out, (p0, p1, po) => core.batchSlerp(p0, p1, 0, t, po, a.n));
+      if (typeof t === 'number') return run(fn, [a, b], a.n, 4, out, (p0, p1, po, k) => core.batchSlerp(p0, p1, 0, t, po, k));
       if (!(t instanceof Buffer) && !isArray(t)) throw new Error(`batch.${fn}: t must be a number, a Float64Array or a buffer from rl.batch.alloc`);
       const ts = input(fn, 't', t, 1, 2);
       sameCount(fn, [a, ts], ['q0s', 't']);
-      return run(fn, [a, b, ts], a.n, 4, out, (p0, p1, pt, po) => core.batchSlerp(p0, p1, pt, 0, po, a.n));
+      return run(fn, [a, b, ts], a.n, 4, out, (p0, p1, pt, po, k) => core.batchSlerp(p0, p1, pt, 0, po, k));
     },
     rotateVectors(quats, vectors, out) {
       const fn = 'rotateVectors';
       const q = input(fn, 'quats', quats, 4, 0);
       const v = input(fn, 'vectors', vectors, 3, 1);
       sameCount(fn, [q, v], ['quats', 'vectors']);
-      return run(fn, [q, v], q.n, 3, out, (pq, pv, po) => core.batchRotateVectors(pq, pv, po, q.n));
+      return run(fn, [q, v], q.n, 3, out, (pq, pv, po, k) => core.batchRotateVectors(pq, pv, po, k));
     },
   });
 }

@@ -3,15 +3,26 @@
 // single-item functions give (the SIMD loops of bench/variants/simd promise
 // that), on random inputs and on awkward ones (non-unit quaternions, angles
 // near pi/2 and pi, large angles, q0 = q1, t outside [0, 1], ...), and that
-// bad items still throw naming their index.
-// Usage: node bench/variants/check.cjs DIR
+// bad items still throw naming their index. With a second build BASE, also
+// that DIR's batch results are bit for bit BASE's (a kernel change that
+// must not change any result).
+// Usage: node bench/variants/check.cjs DIR [BASE]
 const fs = require('fs');
 const path = require('path');
 const { makeApi } = require('../../js/api.cjs');
 
+const load = async (dir) => makeApi(await require(path.join(dir, 'rotlab_core.js'))({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }));
+
+// The batch results of rl on the inputs, all in one array.
+function allBatch(rl, seqs, E, Q0, Q1, T, V, M) {
+  const parts = seqs.map((seq) => rl.batch.quatFromEuler(seq, E));
+  parts.push(rl.batch.matrixFromQuat(Q0), rl.batch.quatFromMatrix(M), rl.batch.slerp(Q0, Q1, T), rl.batch.slerp(Q0, Q1, 0.3), rl.batch.rotateVectors(Q0, V));
+  return parts.flatMap((p) => Array.from(p));
+}
+
 async function main() {
   const dir = path.resolve(process.argv[2]);
-  const rl = makeApi(await require(path.join(dir, 'rotlab_core.js'))({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }));
+  const rl = await load(dir);
   let s = 7;
   const rnd = () => ((s = (s * 16807) % 2147483647) / 2147483647);
   const n = 20001;
@@ -94,6 +105,13 @@ async function main() {
   const V2 = V.slice(0, 30);
   V2[3 * 6 + 2] = NaN;
   expectThrow(() => rl.batch.rotateVectors(Q0.slice(0, 40), V2), /vectors item 6 /);
+  if (process.argv[3]) {
+    const base = path.resolve(process.argv[3]);
+    const a = allBatch(rl, seqs, E, Q0, Q1, T, V, M), b = allBatch(await load(base), seqs, E, Q0, Q1, T, V, M);
+    const diff = a.reduce((k, x, i) => k + (Object.is(x, b[i]) ? 0 : 1), 0);
+    console.log(`${path.relative(process.cwd(), dir)} vs ${path.relative(process.cwd(), base)}: ${a.length - diff} of ${a.length} numbers bit-identical`);
+    if (diff) errs.push(`${diff} numbers differ from ${base}`);
+  }
   console.log(`${path.relative(process.cwd(), dir)}: ${total - bad} of ${total} batch items bit-identical to the single-item functions; error checks: ${errs.length ? errs.join('; ') : 'all right'}`);
   process.exitCode = bad || errs.length ? 1 : 0;
 }

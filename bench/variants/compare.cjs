@@ -16,19 +16,18 @@ async function main() {
     else if (argv[i] === '--reps') reps = Number(argv[++i]);
     else dirs.push(path.resolve(argv[i]));
   }
-  await B.loadThree();
   const mods = [];
   for (const d of dirs) mods.push({ name: path.basename(d) === 'wasm' ? path.basename(path.dirname(d)) : path.basename(d), rl: await B.loadModule(d) });
   const data = B.makeData(n, mods[0].rl);
   const tasks = [];
-  mods.forEach((m, k) => {
-    const impls = B.implementations(m.rl, data, 1);
+  for (const [k, m] of mods.entries()) {
+    const impls = await B.implementations(m.rl, data, 1);
     const zc = impls.find((i) => i.key === 'zeroCopy');
     const cp = impls.find((i) => i.key === 'copy');
     tasks.push({ name: `${m.name} zero-copy`, impl: zc });
     tasks.push({ name: `${m.name} copies`, impl: cp });
-    if (k === 0) for (const key of ['three', 'glmatrix']) tasks.push({ name: key, impl: impls.find((i) => i.key === key) });
-  });
+    if (k === 0) for (const key of ['three', 'glmatrix', 'floor']) tasks.push({ name: key, impl: impls.find((i) => i.key === key) });
+  }
   for (const t of tasks) for (const [op] of B.OPS) t.impl.ops[op](), t.impl.ops[op]();
   const samples = tasks.map(() => Object.fromEntries(B.OPS.map(([op]) => [op, []])));
   let seed = 1;

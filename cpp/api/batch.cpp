@@ -137,8 +137,10 @@ inline void loadM2(const double* p, F64x2 m[9]) {
   for (int k = 0; k < 9; ++k)
     m[k] = k % 2 == 0 ? ab(raw[k / 2], raw[(k + 9) / 2]) : ba(raw[k / 2], raw[(k + 9) / 2]);
 }
-inline void storeM2(F64x2 m[9], double* p) {
-  for (int k = 0; k < 9; ++k) m[k] = m[k] + F64x2(0);
+// Of a rotation matrix 1 + d: its diagonal 1 + d_ii is never -0 (a sum is
+// -0 only when both terms are), so only the off-diagonal entries get the + 0.
+inline void storeRotation2(F64x2 m[9], double* p) {
+  for (int k : {1, 2, 3, 5, 6, 7}) m[k] = m[k] + F64x2(0);
   for (int k = 0; k < 4; ++k) store(p + 2 * k, lo(m[2 * k], m[2 * k + 1]));
   store(p + 8, ab(m[8], m[0]));
   for (int k = 0; k < 4; ++k) store(p + 10 + 2 * k, hi(m[2 * k + 1], m[2 * k + 2]));
@@ -160,7 +162,7 @@ bool matrixFromQuatPair(const double* quats, double* matrices) {
   if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;  // also not finite, or zero
   F64x2 m[9];
   kernel::matrixFromQuat(q, m);
-  storeM2(m, matrices);
+  storeRotation2(m, matrices);
   return true;
 }
 

@@ -141,19 +141,21 @@ void matrixFromQuat(const Q4<F>& q, F m[9]) {
 // ulp of 1 to each product (at 1e-5 rad: 1.0e-16 instead of 2.4e-16).
 // Farther out as R v, whose rows are accurate to an ulp or two (about half
 // the error of the nested cross products v + 2w (u x v) + 2 u x (u x v)).
-// Both are computed and one chosen, lane by lane.
+// Both are one product, chosen lane by lane: the diagonal is d_ii (near) or
+// 1 + d_ii (far), and the product plus v (near) or plus -0 (far: x + -0 is x
+// for every x, a zero's sign included). So each lane does exactly the
+// operations of its own formula, and a pair of lanes pays for one product.
 template <class F>
 V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
+  using lanes::select;
   F d[9];
   rotationMinusIdentity(q, d);
-  const auto nearIdentity = F(2) * (q.w * q.w) >= sumSquares(q);
-  const F one(1);
-  const F dx = d[0] * v.x + d[1] * v.y + d[2] * v.z, dy = d[3] * v.x + d[4] * v.y + d[5] * v.z,
-          dz = d[6] * v.x + d[7] * v.y + d[8] * v.z;
-  const F rx = (one + d[0]) * v.x + d[1] * v.y + d[2] * v.z, ry = d[3] * v.x + (one + d[4]) * v.y + d[5] * v.z,
-          rz = d[6] * v.x + d[7] * v.y + (one + d[8]) * v.z;
-  return {lanes::select(nearIdentity, v.x + dx, rx), lanes::select(nearIdentity, v.y + dy, ry),
-          lanes::select(nearIdentity, v.z + dz, rz)};
+  const auto near = F(2) * (q.w * q.w) >= sumSquares(q);
+  const F one(1), minusZero(-0.0);
+  const F c0 = select(near, d[0], one + d[0]), c4 = select(near, d[4], one + d[4]), c8 = select(near, d[8], one + d[8]);
+  return {((c0 * v.x + d[1] * v.y) + d[2] * v.z) + select(near, v.x, minusZero),
+          ((d[3] * v.x + c4 * v.y) + d[5] * v.z) + select(near, v.y, minusZero),
+          ((d[6] * v.x + d[7] * v.y) + c8 * v.z) + select(near, v.z, minusZero)};
 }
 
 // Shepperd's method: the quaternion of a rotation matrix from its largest
