@@ -2,18 +2,20 @@
 // Compares builds of the wasm module on the zero-copy batch path, in one
 // process and interleaved (with three.js and gl-matrix as yardsticks), so that
 // a noisy machine affects them alike.
-// Usage: node bench/variants/compare.cjs [--n 1000000] [--reps 9] DIR...
+// Usage: node bench/variants/compare.cjs [--n 1000000] [--reps 9] [--min] DIR...
 //   (DIR holds rotlab_core.{js,wasm}; the first is the baseline)
 const path = require('path');
 const B = require('../run.cjs');
 
 async function main() {
   const argv = process.argv.slice(2);
-  let n = 1e6, reps = 9;
+  let n = 1e6, reps = 9, stat = 'median';
   const dirs = [];
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--n') n = Number(argv[++i]);
     else if (argv[i] === '--reps') reps = Number(argv[++i]);
+    // --min: the fastest repetition, steadier than the median on a busy machine for A/B decisions
+    else if (argv[i] === '--min') stat = 'min';
     else dirs.push(path.resolve(argv[i]));
   }
   const mods = [];
@@ -41,9 +43,9 @@ async function main() {
     }
     for (const [i, op] of order) samples[i][op].push(B.timeOnce(tasks[i].impl.ops[op], n).cpu);
   }
-  const med = samples.map((s) => Object.fromEntries(B.OPS.map(([op]) => [op, B.median(s[op])])));
+  const med = samples.map((s) => Object.fromEntries(B.OPS.map(([op]) => [op, stat === 'min' ? Math.min(...s[op]) : B.median(s[op])])));
   const w = Math.max(...tasks.map((t) => t.name.length));
-  console.log(`ns per item, CPU time, median of ${reps}, n = ${n}; (ratio to ${tasks[0].name})`);
+  console.log(`ns per item, CPU time, ${stat} of ${reps}, n = ${n}; (ratio to ${tasks[0].name})`);
   console.log(''.padEnd(w) + B.OPS.map(([op]) => op.padStart(22)).join(''));
   tasks.forEach((t, i) => console.log(t.name.padEnd(w) + B.OPS.map(([op]) => `${med[i][op].toFixed(1)} (${(med[i][op] / med[0][op]).toFixed(2)})`.padStart(22)).join('')));
 }

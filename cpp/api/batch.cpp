@@ -109,14 +109,17 @@ inline Q2 loadQ2(const double* p) {
   const F64x2 a = load(p), b = load(p + 2), c = load(p + 4), d = load(p + 6);
   return {lo(a, c), hi(a, c), lo(b, d), hi(b, d)};
 }
-// + 0 turns -0 into +0, as the single-item results are written.
-inline void storeQ2(Q2 q, double* p) {
-  const F64x2 z(0);
-  q = {q.w + z, q.x + z, q.y + z, q.z + z};
+// A canonical quaternion (kernel::canonical) has no -0 already.
+inline void storeCanonicalQ2(Q2 q, double* p) {
   store(p, lo(q.w, q.x));
   store(p + 2, lo(q.y, q.z));
   store(p + 4, hi(q.w, q.x));
   store(p + 6, hi(q.y, q.z));
+}
+// + 0 turns -0 into +0, as the single-item results are written.
+inline void storeQ2(Q2 q, double* p) {
+  const F64x2 z(0);
+  storeCanonicalQ2({q.w + z, q.x + z, q.y + z, q.z + z}, p);
 }
 // 3 numbers an item: (x0 y0) (z0 x1) (y1 z1).
 inline V2 loadV2(const double* p) {
@@ -153,15 +156,29 @@ bool quatFromEulerPair(const int axes[3], const int angleIndex[3], const double*
   const F64x2 ordered[3] = {byIndex[angleIndex[0]], byIndex[angleIndex[1]], byIndex[angleIndex[2]]};
   Q2 q;
   if (!lanes::all(kernel::quatFromEuler(axes, ordered, q))) return false;
-  storeQ2(q, quats);
+  storeCanonicalQ2(q, quats);
+  return true;
+}
+
+// s = kernel::twoOverSquaredNorm(n) for n = |q|^2, false (s not set) when n
+// is outside the normal range (also not finite, or zero). For unit q (within
+// 2^-32: every rounded unit quaternion) one test settles both.
+bool scaleOf(F64x2 n, F64x2& s) {
+  const F64x2 one(1), two(2);
+  if (lanes::all(lanes::abs(n - one) <= F64x2(0x1p-32))) {
+    s = two * (two - n);
+    return true;
+  }
+  if (!lanes::all(kernel::normalRange(n))) return false;
+  s = kernel::twoOverSquaredNorm(n);
   return true;
 }
 
 bool matrixFromQuatPair(const double* quats, double* matrices) {
   const Q2 q = loadQ2(quats);
-  if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;  // also not finite, or zero
-  F64x2 m[9];
-  kernel::matrixFromQuat(q, m);
+  F64x2 s, m[9];
+  if (!scaleOf(kernel::sumSquares(q), s)) return false;
+  kernel::matrixFromQuat(q, s, m);
   storeRotation2(m, matrices);
   return true;
 }
@@ -177,9 +194,9 @@ bool quatFromMatrixPair(const double* matrices, double* quats) {
       lanes::both(kernel::squaredDistanceFromIdentity(g) <= F64x2(0.99 * kRotationTolerance * kRotationTolerance),
                   kernel::det(m) > F64x2(0));
   if (!lanes::all(isRotation)) return false;
-  const Q2 q = kernel::pivotQuat(m);
-  if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;
-  storeQ2(kernel::canonical(kernel::unit(q)), quats);
+  // The pivot is at least 1 (the four pivots sum to 4), so |q|^2 >= 1/4 and
+  // q needs no range check.
+  storeCanonicalQ2(kernel::canonical(kernel::unit(kernel::pivotQuat(m))), quats);
   return true;
 }
 
@@ -191,8 +208,7 @@ bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1
   // chooseArc (interpolation.cpp): both unit, b onto a's hemisphere.
   const Q2 a = kernel::unit(q0), b0 = kernel::unit(q1);
   const M64x2 flip = kernel::dot(a, b0) < F64x2(0);
-  const Q2 b = {lanes::select(flip, -b0.w, b0.w), lanes::select(flip, -b0.x, b0.x), lanes::select(flip, -b0.y, b0.y),
-                lanes::select(flip, -b0.z, b0.z)};
+  const Q2 b = {lanes::flipSign(flip, b0.w), lanes::flipSign(flip, b0.x), lanes::flipSign(flip, b0.y), lanes::flipSign(flip, b0.z)};
   const F64x2 d2 = kernel::sumSquares(Q2{a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z});
   const F64x2 p2 = kernel::sumSquares(Q2{a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z});
   ok = lanes::both(kernel::normalRange(d2), kernel::normalRange(p2));
@@ -206,9 +222,10 @@ bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1
 bool rotateVectorPair(const double* quats, const double* vectors, double* out) {
   const Q2 q = loadQ2(quats);
   const V2 v = loadV2(vectors);
-  const M64x2 ok = lanes::both(kernel::normalRange(kernel::sumSquares(q)), finite(v.x + v.y + v.z));
-  if (!lanes::all(ok)) return false;
-  storeV2(kernel::rotate(q, v), out);
+  const F64x2 n = kernel::sumSquares(q);
+  F64x2 s;
+  if (!lanes::all(finite(v.x + v.y + v.z)) || !scaleOf(n, s)) return false;
+  storeV2(kernel::rotate(q, n, s, v), out);
   return true;
 }
 #else

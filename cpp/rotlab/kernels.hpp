@@ -76,13 +76,12 @@ Q4<F> unit(const Q4<F>& q) {
 // non-zero of x, y, z positive; -0 made +0.
 template <class F>
 Q4<F> canonical(const Q4<F>& q) {
-  using lanes::both, lanes::either, lanes::select;
+  using lanes::both, lanes::either, lanes::flipSign;
   const F zero(0);
   const auto flip =
       either(q.w < zero, both(q.w == zero, either(q.x < zero, both(q.x == zero, either(q.y < zero, both(q.y == zero, q.z < zero))))));
   // Adding +0 turns a -0 into +0 and leaves every other value alone.
-  return {select(flip, -q.w, q.w) + zero, select(flip, -q.x, q.x) + zero, select(flip, -q.y, q.y) + zero,
-          select(flip, -q.z, q.z) + zero};
+  return {flipSign(flip, q.w) + zero, flipSign(flip, q.x) + zero, flipSign(flip, q.y) + zero, flipSign(flip, q.z) + zero};
 }
 
 // The Hamilton product p q, in GLM's order of operations.
@@ -109,9 +108,9 @@ F twoOverSquaredNorm(const F& n) {
 
 // R(q) - I, row-major: s (...) with s = 2 / |q|^2, so q need not be unit and
 // is not normalised (that would only add a rounding to every component).
+// s = twoOverSquaredNorm(sumSquares(q)), passed in by callers that have it.
 template <class F>
-void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
-  const F s = twoOverSquaredNorm(sumSquares(q));
+void rotationMinusIdentity(const Q4<F>& q, const F& s, F d[9]) {
   const F xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const F xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const F wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
@@ -125,14 +124,22 @@ void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
   d[7] = s * (yz + wx);
   d[8] = -(s * (xx + yy));
 }
-
-// R(q) = I + (R(q) - I).
 template <class F>
-void matrixFromQuat(const Q4<F>& q, F m[9]) {
-  rotationMinusIdentity(q, m);
+void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
+  rotationMinusIdentity(q, twoOverSquaredNorm(sumSquares(q)), d);
+}
+
+// R(q) = I + (R(q) - I), with s as in rotationMinusIdentity.
+template <class F>
+void matrixFromQuat(const Q4<F>& q, const F& s, F m[9]) {
+  rotationMinusIdentity(q, s, m);
   m[0] = F(1) + m[0];
   m[4] = F(1) + m[4];
   m[8] = F(1) + m[8];
+}
+template <class F>
+void matrixFromQuat(const Q4<F>& q, F m[9]) {
+  matrixFromQuat(q, twoOverSquaredNorm(sumSquares(q)), m);
 }
 
 // R(q) v. Within 90 degrees of the identity (w^2 >= |q|^2 / 2) as
@@ -141,21 +148,29 @@ void matrixFromQuat(const Q4<F>& q, F m[9]) {
 // ulp of 1 to each product (at 1e-5 rad: 1.0e-16 instead of 2.4e-16).
 // Farther out as R v, whose rows are accurate to an ulp or two (about half
 // the error of the nested cross products v + 2w (u x v) + 2 u x (u x v)).
-// Both are one product, chosen lane by lane: the diagonal is d_ii (near) or
-// 1 + d_ii (far), and the product plus v (near) or plus -0 (far: x + -0 is x
-// for every x, a zero's sign included). So each lane does exactly the
-// operations of its own formula, and a pair of lanes pays for one product.
+// Both are one product, chosen lane by lane: the diagonal is d_ii + 0 (near)
+// or d_ii + 1 (far), and v (near) or +0 (far) is added to the product. Each
+// lane thus does its own formula's operations, except that a -0 may come out
+// as +0 (x + 0 = x for every other x): a zero's sign, which every result
+// written to JavaScript or to a batch loses anyway (+ 0 there).
+// n = sumSquares(q) and s = twoOverSquaredNorm(n), passed in by callers that have them.
+template <class F>
+V3<F> rotate(const Q4<F>& q, const F& n, const F& s, const V3<F>& v) {
+  using lanes::onlyWhere;
+  F d[9];
+  rotationMinusIdentity(q, s, d);
+  const auto near = F(2) * (q.w * q.w) >= n;
+  const auto far = lanes::negate(near);
+  const F one = onlyWhere(far, F(1));
+  const F c0 = d[0] + one, c4 = d[4] + one, c8 = d[8] + one;
+  return {((c0 * v.x + d[1] * v.y) + d[2] * v.z) + onlyWhere(near, v.x),
+          ((d[3] * v.x + c4 * v.y) + d[5] * v.z) + onlyWhere(near, v.y),
+          ((d[6] * v.x + d[7] * v.y) + c8 * v.z) + onlyWhere(near, v.z)};
+}
 template <class F>
 V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
-  using lanes::select;
-  F d[9];
-  rotationMinusIdentity(q, d);
-  const auto near = F(2) * (q.w * q.w) >= sumSquares(q);
-  const F one(1), minusZero(-0.0);
-  const F c0 = select(near, d[0], one + d[0]), c4 = select(near, d[4], one + d[4]), c8 = select(near, d[8], one + d[8]);
-  return {((c0 * v.x + d[1] * v.y) + d[2] * v.z) + select(near, v.x, minusZero),
-          ((d[3] * v.x + c4 * v.y) + d[5] * v.z) + select(near, v.y, minusZero),
-          ((d[6] * v.x + d[7] * v.y) + c8 * v.z) + select(near, v.z, minusZero)};
+  const F n = sumSquares(q);
+  return rotate(q, n, twoOverSquaredNorm(n), v);
 }
 
 // Shepperd's method: the quaternion of a rotation matrix from its largest
@@ -194,8 +209,8 @@ Q4<F> pivotQuat(const F m[9]) {
   pivotCases(m00, m11, m22, cases);
   const auto c0 = cases[0], c1 = cases[1], c2 = cases[2], c3 = cases[3];
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
-  const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
-          p2 = select(either(c0, c3), m22, -m22);
+  const F p0 = lanes::flipSign(either(c2, c3), m00), p1 = lanes::flipSign(either(c1, c3), m11),
+          p2 = lanes::flipSign(either(c1, c2), m22);
   // The signed diagonals summed first and the 1 last (as 1 + trace): with
   // the 1 first every term is rounded to an ulp of a number near 1 to 4
   // (random rotations: worst 2.8e-16 -> 2.1e-16, half turns 2.3e-16 -> 1.7e-16).
@@ -291,7 +306,9 @@ template <class F>
 F atanUnit(F r) {
   using lanes::select;
   const auto id0 = r >= F(0.4375), id1 = r >= F(0.6875);
-  const F x = select(id1, (r - F(1)) / (r + F(1)), select(id0, (F(2) * r - F(1)) / (F(2) + r), r));
+  // One division for both reductions (the same quotient as either's own).
+  const F reduced = select(id1, r - F(1), F(2) * r - F(1)) / select(id1, r + F(1), F(2) + r);
+  const F x = select(id0, reduced, r);
   const F z = x * x, w = z * z;
   const F s1 = z * (F(3.33333333333329318027e-01) +
                     w * (F(1.42857142725034663711e-01) +
@@ -311,7 +328,7 @@ template <class F>
 Mask<F> atan2Quadrant1(F y, F x, F& out) {
   using lanes::both, lanes::select;
   const auto swap = y > x;
-  const F a = atanUnit(select(swap, x / y, y / x));
+  const F a = atanUnit(select(swap, x, y) / select(swap, y, x));  // one division for both
   // pi/2 - a, with pi/2 in two parts
   out = select(swap, F(1.57079632679489655800e+00) - (a - F(6.12323399573676603587e-17)), a);
   return both(both(y >= F(0), x > F(0)), both(y <= F(1.7976931348623157e308), x <= F(1.7976931348623157e308)));

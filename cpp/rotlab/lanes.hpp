@@ -32,6 +32,9 @@ inline bool all(bool m) { return m; }
 inline bool any(bool m) { return m; }
 inline double sqrt(double x) { return std::sqrt(x); }
 inline double abs(double x) { return std::fabs(x); }
+// select(m, -x, x) and select(m, x, +0), which lanes do in one or two bit operations.
+inline double flipSign(bool m, double x) { return m ? -x : x; }
+inline double onlyWhere(bool m, double x) { return m ? x : 0.0; }
 
 #if defined(__wasm_simd128__)
 // ---- two items: wasm SIMD ------------------------------------------------------
@@ -53,6 +56,7 @@ inline bool allSet(Reg m) { return wasm_i64x2_all_true(m); }
 inline bool anySet(Reg m) { return wasm_v128_any_true(m); }
 inline Reg sqrtReg(Reg x) { return wasm_f64x2_sqrt(x); }
 inline Reg absReg(Reg x) { return wasm_f64x2_abs(x); }
+inline Reg bitXor(Reg a, Reg b) { return wasm_v128_xor(a, b); }
 #elif defined(__SSE2__)
 // ---- two items: SSE2 (the native build) ------------------------------------------
 using Reg = __m128d;
@@ -73,6 +77,7 @@ inline bool allSet(Reg m) { return _mm_movemask_pd(m) == 3; }
 inline bool anySet(Reg m) { return _mm_movemask_pd(m) != 0; }
 inline Reg sqrtReg(Reg x) { return _mm_sqrt_pd(x); }
 inline Reg absReg(Reg x) { return _mm_andnot_pd(_mm_set1_pd(-0.0), x); }
+inline Reg bitXor(Reg a, Reg b) { return _mm_xor_pd(a, b); }
 #endif
 
 #ifdef ROTLAB_LANES2
@@ -104,6 +109,11 @@ inline bool all(M64x2 m) { return allSet(m.v); }
 inline bool any(M64x2 m) { return anySet(m.v); }
 inline F64x2 sqrt(F64x2 x) { return F64x2(sqrtReg(x.v)); }
 inline F64x2 abs(F64x2 x) { return F64x2(absReg(x.v)); }
+// A mask lane is all ones or all zeros: and-ing it with the sign bit flips
+// exactly the chosen lanes' signs (what negation does), and and-ing it with
+// x keeps x or makes +0.
+inline F64x2 flipSign(M64x2 m, F64x2 x) { return F64x2(bitXor(x.v, bitAnd(m.v, splat(-0.0)))); }
+inline F64x2 onlyWhere(M64x2 m, F64x2 x) { return F64x2(bitAnd(m.v, x.v)); }
 #endif
 
 // The mask type of F.
