@@ -61,16 +61,34 @@ std::string badQuat(const char* fn, const char* array, const double* p, std::siz
 }
 
 // Items 0 .. n-1: pairs (i, i + 1) by `pair` where it can (true when done),
-// the rest by `one`, which returns the first error.
-template <class Pair, class One>
+// the rest by `one`, which returns the first error. Steps of two pairs
+// (Unroll = 2) give the memory-bound loops more independent work per
+// iteration; the compute-bound ones were slower so (more registers spilled).
+template <int Unroll = 1, class Pair, class One>
 std::string loop(std::size_t n, Pair pair, One one) {
-  std::size_t i = 0;
-  for (; i + 1 < n; i += 2) {
-    if (pair(i)) continue;
-    for (std::size_t j = i; j < i + 2; ++j) {
+  auto ones = [&](std::size_t k) -> std::string {
+    for (std::size_t j = k; j < k + 2; ++j) {
       std::string err = one(j);
       if (!err.empty()) return err;
     }
+    return "";
+  };
+  std::size_t i = 0;
+  if (Unroll == 2)
+    for (; i + 3 < n; i += 4) {
+      if (pair(i) && pair(i + 2)) continue;
+      // A pair needs the general path: the two again, in order (a pair
+      // already written is written again, with the same numbers).
+      for (std::size_t k = i; k < i + 4; k += 2) {
+        if (pair(k)) continue;
+        std::string err = ones(k);
+        if (!err.empty()) return err;
+      }
+    }
+  for (; i + 1 < n; i += 2) {
+    if (pair(i)) continue;
+    std::string err = ones(i);
+    if (!err.empty()) return err;
   }
   for (; i < n; ++i) {
     std::string err = one(i);
@@ -222,9 +240,12 @@ bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1
 bool rotateVectorPair(const double* quats, const double* vectors, double* out) {
   const Q2 q = loadQ2(quats);
   const V2 v = loadV2(vectors);
-  const F64x2 n = kernel::sumSquares(q);
-  F64x2 s;
-  if (!lanes::all(finite(v.x + v.y + v.z)) || !scaleOf(n, s)) return false;
+  const F64x2 n = kernel::sumSquares(q), one(1), two(2);
+  const M64x2 finiteV = finite(v.x + v.y + v.z);
+  F64x2 s = two * (two - n);
+  // The common case in one test: v finite and q unit (as in scaleOf).
+  if (!lanes::all(lanes::both(finiteV, lanes::abs(n - one) <= F64x2(0x1p-32))))
+    if (!lanes::all(finiteV) || !scaleOf(n, s)) return false;
   storeV2(kernel::rotate(q, n, s, v), out);
   return true;
 }
@@ -313,7 +334,7 @@ std::string slerp(const double* q0s, const double* q1s, const double* ts, double
 }
 
 std::string rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n) {
-  return loop(
+  return loop<2>(
       n, [&](std::size_t i) { return rotateVectorPair(quats + 4 * i, vectors + 3 * i, out + 3 * i); },
       [&](std::size_t i) -> std::string {
         const double *q = quats + 4 * i, *v = vectors + 3 * i;

@@ -108,34 +108,34 @@ F twoOverSquaredNorm(const F& n) {
 
 // R(q) - I, row-major: s (...) with s = 2 / |q|^2, so q need not be unit and
 // is not normalised (that would only add a rounding to every component).
+// The diagonal is -diag[k] (diag[k] >= 0): the callers subtract diag from 1
+// (or 0) instead of adding its negation, the same numbers without the
+// negations (1 + -x is 1 - x exactly, and 0 - x is -x + 0).
 // s = twoOverSquaredNorm(sumSquares(q)), passed in by callers that have it.
 template <class F>
-void rotationMinusIdentity(const Q4<F>& q, const F& s, F d[9]) {
+void rotationMinusIdentity(const Q4<F>& q, const F& s, F d[9], F diag[3]) {
   const F xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const F xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const F wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  d[0] = -(s * (yy + zz));
+  diag[0] = s * (yy + zz);
   d[1] = s * (xy - wz);
   d[2] = s * (xz + wy);
   d[3] = s * (xy + wz);
-  d[4] = -(s * (xx + zz));
+  diag[1] = s * (xx + zz);
   d[5] = s * (yz - wx);
   d[6] = s * (xz - wy);
   d[7] = s * (yz + wx);
-  d[8] = -(s * (xx + yy));
-}
-template <class F>
-void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
-  rotationMinusIdentity(q, twoOverSquaredNorm(sumSquares(q)), d);
+  diag[2] = s * (xx + yy);
 }
 
 // R(q) = I + (R(q) - I), with s as in rotationMinusIdentity.
 template <class F>
 void matrixFromQuat(const Q4<F>& q, const F& s, F m[9]) {
-  rotationMinusIdentity(q, s, m);
-  m[0] = F(1) + m[0];
-  m[4] = F(1) + m[4];
-  m[8] = F(1) + m[8];
+  F diag[3];
+  rotationMinusIdentity(q, s, m, diag);
+  m[0] = F(1) - diag[0];
+  m[4] = F(1) - diag[1];
+  m[8] = F(1) - diag[2];
 }
 template <class F>
 void matrixFromQuat(const Q4<F>& q, F m[9]) {
@@ -148,8 +148,8 @@ void matrixFromQuat(const Q4<F>& q, F m[9]) {
 // ulp of 1 to each product (at 1e-5 rad: 1.0e-16 instead of 2.4e-16).
 // Farther out as R v, whose rows are accurate to an ulp or two (about half
 // the error of the nested cross products v + 2w (u x v) + 2 u x (u x v)).
-// Both are one product, chosen lane by lane: the diagonal is d_ii + 0 (near)
-// or d_ii + 1 (far), and v (near) or +0 (far) is added to the product. Each
+// Both are one product, chosen lane by lane: the diagonal is 0 + d_ii (near)
+// or 1 + d_ii (far), and v (near) or +0 (far) is added to the product. Each
 // lane thus does its own formula's operations, except that a -0 may come out
 // as +0 (x + 0 = x for every other x): a zero's sign, which every result
 // written to JavaScript or to a batch loses anyway (+ 0 there).
@@ -157,12 +157,11 @@ void matrixFromQuat(const Q4<F>& q, F m[9]) {
 template <class F>
 V3<F> rotate(const Q4<F>& q, const F& n, const F& s, const V3<F>& v) {
   using lanes::onlyWhere;
-  F d[9];
-  rotationMinusIdentity(q, s, d);
+  F d[9], diag[3];
+  rotationMinusIdentity(q, s, d, diag);
   const auto near = F(2) * (q.w * q.w) >= n;
-  const auto far = lanes::negate(near);
-  const F one = onlyWhere(far, F(1));
-  const F c0 = d[0] + one, c4 = d[4] + one, c8 = d[8] + one;
+  const F one = onlyWhere(lanes::negate(near), F(1));
+  const F c0 = one - diag[0], c4 = one - diag[1], c8 = one - diag[2];
   return {((c0 * v.x + d[1] * v.y) + d[2] * v.z) + onlyWhere(near, v.x),
           ((d[3] * v.x + c4 * v.y) + d[5] * v.z) + onlyWhere(near, v.y),
           ((d[6] * v.x + d[7] * v.y) + c8 * v.z) + onlyWhere(near, v.z)};
