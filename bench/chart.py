@@ -17,6 +17,7 @@ COLORS = {
     "three": "#2166ac",
     "glmatrix": "#92c5de",
     "native": "#762a83",
+    "floor": "#bbbbbb",
 }
 
 
@@ -35,7 +36,7 @@ def main(src, out):
     ax.set_yscale("log")
     ax.set_xticks(range(len(ops)))
     ax.set_xticklabels([label for _, label in ops])
-    ax.set_ylabel("ns per item (CPU time, median; log scale)")
+    ax.set_ylabel("ns per item (CPU time, median of the runs; log scale)")
     top = max(max(row["median"].values()) for row in rows)
     ax.set_ylim(top=top * 4)
     ax.set_title(f"RotLab vs three.js, gl-matrix and native C++: n = {r['n']:,} random rotations, median of {r['reps']}")

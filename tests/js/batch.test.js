@@ -106,6 +106,37 @@ describe('out, and zero-copy buffers', () => {
     for (const b of [bq, bm, bt]) b.free();
   });
 
+  test('plain arrays longer than one copied chunk give the zero-copy numbers, and errors name the caller\'s index', () => {
+    // js/batch.cjs copies plain arrays through wasm memory about 256 KB at a
+    // time: 20,000 quaternions are several chunks for every function.
+    const n = 20001;
+    const quats = randomQuats(n, 11), vectors = randomAngles(n, 12);
+    const bq = rl.batch.alloc(quats.length), bv = rl.batch.alloc(vectors.length);
+    bq.array.set(quats);
+    bv.array.set(vectors);
+    const same = (a, b) => expect(Buffer.compare(Buffer.from(a.buffer, a.byteOffset, a.byteLength), Buffer.from(b.buffer, b.byteOffset, b.byteLength))).toBe(0);
+    same(rl.batch.matrixFromQuat(quats), rl.batch.matrixFromQuat(bq, rl.batch.alloc(9 * n)).array);
+    same(rl.batch.rotateVectors(quats, vectors), rl.batch.rotateVectors(bq, bv, rl.batch.alloc(3 * n)).array);
+    same(rl.batch.slerp(quats, quats.slice().reverse(), 0.3), rl.batch.slerp(bq, quats.slice().reverse(), 0.3));
+    const bad = quats.slice();
+    bad[4 * 17000 + 2] = NaN;
+    expect(() => rl.batch.matrixFromQuat(bad)).toThrow(/quats item 17000 has a value that is not a finite number/);
+    expect(() => rl.batch.matrixFromQuat(bad, new Float64Array(9 * n))).toThrow(/item 17000 /);
+    const m = rl.batch.matrixFromQuat(quats);
+    m[9 * 15000 + 4] *= -1;
+    expect(() => rl.batch.quatFromMatrix(m)).toThrow(/matrices item 15000 is not a rotation/);
+    for (const b of [bq, bv]) b.free();
+  });
+
+  test('buffers start on a 64-byte boundary (the SIMD loops never straddle a cache line needlessly)', () => {
+    for (const length of [1, 7, 100, 4099]) {
+      const b = rl.batch.alloc(length);
+      expect(b.array.byteOffset % 64).toBe(0);
+      b.array.fill(1);
+      b.free();
+    }
+  });
+
   test('the view is made again after the memory grows', () => {
     const small = rl.batch.alloc(8);
     small.array.set([1, 2, 3, 4, 5, 6, 7, 8]);
