@@ -42,7 +42,10 @@ Inputs make(unsigned seed) {
       in.angles.push_back(choices[pick(10)]);
     }
     double q[4], h = 0;
-    for (double& x : q) h += (x = u(rng)) * x;
+    for (double& x : q) {
+      x = u(rng);
+      h += x * x;
+    }
     const double scales[] = {1, 1, 1, 1, 2, 1e-200, 1e200, 1 + 1e-15};
     const double k = scales[pick(8)] / std::sqrt(h);
     for (double& x : q) in.q0.push_back(x * k);

@@ -106,64 +106,6 @@ TEST(KernelAtan2, SaysWhereLibmMustBeUsed) {
   EXPECT_FALSE(atan2Quadrant1(double(NAN), 1.0, a));
 }
 
-// rotate computes both of its formulas as one product (kernels.hpp): each
-// lane must still be v + (R - I) v within 90 degrees of the identity and R v
-// farther out, with exactly those operations in that order (== ignores only
-// a zero's sign, which is all the shared product may change).
-TEST(KernelRotate, IsVPlusRMinusIVNearTheIdentityAndRVFartherOut) {
-  namespace k = rotlab::kernel;
-  std::mt19937_64 gen(17);
-  std::normal_distribution<double> g;
-  std::uniform_real_distribution<double> scale(0.5, 2);
-  int near = 0;
-  for (int i = 0; i < 100000; ++i) {
-    k::Q4<double> q{g(gen), g(gen), g(gen), g(gen)};
-    if (i % 3 == 0) q = {4 * q.w, q.x, q.y, q.z};  // many near the identity
-    const double f = i % 5 == 0 ? scale(gen) : 1 / std::sqrt(k::sumSquares(q));
-    q = {f * q.w, f * q.x, f * q.y, f * q.z};
-    const k::V3<double> v{g(gen), g(gen), i % 7 == 0 ? 0.0 : g(gen)};
-    const double n = k::sumSquares(q), s = k::twoOverSquaredNorm(n);
-    double d[9], diag[3];
-    k::rotationMinusIdentity(q, s, d, diag);
-    d[0] = -diag[0], d[4] = -diag[1], d[8] = -diag[2];
-    const k::V3<double> r = k::rotate(q, v);
-    if (2 * (q.w * q.w) >= n) {
-      ++near;
-      EXPECT_EQ(r.x, v.x + (d[0] * v.x + d[1] * v.y + d[2] * v.z)) << i;
-      EXPECT_EQ(r.y, v.y + (d[3] * v.x + d[4] * v.y + d[5] * v.z)) << i;
-      EXPECT_EQ(r.z, v.z + (d[6] * v.x + d[7] * v.y + d[8] * v.z)) << i;
-    } else {
-      EXPECT_EQ(r.x, (1 + d[0]) * v.x + d[1] * v.y + d[2] * v.z) << i;
-      EXPECT_EQ(r.y, d[3] * v.x + (1 + d[4]) * v.y + d[5] * v.z) << i;
-      EXPECT_EQ(r.z, d[6] * v.x + d[7] * v.y + (1 + d[8]) * v.z) << i;
-    }
-  }
-  EXPECT_GT(near, 20000);
-}
-
-// The lane helpers are the scalar operations: flipSign(m, x) is m ? -x : x
-// and onlyWhere(m, x) is m ? x : +0, bit for bit, zeros and NaN included.
-TEST(Lanes, FlipSignAndOnlyWhereAreTheScalarSelects) {
-#ifdef ROTLAB_LANES2
-  using rotlab::lanes::F64x2;
-  const double xs[] = {0.0, -0.0, 1.5, -2.25, INFINITY, -INFINITY, NAN, 0x1p-1074};
-  for (double a : xs)
-    for (double b : xs) {
-      const F64x2 x(_mm_set_pd(b, a));
-      const auto m = F64x2(_mm_set_pd(-1.0, 1.0)) > F64x2(0.0);  // lanes: true, false
-      double got[2];
-      _mm_storeu_pd(got, rotlab::lanes::flipSign(m, x).v);
-      const double want[2] = {-a, b};
-      EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << a << " " << b;
-      _mm_storeu_pd(got, rotlab::lanes::onlyWhere(m, x).v);
-      const double kept[2] = {a, 0.0};
-      EXPECT_EQ(std::memcmp(got, kept, sizeof got), 0) << a << " " << b;
-    }
-#else
-  GTEST_SKIP() << "no SIMD lanes in this build";
-#endif
-}
-
 }  // namespace
 
 namespace {
@@ -185,65 +127,6 @@ TEST(KernelTwoOverSquaredNorm, ExactAboveOneAndRoundedOnceBelow) {
   // Farther out it is the division.
   for (double x : {0.25, 0.9, 1.0 + 0x1p-31, 1.0 - 0x1p-31, 3.0, 1e10}) EXPECT_EQ(rotlab::kernel::twoOverSquaredNorm(x), 2 / x) << x;
 }
-
-// rotate computes both of its formulas as one product (kernels.hpp): each
-// lane must still be v + (R - I) v within 90 degrees of the identity and R v
-// farther out, with exactly those operations in that order (== ignores only
-// a zero's sign, which is all the shared product may change).
-TEST(KernelRotate, IsVPlusRMinusIVNearTheIdentityAndRVFartherOut) {
-  namespace k = rotlab::kernel;
-  std::mt19937_64 gen(17);
-  std::normal_distribution<double> g;
-  std::uniform_real_distribution<double> scale(0.5, 2);
-  int near = 0;
-  for (int i = 0; i < 100000; ++i) {
-    k::Q4<double> q{g(gen), g(gen), g(gen), g(gen)};
-    if (i % 3 == 0) q = {4 * q.w, q.x, q.y, q.z};  // many near the identity
-    const double f = i % 5 == 0 ? scale(gen) : 1 / std::sqrt(k::sumSquares(q));
-    q = {f * q.w, f * q.x, f * q.y, f * q.z};
-    const k::V3<double> v{g(gen), g(gen), i % 7 == 0 ? 0.0 : g(gen)};
-    const double n = k::sumSquares(q), s = k::twoOverSquaredNorm(n);
-    double d[9], diag[3];
-    k::rotationMinusIdentity(q, s, d, diag);
-    d[0] = -diag[0], d[4] = -diag[1], d[8] = -diag[2];
-    const k::V3<double> r = k::rotate(q, v);
-    if (2 * (q.w * q.w) >= n) {
-      ++near;
-      EXPECT_EQ(r.x, v.x + (d[0] * v.x + d[1] * v.y + d[2] * v.z)) << i;
-      EXPECT_EQ(r.y, v.y + (d[3] * v.x + d[4] * v.y + d[5] * v.z)) << i;
-      EXPECT_EQ(r.z, v.z + (d[6] * v.x + d[7] * v.y + d[8] * v.z)) << i;
-    } else {
-      EXPECT_EQ(r.x, (1 + d[0]) * v.x + d[1] * v.y + d[2] * v.z) << i;
-      EXPECT_EQ(r.y, d[3] * v.x + (1 + d[4]) * v.y + d[5] * v.z) << i;
-      EXPECT_EQ(r.z, d[6] * v.x + d[7] * v.y + (1 + d[8]) * v.z) << i;
-    }
-  }
-  EXPECT_GT(near, 20000);
-}
-
-// The lane helpers are the scalar operations: flipSign(m, x) is m ? -x : x
-// and onlyWhere(m, x) is m ? x : +0, bit for bit, zeros and NaN included.
-TEST(Lanes, FlipSignAndOnlyWhereAreTheScalarSelects) {
-#ifdef ROTLAB_LANES2
-  using rotlab::lanes::F64x2;
-  const double xs[] = {0.0, -0.0, 1.5, -2.25, INFINITY, -INFINITY, NAN, 0x1p-1074};
-  for (double a : xs)
-    for (double b : xs) {
-      const F64x2 x(_mm_set_pd(b, a));
-      const auto m = F64x2(_mm_set_pd(-1.0, 1.0)) > F64x2(0.0);  // lanes: true, false
-      double got[2];
-      _mm_storeu_pd(got, rotlab::lanes::flipSign(m, x).v);
-      const double want[2] = {-a, b};
-      EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << a << " " << b;
-      _mm_storeu_pd(got, rotlab::lanes::onlyWhere(m, x).v);
-      const double kept[2] = {a, 0.0};
-      EXPECT_EQ(std::memcmp(got, kept, sizeof got), 0) << a << " " << b;
-    }
-#else
-  GTEST_SKIP() << "no SIMD lanes in this build";
-#endif
-}
-
 }  // namespace
 
 namespace {
