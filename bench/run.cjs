@@ -256,7 +256,8 @@ function spawnRun(a, k, outDir) {
 function spawnSingle(outDir) {
   const file = path.join(outDir, 'single.json');
   console.log('bench: single calls (bench/single.cjs, a fresh process)');
-  const r = spawnSync(process.execPath, [path.join(__dirname, 'single.cjs'), '--json', file], { stdio: 'inherit' });
+  // Its table is printed with the bulk one at the end; progress goes to stderr.
+  const r = spawnSync(process.execPath, [path.join(__dirname, 'single.cjs'), '--json', file], { stdio: ['ignore', 'ignore', 'inherit'] });
   if (r.status !== 0) throw new Error('bench: bench/single.cjs failed');
   return JSON.parse(fs.readFileSync(file, 'utf8'));
 }
