@@ -294,8 +294,8 @@ Mask<F> sincos(F x, F& s, F& c) {
   const auto odd = either(n == F(1), n == F(-1));
   const auto two = either(n == F(2), n == F(-2));
   const F sv = select(odd, cs, sn), cv = select(odd, sn, cs);
-  s = select(either(two, n == F(-1)), -sv, sv);
-  c = select(either(two, n == F(1)), -cv, cv);
+  s = lanes::flipSign(either(two, n == F(-1)), sv);
+  c = lanes::flipSign(either(two, n == F(1)), cv);
   return lanes::abs(x) <= F(1e5);
 }
 
