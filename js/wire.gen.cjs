@@ -43,6 +43,15 @@ const CODES = [null, {"name":"GIMBAL_LOCK","params":[["seq","seq"],["distance","
   {"name":"BATCH_ITEM_NOT_FINITE","params":[["function","text"],["argument","text"],["index","int"]]},
   {"name":"BATCH_ITEM_ZERO_QUATERNION","params":[["function","text"],["argument","text"],["index","int"]]},
   {"name":"BATCH_ITEM_NOT_A_ROTATION","params":[["function","text"],["argument","text"],["index","int"],["error","num"],["tolerance","num"],["determinant","num"]]},
+  {"name":"BATCH_OUT_OF_MEMORY","params":[["function","text"],["argument","text"],["length","int"]]},
+  {"name":"BATCH_ALLOC_LENGTH","params":[["function","text"],["argument","text"]]},
+  {"name":"BATCH_BUFFER_FREED","params":[["function","text"],["argument","text"]]},
+  {"name":"BATCH_FREED_TWICE","params":[["function","text"],["argument","text"]]},
+  {"name":"BATCH_LENGTH_NOT_MULTIPLE","params":[["function","text"],["argument","text"],["length","int"],["per","int"]]},
+  {"name":"BATCH_COUNTS_DIFFER","params":[["function","text"],["argument","text"],["count","int"],["other","text"],["otherCount","int"]]},
+  {"name":"BATCH_OUT_LENGTH","params":[["function","text"],["argument","text"],["length","int"],["count","int"],["needed","int"]]},
+  {"name":"BATCH_OUT_VIEW","params":[["function","text"],["argument","text"]]},
+  {"name":"BATCH_INTERNAL","params":[["function","text"],["argument","text"]]},
   {"name":"ZERO_VECTOR","params":[["a","bool"],["b","bool"]]},
   {"name":"PARALLEL","params":[]},
   {"name":"OPPOSITE","params":[]},
@@ -54,7 +63,7 @@ const CODES = [null, {"name":"GIMBAL_LOCK","params":[["seq","seq"],["distance","
   {"name":"TWIST_UNDEFINED","params":[]},
   {"name":"TWIST_NEAR_UNDEFINED","params":[["tolerance","angle"],["sensitivity","num"]]},
   {"name":"PARSE_FAILED","params":[["function","text"],["argument","text"],["detail","text"]]}];
-const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"]};
+const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array","number-or-float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"]};
 
 function read_euler(w, r, p) {
   const o = {

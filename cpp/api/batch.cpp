@@ -60,16 +60,34 @@ Message badQuat(const char* fn, const char* array, const double* p, std::size_t 
 }
 
 // Items 0 .. n-1: pairs (i, i + 1) by `pair` where it can (true when done),
-// the rest by `one`, which returns the first error.
-template <class Pair, class One>
+// the rest by `one`, which returns the first error. Steps of two pairs
+// (Unroll = 2) give the memory-bound loops more independent work per
+// iteration; the compute-bound ones were slower so (more registers spilled).
+template <int Unroll = 1, class Pair, class One>
 Message loop(std::size_t n, Pair pair, One one) {
-  std::size_t i = 0;
-  for (; i + 1 < n; i += 2) {
-    if (pair(i)) continue;
-    for (std::size_t j = i; j < i + 2; ++j) {
+  auto ones = [&](std::size_t k) -> Message {
+    for (std::size_t j = k; j < k + 2; ++j) {
       Message err = one(j);
       if (err) return err;
     }
+    return {};
+  };
+  std::size_t i = 0;
+  if (Unroll == 2)
+    for (; i + 3 < n; i += 4) {
+      if (pair(i) && pair(i + 2)) continue;
+      // A pair needs the general path: the two again, in order (a pair
+      // already written is written again, with the same numbers).
+      for (std::size_t k = i; k < i + 4; k += 2) {
+        if (pair(k)) continue;
+        Message err = ones(k);
+        if (err) return err;
+      }
+    }
+  for (; i + 1 < n; i += 2) {
+    if (pair(i)) continue;
+    Message err = ones(i);
+    if (err) return err;
   }
   for (; i < n; ++i) {
     Message err = one(i);
@@ -108,14 +126,17 @@ inline Q2 loadQ2(const double* p) {
   const F64x2 a = load(p), b = load(p + 2), c = load(p + 4), d = load(p + 6);
   return {lo(a, c), hi(a, c), lo(b, d), hi(b, d)};
 }
-// + 0 turns -0 into +0, as the single-item results are written.
-inline void storeQ2(Q2 q, double* p) {
-  const F64x2 z(0);
-  q = {q.w + z, q.x + z, q.y + z, q.z + z};
+// A canonical quaternion (kernel::canonical) has no -0 already.
+inline void storeCanonicalQ2(Q2 q, double* p) {
   store(p, lo(q.w, q.x));
   store(p + 2, lo(q.y, q.z));
   store(p + 4, hi(q.w, q.x));
   store(p + 6, hi(q.y, q.z));
+}
+// + 0 turns -0 into +0, as the single-item results are written.
+inline void storeQ2(Q2 q, double* p) {
+  const F64x2 z(0);
+  storeCanonicalQ2({q.w + z, q.x + z, q.y + z, q.z + z}, p);
 }
 // 3 numbers an item: (x0 y0) (z0 x1) (y1 z1).
 inline V2 loadV2(const double* p) {
@@ -136,8 +157,10 @@ inline void loadM2(const double* p, F64x2 m[9]) {
   for (int k = 0; k < 9; ++k)
     m[k] = k % 2 == 0 ? ab(raw[k / 2], raw[(k + 9) / 2]) : ba(raw[k / 2], raw[(k + 9) / 2]);
 }
-inline void storeM2(F64x2 m[9], double* p) {
-  for (int k = 0; k < 9; ++k) m[k] = m[k] + F64x2(0);
+// Of a rotation matrix 1 + d: its diagonal 1 + d_ii is never -0 (a sum is
+// -0 only when both terms are), so only the off-diagonal entries get the + 0.
+inline void storeRotation2(F64x2 m[9], double* p) {
+  for (int k : {1, 2, 3, 5, 6, 7}) m[k] = m[k] + F64x2(0);
   for (int k = 0; k < 4; ++k) store(p + 2 * k, lo(m[2 * k], m[2 * k + 1]));
   store(p + 8, ab(m[8], m[0]));
   for (int k = 0; k < 4; ++k) store(p + 10 + 2 * k, hi(m[2 * k + 1], m[2 * k + 2]));
@@ -150,16 +173,30 @@ bool quatFromEulerPair(const int axes[3], const int angleIndex[3], const double*
   const F64x2 ordered[3] = {byIndex[angleIndex[0]], byIndex[angleIndex[1]], byIndex[angleIndex[2]]};
   Q2 q;
   if (!lanes::all(kernel::quatFromEuler(axes, ordered, q))) return false;
-  storeQ2(q, quats);
+  storeCanonicalQ2(q, quats);
+  return true;
+}
+
+// s = kernel::twoOverSquaredNorm(n) for n = |q|^2, false (s not set) when n
+// is outside the normal range (also not finite, or zero). For unit q (within
+// 2^-32: every rounded unit quaternion) one test settles both.
+bool scaleOf(F64x2 n, F64x2& s) {
+  const F64x2 one(1), two(2);
+  if (lanes::all(lanes::abs(n - one) <= F64x2(0x1p-32))) {
+    s = two * (two - n);
+    return true;
+  }
+  if (!lanes::all(kernel::normalRange(n))) return false;
+  s = kernel::twoOverSquaredNorm(n);
   return true;
 }
 
 bool matrixFromQuatPair(const double* quats, double* matrices) {
   const Q2 q = loadQ2(quats);
-  if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;  // also not finite, or zero
-  F64x2 m[9];
-  kernel::matrixFromQuat(q, m);
-  storeM2(m, matrices);
+  F64x2 s, m[9];
+  if (!scaleOf(kernel::sumSquares(q), s)) return false;
+  kernel::matrixFromQuat(q, s, m);
+  storeRotation2(m, matrices);
   return true;
 }
 
@@ -174,9 +211,9 @@ bool quatFromMatrixPair(const double* matrices, double* quats) {
       lanes::both(kernel::squaredDistanceFromIdentity(g) <= F64x2(0.99 * kRotationTolerance * kRotationTolerance),
                   kernel::det(m) > F64x2(0));
   if (!lanes::all(isRotation)) return false;
-  const Q2 q = kernel::pivotQuat(m);
-  if (!lanes::all(kernel::normalRange(kernel::sumSquares(q)))) return false;
-  storeQ2(kernel::canonical(kernel::unit(q)), quats);
+  // The pivot is at least 1 (the four pivots sum to 4), so |q|^2 >= 1/4 and
+  // q needs no range check.
+  storeCanonicalQ2(kernel::canonical(kernel::unit(kernel::pivotQuat(m))), quats);
   return true;
 }
 
@@ -188,8 +225,7 @@ bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1
   // chooseArc (interpolation.cpp): both unit, b onto a's hemisphere.
   const Q2 a = kernel::unit(q0), b0 = kernel::unit(q1);
   const M64x2 flip = kernel::dot(a, b0) < F64x2(0);
-  const Q2 b = {lanes::select(flip, -b0.w, b0.w), lanes::select(flip, -b0.x, b0.x), lanes::select(flip, -b0.y, b0.y),
-                lanes::select(flip, -b0.z, b0.z)};
+  const Q2 b = {lanes::flipSign(flip, b0.w), lanes::flipSign(flip, b0.x), lanes::flipSign(flip, b0.y), lanes::flipSign(flip, b0.z)};
   const F64x2 d2 = kernel::sumSquares(Q2{a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z});
   const F64x2 p2 = kernel::sumSquares(Q2{a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z});
   ok = lanes::both(kernel::normalRange(d2), kernel::normalRange(p2));
@@ -203,9 +239,13 @@ bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1
 bool rotateVectorPair(const double* quats, const double* vectors, double* out) {
   const Q2 q = loadQ2(quats);
   const V2 v = loadV2(vectors);
-  const M64x2 ok = lanes::both(kernel::normalRange(kernel::sumSquares(q)), finite(v.x + v.y + v.z));
-  if (!lanes::all(ok)) return false;
-  storeV2(kernel::rotate(q, v), out);
+  const F64x2 n = kernel::sumSquares(q), one(1), two(2);
+  const M64x2 finiteV = finite(v.x + v.y + v.z);
+  F64x2 s = two * (two - n);
+  // The common case in one test: v finite and q unit (as in scaleOf).
+  if (!lanes::all(lanes::both(finiteV, lanes::abs(n - one) <= F64x2(0x1p-32))))
+    if (!lanes::all(finiteV) || !scaleOf(n, s)) return false;
+  storeV2(kernel::rotate(q, n, s, v), out);
   return true;
 }
 #else
@@ -295,7 +335,7 @@ Message slerp(const double* q0s, const double* q1s, const double* ts, double t, 
 }
 
 Message rotateVectors(const double* quats, const double* vectors, double* out, std::size_t n) {
-  return loop(
+  return loop<2>(
       n, [&](std::size_t i) { return rotateVectorPair(quats + 4 * i, vectors + 3 * i, out + 3 * i); },
       [&](std::size_t i) -> Message {
         const double *q = quats + 4 * i, *v = vectors + 3 * i;

@@ -40,17 +40,26 @@ enum class Code : std::uint16_t {
   BATCH_ITEM_NOT_FINITE = 27,
   BATCH_ITEM_ZERO_QUATERNION = 28,
   BATCH_ITEM_NOT_A_ROTATION = 29,
-  ZERO_VECTOR = 30,
-  PARALLEL = 31,
-  OPPOSITE = 32,
-  MATRIX_NOT_ROTATION = 33,
-  SKEW_ZERO = 34,
-  NEAR_HALF_TURN = 35,
-  LOG_HALF_TURN = 36,
-  VELOCITY_HALF_TURN = 37,
-  TWIST_UNDEFINED = 38,
-  TWIST_NEAR_UNDEFINED = 39,
-  PARSE_FAILED = 40,
+  BATCH_OUT_OF_MEMORY = 30,
+  BATCH_ALLOC_LENGTH = 31,
+  BATCH_BUFFER_FREED = 32,
+  BATCH_FREED_TWICE = 33,
+  BATCH_LENGTH_NOT_MULTIPLE = 34,
+  BATCH_COUNTS_DIFFER = 35,
+  BATCH_OUT_LENGTH = 36,
+  BATCH_OUT_VIEW = 37,
+  BATCH_INTERNAL = 38,
+  ZERO_VECTOR = 39,
+  PARALLEL = 40,
+  OPPOSITE = 41,
+  MATRIX_NOT_ROTATION = 42,
+  SKEW_ZERO = 43,
+  NEAR_HALF_TURN = 44,
+  LOG_HALF_TURN = 45,
+  VELOCITY_HALF_TURN = 46,
+  TWIST_UNDEFINED = 47,
+  TWIST_NEAR_UNDEFINED = 48,
+  PARSE_FAILED = 49,
 };
 
 // The code as wire/codes spells it (for tests and debugging; the wire
@@ -87,6 +96,15 @@ constexpr std::string_view codeName(Code c) {
     case Code::BATCH_ITEM_NOT_FINITE: return "BATCH_ITEM_NOT_FINITE";
     case Code::BATCH_ITEM_ZERO_QUATERNION: return "BATCH_ITEM_ZERO_QUATERNION";
     case Code::BATCH_ITEM_NOT_A_ROTATION: return "BATCH_ITEM_NOT_A_ROTATION";
+    case Code::BATCH_OUT_OF_MEMORY: return "BATCH_OUT_OF_MEMORY";
+    case Code::BATCH_ALLOC_LENGTH: return "BATCH_ALLOC_LENGTH";
+    case Code::BATCH_BUFFER_FREED: return "BATCH_BUFFER_FREED";
+    case Code::BATCH_FREED_TWICE: return "BATCH_FREED_TWICE";
+    case Code::BATCH_LENGTH_NOT_MULTIPLE: return "BATCH_LENGTH_NOT_MULTIPLE";
+    case Code::BATCH_COUNTS_DIFFER: return "BATCH_COUNTS_DIFFER";
+    case Code::BATCH_OUT_LENGTH: return "BATCH_OUT_LENGTH";
+    case Code::BATCH_OUT_VIEW: return "BATCH_OUT_VIEW";
+    case Code::BATCH_INTERNAL: return "BATCH_INTERNAL";
     case Code::ZERO_VECTOR: return "ZERO_VECTOR";
     case Code::PARALLEL: return "PARALLEL";
     case Code::OPPOSITE: return "OPPOSITE";
@@ -118,6 +136,7 @@ constexpr int kOptions = 7;
 constexpr int kBoolean = 8;
 constexpr int kInput = 9;
 constexpr int kFloat64array = 10;
+constexpr int kNumberOrFloat64array = 11;
 }  // namespace token_shape
 
 // tokens.received
