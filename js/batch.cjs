@@ -137,7 +137,7 @@ function makeBatch(core, { failure, rotlabError, wrongType }) {
       if (runPart(fn, args, outPer, result, call, first, Math.min(chunk, n - first)) === 0) continue;
       // The core names the bad item by its index in the part it was given:
       // all the items again in one part, for the message with the caller's index.
-      if (first > 0 && runPart(fn, args, outPer, result, call, 0, n) === 0) throw fail('BATCH_INTERNAL', fn, 'the items');
+      if (first > 0 && runPart(fn, args, outPer, result, call, 0, n) === 0) throw fail('BATCH_INTERNAL', fn, 'items');
       throw failure();
     }
     return result;

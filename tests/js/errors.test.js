@@ -18,7 +18,10 @@ const ROTATION_TOLERANCE = 1e-6; // matrix.hpp kRotationTolerance
 const TEXT_CODES = Object.keys(require('../../wire/codes/text.cjs').codes);
 const ALL_CODES = Object.assign(
   {},
-  ...['arguments', 'analysis', 'playground', 'text'].map((f) => require(`../../wire/codes/${f}.cjs`).codes),
+  ...require('fs')
+    .readdirSync(require('path').join(__dirname, '../../wire/codes'))
+    .filter((f) => f.endsWith('.cjs'))
+    .map((f) => require(`../../wire/codes/${f}`).codes),
 );
 
 let rl;

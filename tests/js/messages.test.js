@@ -21,7 +21,11 @@ const { placeholders } = require('../../js/messages/format.cjs');
 const schema = require('../../wire/schema.cjs');
 const { ROOT, loadPage } = require('./i18n-check.cjs');
 
-const SUBJECTS = ['arguments', 'analysis', 'playground', 'text'];
+// Every subject of wire/codes (one file each).
+const SUBJECTS = require('fs')
+  .readdirSync(require('path').join(__dirname, '../../wire/codes'))
+  .filter((f) => f.endsWith('.cjs'))
+  .map((f) => f.replace(/\.cjs$/, ''));
 const SPECS = Object.fromEntries(SUBJECTS.map((s) => [s, require(`../../wire/codes/${s}.cjs`)]));
 const CODES = Object.assign({}, ...Object.values(SPECS).map((s) => s.codes));
 const TOKENS = Object.assign({}, ...Object.values(SPECS).map((s) => s.tokens || {}));
@@ -397,8 +401,27 @@ function collect() {
     'slerp q1 zero': () => b.slerp(one(), F(4), 0.5),
     'rotate NaN': () => b.rotateVectors(one(), new Float64Array([NaN, 0, 0])),
     'rotate zero': () => b.rotateVectors(F(4), F(3)),
+    'alloc -1': () => b.alloc(-1),
+    'buffer freed': () => {
+      const buf = b.alloc(4);
+      buf.free();
+      return b.matrixFromQuat(buf);
+    },
+    'freed twice': () => {
+      const buf = b.alloc(4);
+      buf.free();
+      buf.free();
+    },
+    'counts differ': () => b.slerp(F(8), one(), 0.5),
+    'out length': () => b.matrixFromQuat(one(), F(4)),
+    'out view': () => {
+      const buf = b.alloc(9);
+      return b.matrixFromQuat(one(), buf.array);
+    },
+    'out of memory': () => b.alloc(2 ** 29),
   };
   for (const [how, fn] of Object.entries(batchCalls)) record(`batch ${how}`, fn);
+  record('a text too long', () => rl.parseNumber('1'.repeat(2 ** 26 + 1)));
   // Warnings.
   for (const [input, options] of WARNING_INPUTS)
     for (const w of rl.analyze(input, options).warnings) out.push([`analyze(${JSON.stringify(input)}, ${JSON.stringify(options)})`, w]);
@@ -422,7 +445,7 @@ function identifiers() {
   addArgs(schema.functions);
   addArgs(schema.playground);
   for (const s of schema.sequences) words.add(s);
-  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log sin cos tan sqrt'.split(' ')) words.add(w);
+  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log sin cos tan sqrt buffer out array items scratch'.split(' ')) words.add(w);
   return words;
 }
 
@@ -553,7 +576,10 @@ describe('(c) the core produces every code of wire/codes', () => {
     const js = Object.entries(CODES)
       .filter(([, c]) => c.from === 'js')
       .map(([name]) => name);
-    expect(js.filter((c) => !produced.has(c))).toEqual([]);
+    // BATCH_INTERNAL guards against a part of a batch failing alone but not
+    // with the rest, which the core's determinism rules out.
+    const cannot = ['BATCH_INTERNAL'];
+    expect(js.filter((c) => !produced.has(c) && !cannot.includes(c))).toEqual([]);
   });
 
   test('FUNCTIONS covers every function of wire/schema.cjs', () => {

@@ -15,7 +15,14 @@ const schema = require('../../wire/schema.cjs');
 const ROOT = path.join(__dirname, '..', '..');
 const read = (f) => fs.readFileSync(path.join(ROOT, f), 'utf8');
 const Q = (w, x, y, z) => ({ w, x, y, z });
-const CODES = Object.assign({}, ...['arguments', 'analysis', 'playground', 'text'].map((s) => require(`../../wire/codes/${s}.cjs`).codes));
+// Every subject of wire/codes (one file each).
+const CODES = Object.assign(
+  {},
+  ...fs
+    .readdirSync(path.join(__dirname, '../../wire/codes'))
+    .filter((f) => f.endsWith('.cjs'))
+    .map((f) => require(`../../wire/codes/${f}`).codes),
+);
 
 let rl;
 beforeAll(async () => {
