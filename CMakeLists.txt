@@ -39,6 +39,7 @@ add_library(rotlab_core STATIC
   cpp/rotlab/axis_angle.cpp
   cpp/rotlab/interpolation.cpp
   cpp/rotlab/parse.cpp
+  cpp/rotlab/rotation_text.cpp
   cpp/rotlab/analysis.cpp
   cpp/rotlab/lie.cpp
   cpp/rotlab/lecture.cpp

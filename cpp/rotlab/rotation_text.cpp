@@ -1,0 +1,2217 @@
+#include "rotation_text.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "axis_angle.hpp"
+#include "euler.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+
+namespace rotlab {
+
+namespace {
+
+// Every recursive path (parentheses around rotations, variables read through
+// variables, degToRad inside degToRad) counts levels, so that a pasted
+// "((((..." cannot overflow the wasm stack.
+constexpr int kMaxDepth = 64;
+constexpr size_t kNone = static_cast<size_t>(-1);
+
+// ---------------------------------------------------------------- the parser
+
+// The parser's functions, in one place, so that the units of v1.2 (a `unit`
+// for plain numbers, whose cos(30) follows it) change one line each.
+Result<double> plainNumber(std::string_view text, AngleUnit) {
+  return parseNumber(text);
+}
+Result<double> angleNumber(std::string_view text, AngleUnit unit) {
+  return parseAngle(text, unit);
+}
+Result<Vec3> plainVector(std::string_view text, AngleUnit) {
+  return parseVector(text);
+}
+Result<Mat3> plainMatrix(std::string_view text, AngleUnit) {
+  return parseMatrix(text);
+}
+
+// ---------------------------------------------------------------- positions
+
+// The code point at s[i] and its length, decoded exactly as the parser does
+// (parse.cpp decodeUtf8), so that columns agree with the parser's: a byte that
+// does not start a valid shortest-form sequence is one character of its own.
+constexpr char32_t kNotUtf8 = 0xFFFFFFFF;
+
+size_t decode(std::string_view s, size_t i, char32_t& cp) {
+  const unsigned char b0 = static_cast<unsigned char>(s[i]);
+  cp = kNotUtf8;
+  if (b0 < 0x80) {
+    cp = b0;
+    return 1;
+  }
+  size_t length = 0;
+  char32_t value = 0;
+  unsigned char low = 0x80, high = 0xBF;
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    length = 2;
+    value = b0 & 0x1F;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    length = 3;
+    value = b0 & 0x0F;
+    if (b0 == 0xE0) low = 0xA0;
+    if (b0 == 0xED) high = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    length = 4;
+    value = b0 & 0x07;
+    if (b0 == 0xF0) low = 0x90;
+    if (b0 == 0xF4) high = 0x8F;
+  } else {
+    return 1;
+  }
+  if (i + length > s.size()) return 1;
+  for (size_t k = 1; k < length; ++k) {
+    const unsigned char b = static_cast<unsigned char>(s[i + k]);
+    if (b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) return 1;
+    value = (value << 6) | (b & 0x3F);
+  }
+  cp = value;
+  return length;
+}
+
+// The white space the parser skips (pasted text brings no-break and thin
+// spaces and a byte order mark).
+bool isSpace(char32_t c) {
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == 0xA0 ||
+         (c >= 0x2000 && c <= 0x200B) || c == 0x202F || c == 0x205F ||
+         c == 0x3000 || c == 0xFEFF;
+}
+
+size_t lineBreakAt(std::string_view s, size_t i) {
+  if (i >= s.size()) return 0;
+  if (s[i] == '\r') return i + 1 < s.size() && s[i + 1] == '\n' ? 2 : 1;
+  return s[i] == '\n' ? 1 : 0;
+}
+
+// The length of the white space or line break at s[i], or 0.
+size_t blankAt(std::string_view s, size_t i) {
+  if (i >= s.size()) return 0;
+  if (const size_t n = lineBreakAt(s, i)) return n;
+  char32_t cp;
+  const size_t n = decode(s, i, cp);
+  return isSpace(cp) ? n : 0;
+}
+
+struct LineColumn {
+  size_t line = 1;
+  size_t column = 1;
+};
+
+LineColumn locate(std::string_view s, size_t offset) {
+  LineColumn p;
+  for (size_t i = 0; i < offset && i < s.size();) {
+    if (const size_t lineBreak = lineBreakAt(s, i)) {
+      i += lineBreak;
+      ++p.line;
+      p.column = 1;
+    } else {
+      char32_t cp;
+      i += decode(s, i, cp);
+      ++p.column;
+    }
+  }
+  return p;
+}
+
+// The offset of a line and column in s, or kNone.
+size_t offsetOf(std::string_view s, LineColumn want) {
+  LineColumn p;
+  for (size_t i = 0;;) {
+    if (p.line == want.line && p.column == want.column) return i;
+    if (i >= s.size()) return kNone;
+    if (const size_t lineBreak = lineBreakAt(s, i)) {
+      i += lineBreak;
+      ++p.line;
+      p.column = 1;
+    } else {
+      char32_t cp;
+      i += decode(s, i, cp);
+      ++p.column;
+    }
+  }
+}
+
+// As the parser says it: the line only when the text has content on several
+// lines.
+bool hasSeveralLines(std::string_view s) {
+  size_t lines = 0;
+  bool content = false;
+  for (size_t i = 0; i < s.size();) {
+    if (const size_t lineBreak = lineBreakAt(s, i)) {
+      content = false;
+      i += lineBreak;
+    } else if (const size_t blank = blankAt(s, i)) {
+      i += blank;
+    } else {
+      if (!content && ++lines > 1) return true;
+      content = true;
+      char32_t cp;
+      i += decode(s, i, cp);
+    }
+  }
+  return false;
+}
+
+size_t readDigits(const std::string& s, size_t& i) {
+  size_t value = 0;
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9' && value < (1u << 30))
+    value = value * 10 + static_cast<size_t>(s[i++] - '0');
+  return value;
+}
+
+bool startsWith(const std::string& s, size_t i, std::string_view word) {
+  return s.compare(i, word.size(), word) == 0;
+}
+
+// ---------------------------------------------------------------- words
+
+bool equalsIgnoreCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto lower = [](char c) {
+      return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+    };
+    if (lower(a[i]) != lower(b[i])) return false;
+  }
+  return true;
+}
+
+bool containsIgnoreCase(std::string_view text, std::string_view word) {
+  for (size_t i = 0; i + word.size() <= text.size(); ++i)
+    if (equalsIgnoreCase(text.substr(i, word.size()), word)) return true;
+  return false;
+}
+
+bool isLetter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+template <size_t N>
+bool oneOf(std::string_view word, const char* const (&words)[N]) {
+  for (const char* w : words)
+    if (word == w) return true;
+  return false;
+}
+
+// Text of the input inside a message: short, printable ASCII, and never
+// something that reads as NaN or Infinity; "" means "do not quote it".
+std::string quoted(std::string_view text) {
+  constexpr size_t kLongest = 24;
+  if (text.empty() || text.size() > kLongest) return "";
+  for (char c : text)
+    if (c < 0x20 || c > 0x7E) return "";
+  if (containsIgnoreCase(text, "nan") || containsIgnoreCase(text, "inf"))
+    return "";
+  return "'" + std::string(text) + "'";
+}
+
+std::string plural(size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+// ---------------------------------------------------------------- rotations
+
+RotationInput quatInput(const Quat& q) {
+  RotationInput r{RotationInput::Kind::Quat};
+  r.quat = q;
+  return r;
+}
+RotationInput eulerInput(const EulerSeq& seq, const Vec3& angles) {
+  RotationInput r{RotationInput::Kind::Euler};
+  r.seq = seq;
+  r.vec = angles;
+  return r;
+}
+RotationInput axisAngleInput(const Vec3& axis, double angle) {
+  RotationInput r{RotationInput::Kind::AxisAngle};
+  r.vec = axis;
+  r.angle = angle;
+  return r;
+}
+RotationInput matrixInput(const Mat3& m) {
+  RotationInput r{RotationInput::Kind::Matrix};
+  r.matrix = m;
+  return r;
+}
+RotationInput rotvecInput(const Vec3& v) {
+  RotationInput r{RotationInput::Kind::Rotvec};
+  r.vec = v;
+  return r;
+}
+
+bool isZero(const Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+bool isZero(const Quat& q) { return q.w == 0 && isZero(Vec3(q.x, q.y, q.z)); }
+
+Vec3 basis(int axis) {
+  Vec3 v(0.0);
+  v[axis] = 1;
+  return v;
+}
+
+// The axis (0, 1, 2) of a rotation about one coordinate axis, with its angle
+// signed by the axis' direction; -1 when it is not one.
+int elementaryAxis(const RotationInput& r, double& angle) {
+  if (r.kind != RotationInput::Kind::AxisAngle) return -1;
+  int axis = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (r.vec[k] == 0) continue;
+    if (axis >= 0) return -1;
+    axis = k;
+  }
+  if (axis >= 0) angle = r.vec[axis] > 0 ? r.angle : -r.angle;
+  return axis;
+}
+
+// Euler angles of `letters` (1 to 3 axes, consecutive ones different):
+// fewer than 3 are completed by the axis not yet named with angle 0, so
+// Rz(a) Ry(b) is intrinsic ZYX (a, b, 0) and one axis is an axis-angle.
+bool eulerOfAxes(const int* axes, const double* angles, size_t n,
+                 bool intrinsic, RotationInput& out) {
+  for (size_t k = 1; k < n; ++k)
+    if (axes[k] == axes[k - 1]) return false;
+  if (n == 1) {
+    out = axisAngleInput(basis(axes[0]), angles[0]);
+    return true;
+  }
+  EulerSeq seq{{axes[0], axes[1], 3 - axes[0] - axes[1]}, intrinsic};
+  if (n == 3) seq.axes[2] = axes[2];
+  out = eulerInput(seq, Vec3(angles[0], angles[1], n == 3 ? angles[2] : 0));
+  return true;
+}
+
+// The inverse, in the same form where there is one: the transpose, the
+// conjugate, the angle negated, or the Euler sequence read backwards
+// (intrinsic XYZ (a, b, c) inverted is intrinsic ZYX (-c, -b, -a)).
+RotationInput inverted(RotationInput r) {
+  switch (r.kind) {
+    case RotationInput::Kind::Matrix:
+      r.matrix = glm::transpose(r.matrix);
+      break;
+    case RotationInput::Kind::Quat:
+      r.quat = conjugate(r.quat);
+      break;
+    case RotationInput::Kind::AxisAngle:
+      r.angle = -r.angle;
+      break;
+    case RotationInput::Kind::Rotvec:
+      r.vec = -r.vec;
+      break;
+    case RotationInput::Kind::Euler:
+      std::swap(r.seq.axes[0], r.seq.axes[2]);
+      r.vec = -Vec3(r.vec.z, r.vec.y, r.vec.x);
+      break;
+  }
+  return r;
+}
+
+bool isIdentity(const RotationInput& r) {
+  if (r.kind == RotationInput::Kind::Quat)
+    return r.quat.w != 0 && r.quat.x == 0 && r.quat.y == 0 && r.quat.z == 0;
+  if (r.kind == RotationInput::Kind::Matrix) return r.matrix == Mat3(1.0);
+  return false;
+}
+
+// ---------------------------------------------------------------- code tokens
+
+enum class K { Name, Number, String, Punct, Other };
+
+// A token of code. Names join their qualifiers: np.pi, glm::dquat and
+// Eigen::Vector3d::UnitZ are one name each.
+struct Tok {
+  K kind;
+  size_t begin, end;  // byte offsets in the text
+  bool lineBefore;    // a line break between the previous token and this one
+};
+
+// Comments blanked to spaces (line breaks kept) and a backslash that joins
+// lines blanked too, so that every offset is still the text's own. Strings
+// are kept; an unterminated one or an unterminated block comment is an
+// error at its start.
+struct Cleaned {
+  std::string text;
+  size_t errorAt = kNone;
+  const char* error = nullptr;
+};
+
+size_t skipString(std::string_view s, size_t i) {
+  const char quote = s[i];
+  const bool triple =
+      i + 2 < s.size() && s[i + 1] == quote && s[i + 2] == quote;
+  for (size_t j = i + (triple ? 3 : 1); j < s.size(); ++j) {
+    if (s[j] == '\\') {
+      ++j;
+    } else if (triple ? s.compare(j, 3, std::string(3, quote)) == 0
+                      : s[j] == quote) {
+      return j + (triple ? 3 : 1);
+    } else if (!triple && lineBreakAt(s, j)) {
+      return kNone;
+    }
+  }
+  return kNone;
+}
+
+Cleaned clean(std::string_view s) {
+  Cleaned c;
+  c.text.assign(s);
+  auto blank = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to; ++k)
+      if (s[k] != '\n' && s[k] != '\r') c.text[k] = ' ';
+  };
+  for (size_t i = 0; i < s.size();) {
+    const char ch = s[i];
+    const char next = i + 1 < s.size() ? s[i + 1] : '\0';
+    if (ch == '\'' || ch == '"') {
+      const size_t end = skipString(s, i);
+      if (end == kNone) {
+        c.errorAt = i;
+        c.error = ch == '"' ? "'\"'" : "\"'\"";
+        return c;
+      }
+      i = end;
+    } else if (ch == '#' || (ch == '/' && next == '/')) {
+      size_t end = i;
+      while (end < s.size() && !lineBreakAt(s, end)) ++end;
+      blank(i, end);
+      i = end;
+    } else if (ch == '/' && next == '*') {
+      const size_t close = s.find("*/", i + 2);
+      if (close == std::string_view::npos) {
+        c.errorAt = i;
+        c.error = "'*/'";
+        return c;
+      }
+      blank(i, close + 2);
+      i = close + 2;
+    } else if (ch == '\\' && lineBreakAt(s, i + 1)) {
+      blank(i, i + 1);
+      i += 1 + lineBreakAt(s, i + 1);
+    } else {
+      ++i;
+    }
+  }
+  return c;
+}
+
+// One name: identifiers joined by '.' or '::' where a letter follows.
+size_t scanName(std::string_view s, size_t i) {
+  for (;;) {
+    while (i < s.size() && (isLetter(s[i]) || isDigit(s[i]))) ++i;
+    const size_t joint = s.compare(i, 2, "::") == 0    ? 2
+                         : i < s.size() && s[i] == '.' ? 1
+                                                       : 0;
+    if (joint == 0 || i + joint >= s.size() || !isLetter(s[i + joint]))
+      return i;
+    i += joint;
+  }
+}
+
+// A number as the parser reads it, and a C suffix (72.0f, 1.0L) after it.
+size_t scanNumber(std::string_view s, size_t i) {
+  while (i < s.size() && isDigit(s[i])) ++i;
+  if (i < s.size() && s[i] == '.') ++i;
+  while (i < s.size() && isDigit(s[i])) ++i;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    const size_t sign =
+        i + 1 < s.size() && (s[i + 1] == '+' || s[i + 1] == '-');
+    if (i + 1 + sign < s.size() && isDigit(s[i + 1 + sign])) {
+      i += 1 + sign;
+      while (i < s.size() && isDigit(s[i])) ++i;
+    }
+  }
+  const bool suffix = i < s.size() && (s[i] == 'f' || s[i] == 'F' ||
+                                       s[i] == 'l' || s[i] == 'L');
+  if (suffix &&
+      !(i + 1 < s.size() && (isLetter(s[i + 1]) || isDigit(s[i + 1]))))
+    ++i;
+  return i;
+}
+
+std::vector<Tok> tokenize(std::string_view s) {
+  std::vector<Tok> toks;
+  bool lineBefore = false;
+  for (size_t i = 0; i < s.size();) {
+    if (lineBreakAt(s, i)) lineBefore = true;
+    if (const size_t blank = blankAt(s, i)) {
+      i += blank;
+      continue;
+    }
+    Tok t{K::Other, i, i + 1, lineBefore};
+    lineBefore = false;
+    const char c = s[i];
+    if (isLetter(c)) {
+      t = {K::Name, i, scanName(s, i), t.lineBefore};
+    } else if (isDigit(c) ||
+               (c == '.' && i + 1 < s.size() && isDigit(s[i + 1]))) {
+      t = {K::Number, i, scanNumber(s, i), t.lineBefore};
+    } else if (c == '\'' || c == '"') {
+      t = {K::String, i, skipString(s, i), t.lineBefore};
+    } else if (s.compare(i, 2, "<<") == 0 || s.compare(i, 2, "**") == 0 ||
+               s.compare(i, 2, "::") == 0 || s.compare(i, 2, "==") == 0) {
+      t = {K::Punct, i, i + 2, t.lineBefore};
+    } else if (static_cast<unsigned char>(c) < 0x80) {
+      t.kind = K::Punct;
+    } else {
+      char32_t cp;
+      t.end = i + decode(s, i, cp);
+    }
+    toks.push_back(t);
+    i = t.end;
+  }
+  return toks;
+}
+
+bool isOpener(char c) { return c == '(' || c == '[' || c == '{'; }
+char closerOf(char c) { return c == '(' ? ')' : c == '[' ? ']' : '}'; }
+
+// ---------------------------------------------------------------- the reader
+
+// A variable: the rotation it was given, or the tokens of its value (a list,
+// a number, a string), read where it is used.
+struct Variable {
+  std::string_view type;  // as declared (Eigen::Matrix3d m;), or ""
+  bool isRotation = false;
+  RotationInput rotation{RotationInput::Kind::Quat};
+  size_t begin = 0, end = 0;  // tokens of the value
+};
+
+enum class Got { None, Rotation, Failed };
+
+struct Range {
+  size_t begin, end;  // tokens [begin, end)
+  bool empty() const { return begin >= end; }
+};
+
+struct Arg {
+  Range range;
+  std::string_view key;  // a keyword argument's name, or ""
+};
+
+// The text rewritten for the parser: library spellings of constants and
+// functions as the grammar writes them (np.pi -> pi, glm::radians(x) ->
+// (x)deg), with the offset in the whole text of every byte, so that the
+// parser's columns can be moved back.
+struct Rewritten {
+  std::string text;
+  std::vector<size_t> from;  // one more than text: the end maps too
+  void add(std::string_view s, size_t origin) {
+    text.append(s);
+    from.insert(from.end(), s.size(), origin);
+  }
+  void copy(std::string_view whole, size_t begin, size_t end) {
+    text.append(whole.substr(begin, end - begin));
+    for (size_t k = begin; k < end; ++k) from.push_back(k);
+  }
+};
+
+// The last part of a qualified name: from_euler in R.from_euler, UnitZ in
+// Eigen::Vector3d::UnitZ.
+std::string_view lastPart(std::string_view name) {
+  const size_t dot = name.rfind('.'), colons = name.rfind("::");
+  size_t from = 0;
+  if (dot != std::string_view::npos) from = dot + 1;
+  if (colons != std::string_view::npos && colons + 2 > from) from = colons + 2;
+  return name.substr(from);
+}
+
+bool isArrayName(std::string_view name) {
+  static const char* const k[] = {"array",       "asarray",     "matrix",
+                                  "Matrix",      "np.array",    "np.asarray",
+                                  "np.matrix",   "numpy.array", "numpy.asarray",
+                                  "numpy.matrix"};
+  return oneOf(name, k);
+}
+
+bool isVectorName(std::string_view last) {
+  static const char* const k[] = {"vec3",     "dvec3",    "fvec3",
+                                  "Vector3d", "Vector3f", "Vector3",
+                                  "vec4",     "dvec4",    "Vector4d"};
+  return oneOf(last, k);
+}
+
+bool isDegToRad(std::string_view name) {
+  const std::string_view last = lastPart(name);
+  return last == "radians" || last == "deg2rad" || last == "degToRad";
+}
+
+// Library spellings of the parser's constants.
+const char* constantFor(std::string_view name) {
+  struct Pair {
+    const char* library;
+    const char* grammar;
+  };
+  static const Pair k[] = {
+      {"np.pi", "pi"},
+      {"numpy.pi", "pi"},
+      {"math.pi", "pi"},
+      {"Math.PI", "pi"},
+      {"M_PI", "pi"},
+      {"EIGEN_PI", "pi"},
+      {"glm::pi", "pi"},
+      {"std::numbers::pi", "pi"},
+      {"M_PI_2", "(pi/2)"},
+      {"M_PI_4", "(pi/4)"},
+      {"glm::half_pi", "(pi/2)"},
+      {"glm::quarter_pi", "(pi/4)"},
+      {"glm::two_pi", "(2pi)"},
+      {"math.tau", "(2pi)"},
+      {"np.e", "e"},
+      {"math.e", "e"},
+      {"Math.E", "e"},
+      {"M_E", "e"},
+      {"glm::e", "e"},
+      // so that the parser says these are not finite numbers
+      {"np.nan", "nan"},
+      {"math.nan", "nan"},
+      {"NaN", "nan"},
+      {"np.inf", "inf"},
+      {"math.inf", "inf"},
+      {"Infinity", "inf"},
+  };
+  for (const Pair& p : k)
+    if (name == p.library) return p.grammar;
+  return nullptr;
+}
+
+// Library spellings of the parser's functions: np.arctan2, std::sqrt, ...
+const char* functionFor(std::string_view name) {
+  struct Pair {
+    const char* library;
+    const char* grammar;
+  };
+  static const Pair k[] = {
+      {"sqrt", "sqrt"},   {"sin", "sin"},      {"cos", "cos"},
+      {"tan", "tan"},     {"asin", "asin"},    {"acos", "acos"},
+      {"atan", "atan"},   {"atan2", "atan2"},  {"abs", "abs"},
+      {"fabs", "abs"},    {"absolute", "abs"}, {"arcsin", "asin"},
+      {"arccos", "acos"}, {"arctan", "atan"},  {"arctan2", "atan2"},
+  };
+  const std::string_view last = lastPart(name);
+  for (const Pair& p : k)
+    if (last == p.library) return p.grammar;
+  return nullptr;
+}
+
+bool isGlmQuatName(std::string_view f) {
+  static const char* const k[] = {"quat",       "dquat",       "fquat",
+                                  "qua",        "highp_dquat", "mediump_dquat",
+                                  "lowp_dquat", "highp_quat",  "mediump_quat",
+                                  "lowp_quat"};
+  return oneOf(f, k);
+}
+
+bool isGlmMatrixName(std::string_view f) {
+  static const char* const k[] = {"mat3",    "dmat3",  "fmat3", "mat3x3",
+                                  "dmat3x3", "mat4",   "dmat4", "fmat4",
+                                  "mat4x4",  "dmat4x4"};
+  return oneOf(f, k);
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, AngleUnit unit, QuatOrder order)
+      : text_(text), unit_(unit), order_(order) {}
+  Result<RotationText> read();
+
+ private:
+  // ---- messages
+  std::string where(size_t offset);
+  std::string describe(size_t tok);
+  bool fail(size_t offset, std::string message);
+  bool failExpected(size_t offset, const std::string& expected,
+                    const std::string& found);
+  bool failAtToken(size_t tok, const std::string& expected);
+  bool failUnclosed(size_t open, size_t end);
+  template <typename Map>
+  bool failFromParser(const std::string& message, std::string_view sub,
+                      Map toWhole);
+  Got failed(size_t offset, std::string message) {
+    fail(offset, std::move(message));
+    return Got::Failed;
+  }
+
+  // ---- the link notation
+  bool link(size_t headBegin, size_t headEnd, size_t colon);
+  bool linkEuler(std::string_view head, size_t headBegin, size_t body);
+  bool linkList(size_t begin, size_t end, size_t count, bool angles,
+                const char* what, std::vector<double>& out);
+  bool linkEntry(size_t begin, size_t end, bool angle, double& out);
+  bool linkAxis(size_t body);
+
+  // ---- code: statements
+  bool code();
+  bool statements();
+  bool wholeMatrix();
+  Got statement(Range r);
+  Got declaration(Range r, size_t name);
+  Got commaInitializer(size_t name, Range list);
+  Got assignment(std::string_view target, Range value);
+
+  // ---- code: rotations
+  Got product(size_t& i, size_t end, RotationInput& out);
+  Got factor(size_t& i, size_t end, RotationInput& out);
+  Got name(size_t& i, size_t end, RotationInput& out);
+  Got methods(size_t& i, size_t end, RotationInput& out);
+  Got method(std::string_view m, size_t at, const std::vector<Arg>& args,
+             RotationInput& out);
+  Got threeSet(size_t at, const std::vector<Arg>& args, RotationInput& out);
+  Got call(size_t nameTok, size_t open, const std::vector<Arg>& args,
+           RotationInput& out);
+  Got scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
+            RotationInput& out);
+  Got scipyEuler(size_t at, const std::vector<Arg>& args, RotationInput& out);
+  Got three(std::string_view f, size_t at, const std::vector<Arg>& args,
+            RotationInput& out);
+  Got glm(std::string_view f, size_t at, const std::vector<Arg>& args,
+          RotationInput& out);
+  Got glmQuat(size_t at, const std::vector<Arg>& args, RotationInput& out);
+  Got glmEuler(std::string_view letters, size_t at,
+               const std::vector<Arg>& args, RotationInput& out);
+  Got glmMatrix(size_t at, const std::vector<Arg>& args, RotationInput& out);
+  Got eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
+            RotationInput& out);
+  Got quaternion(const Quat& q, size_t at, RotationInput& out);
+  Got axisAngle(const Vec3& axis, double angle, Range axisRange,
+                RotationInput& out);
+  Got compose(const std::vector<RotationInput>& factors,
+              const std::vector<size_t>& at, RotationInput& out);
+  bool quatOf(const RotationInput& r, size_t at, Quat& q);
+
+  // ---- code: arguments
+  std::vector<Arg> arguments(size_t open);
+  const Arg* argument(const std::vector<Arg>& args, size_t position,
+                      std::string_view key);
+  bool checkArity(std::string_view f, size_t at, const std::vector<Arg>& args,
+                  size_t least, size_t most, const char* signature);
+  bool required(const Arg* a, size_t at, const char* what);
+  Got rotationArg(const Arg* a, size_t at, RotationInput& out);
+  Got matrixArg(const Arg* a, size_t at, RotationInput& out);
+  const Variable* variable(Range r);
+  bool number(Range r, bool angle, AngleUnit unit, double& out);
+  bool matrixText(Range r, AngleUnit unit, Mat3& out);
+  bool numbers(Range r, size_t least, size_t most, bool angles, AngleUnit unit,
+               const char* what, std::vector<double>& out);
+  bool vec3(Range r, bool angles, AngleUnit unit, const char* what, Vec3& out);
+  bool listItems(Range r, bool angles, AngleUnit unit,
+                 std::vector<double>& out);
+  bool listCall(Range r, bool angles, AngleUnit unit, std::vector<double>& out);
+  bool string(Range r, std::string_view& out);
+  bool flag(const Arg* a, bool& out);
+  void rewrite(Range r, Rewritten& out, int depth);
+  size_t closing(size_t open, size_t end);
+  size_t skipTemplate(size_t i, size_t end);
+
+  std::string_view tokText(size_t i) const {
+    const Tok& t = toks_[i];
+    return std::string_view(clean_).substr(t.begin, t.end - t.begin);
+  }
+  bool isPunct(size_t i, std::string_view p) const {
+    return i < toks_.size() && toks_[i].kind == K::Punct && tokText(i) == p;
+  }
+  size_t offsetOfTok(size_t i) const {
+    return i < toks_.size() ? toks_[i].begin : text_.size();
+  }
+
+  std::string_view text_;
+  AngleUnit unit_;
+  QuatOrder order_;
+  std::string clean_;  // the text with comments blanked out
+  std::vector<Tok> toks_;
+  std::vector<size_t> match_;  // the bracket that closes each opener
+  std::unordered_map<std::string_view, Variable> vars_;
+  RotationInput result_{RotationInput::Kind::Quat};
+  std::string error_;
+  bool declared_ = false;  // the last statement declared a variable
+  int severalLines_ = -1;  // not yet known
+  int depth_ = 0;
+};
+
+// Counts one level of recursion for as long as it lives.
+struct Level {
+  int& depth;
+  explicit Level(int& d) : depth(++d) {}
+  ~Level() { --depth; }
+  bool tooDeep() const { return depth > kMaxDepth; }
+};
+
+// ---------------------------------------------------------------- messages
+
+std::string Reader::where(size_t offset) {
+  if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
+  const LineColumn p = locate(text_, offset);
+  if (severalLines_)
+    return "at line " + std::to_string(p.line) + ", column " +
+           std::to_string(p.column);
+  return "at column " + std::to_string(p.column);
+}
+
+std::string Reader::describe(size_t tok) {
+  if (tok >= toks_.size()) return "the end of the text";
+  const Tok& t = toks_[tok];
+  const std::string shown = quoted(text_.substr(t.begin, t.end - t.begin));
+  if (t.kind == K::String)
+    return shown.empty() ? "a string"
+                         : "the string " + shown.substr(1, shown.size() - 2);
+  if (!shown.empty()) return shown;
+  return t.kind == K::Other ? "a character that has no place there" : "a name";
+}
+
+bool Reader::fail(size_t, std::string message) {
+  error_ = std::move(message);
+  return false;
+}
+
+bool Reader::failExpected(size_t offset, const std::string& expected,
+                          const std::string& found) {
+  return fail(offset, "expected " + expected + " " + where(offset) +
+                          (found.empty() ? "" : ", found " + found));
+}
+
+bool Reader::failAtToken(size_t tok, const std::string& expected) {
+  return failExpected(offsetOfTok(tok), expected, describe(tok));
+}
+
+// The parser's message about `sub` (a part of the text, or a rewriting of
+// one), with every position in it moved to the whole text: "at column C",
+// "at line L, column C" and "the end of line L". toWhole maps an offset in
+// sub to one in the text.
+template <typename Map>
+bool Reader::failFromParser(const std::string& message, std::string_view sub,
+                            Map toWhole) {
+  std::string out;
+  for (size_t i = 0; i < message.size();) {
+    size_t j = i, offset = kNone;
+    LineColumn p;
+    bool endOfLine = false;
+    if (startsWith(message, i, "at line ")) {
+      j += 8;
+      p.line = readDigits(message, j);
+      if (startsWith(message, j, ", column ")) {
+        j += 9;
+        p.column = readDigits(message, j);
+        offset = offsetOf(sub, p);
+      }
+    } else if (startsWith(message, i, "at column ")) {
+      j += 10;
+      p.column = readDigits(message, j);
+      offset = offsetOf(sub, p);
+    } else if (startsWith(message, i, "end of line ")) {
+      j += 12;
+      p.line = readDigits(message, j);
+      offset = offsetOf(sub, p);
+      endOfLine = true;
+    }
+    if (offset == kNone) {
+      out += message[i++];
+      continue;
+    }
+    const size_t whole = toWhole(offset);
+    out += endOfLine
+               ? "end of line " + std::to_string(locate(text_, whole).line)
+               : where(whole);
+    i = j;
+  }
+  return fail(0, out);
+}
+
+// ---------------------------------------------------------------- links
+
+size_t skipBlanks(std::string_view s, size_t i, size_t end) {
+  while (i < end)
+    if (const size_t n = blankAt(s, i))
+      i += n;
+    else
+      break;
+  return i;
+}
+
+// The end of s[begin, end) without the white space after it.
+size_t trimEnd(std::string_view s, size_t begin, size_t end) {
+  size_t last = begin;
+  for (size_t i = begin; i < end;) {
+    const size_t n = blankAt(s, i);
+    if (n == 0) {
+      char32_t cp;
+      i += decode(s, i, cp);
+      last = i;
+    } else {
+      i += n;
+    }
+  }
+  return last;
+}
+
+bool isAxisLetters(std::string_view head) {
+  if (head.size() != 3) return false;
+  for (char c : head)
+    if (!((c >= 'x' && c <= 'z') || (c >= 'X' && c <= 'Z'))) return false;
+  return true;
+}
+
+bool isLinkWord(std::string_view head) {
+  for (const char* w : {"quat", "wxyz", "xyzw", "rotvec", "axis", "matrix"})
+    if (equalsIgnoreCase(head, w)) return true;
+  return false;
+}
+
+bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
+  const std::string_view head = text_.substr(headBegin, headEnd - headBegin);
+  const size_t body = colon + 1, end = text_.size();
+  if (isAxisLetters(head)) return linkEuler(head, headBegin, body);
+  std::vector<double> v;
+  if (equalsIgnoreCase(head, "rotvec")) {
+    if (!linkList(body, end, 3, true, "angles", v)) return false;
+    result_ = rotvecInput(Vec3(v[0], v[1], v[2]));
+    return true;
+  }
+  if (equalsIgnoreCase(head, "axis")) return linkAxis(body);
+  if (equalsIgnoreCase(head, "matrix")) {
+    const size_t b = skipBlanks(text_, body, end), e = trimEnd(text_, b, end);
+    if (b == e)
+      return failExpected(b, "a matrix of 3 rows after 'matrix:'",
+                          "the end of the text");
+    const std::string_view sub = text_.substr(b, e - b);
+    const Result<Mat3> m = plainMatrix(sub, unit_);
+    if (!m.ok())
+      return failFromParser(m.error, sub, [b](size_t o) { return b + o; });
+    result_ = matrixInput(m.value);
+    return true;
+  }
+  if (!linkList(body, end, 4, false, "numbers", v)) return false;
+  const bool xyzw =
+      equalsIgnoreCase(head, "xyzw") ||
+      (equalsIgnoreCase(head, "quat") && order_ == QuatOrder::Xyzw);
+  const Quat q =
+      xyzw ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
+  if (isZero(q))
+    return fail(body, "the quaternion after '" + std::string(head) + ":' " +
+                          where(skipBlanks(text_, body, end)) +
+                          " is zero, which is no rotation");
+  result_ = quatInput(q);
+  return true;
+}
+
+bool Reader::linkEuler(std::string_view head, size_t headBegin, size_t body) {
+  bool upper = true, lower = true;
+  for (char c : head) (c >= 'X' && c <= 'Z' ? lower : upper) = false;
+  const std::string name = "'" + std::string(head) + "'";
+  if (!upper && !lower)
+    return fail(headBegin,
+                "the sequence " + name + " " + where(headBegin) +
+                    " mixes upper and lower case: write it in upper case "
+                    "for intrinsic rotations (ZYX) or in lower case for "
+                    "extrinsic ones (zyx)");
+  const std::optional<EulerSeq> seq = parseEulerSeq(head);
+  if (!seq)
+    return fail(headBegin, "the sequence " + name + " " + where(headBegin) +
+                               " is not an Euler sequence: two axes in a row "
+                               "must differ, as in ZYX or ZXZ");
+  std::vector<double> v;
+  if (!linkList(body, text_.size(), 3, true, "angles", v)) return false;
+  result_ = eulerInput(*seq, Vec3(v[0], v[1], v[2]));
+  return true;
+}
+
+// The entries of s[b, e): separated by commas outside parentheses and
+// brackets, the whole optionally enclosed in [ ] or ( ).
+std::vector<std::pair<size_t, size_t>> splitEntries(std::string_view s,
+                                                    size_t b, size_t e) {
+  const char first = s[b];
+  if ((first == '[' || first == '(') &&
+      s[e - 1] == (first == '[' ? ']' : ')')) {
+    // Enclosed only when the first bracket is the one that closes last.
+    int depth = 0;
+    size_t close = kNone;
+    for (size_t i = b; i < e && close == kNone; ++i) {
+      if (isOpener(s[i])) ++depth;
+      if ((s[i] == ')' || s[i] == ']' || s[i] == '}') && --depth == 0)
+        close = i;
+    }
+    if (close == e - 1) ++b, --e;
+  }
+  std::vector<std::pair<size_t, size_t>> entries;
+  int depth = 0;
+  size_t start = b;
+  for (size_t i = b; i < e; ++i) {
+    if (isOpener(s[i])) ++depth;
+    if ((s[i] == ')' || s[i] == ']' || s[i] == '}') && depth > 0) --depth;
+    if (s[i] == ',' && depth == 0) {
+      entries.emplace_back(start, i);
+      start = i + 1;
+    }
+  }
+  entries.emplace_back(start, e);
+  return entries;
+}
+
+// `count` expressions separated by commas.
+bool Reader::linkList(size_t begin, size_t end, size_t count, bool angles,
+                      const char* what, std::vector<double>& out) {
+  const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
+  const std::string expected = std::to_string(count) + " " + what;
+  if (b == e)
+    return failExpected(b, expected + " separated by commas",
+                        "the end of the text");
+  const auto entries = splitEntries(text_, b, e);
+  out.clear();
+  for (size_t k = 0; k < entries.size() && k < count; ++k) {
+    double v;
+    if (!linkEntry(entries[k].first, entries[k].second, angles, v))
+      return false;
+    out.push_back(v);
+  }
+  if (entries.size() == count) return true;
+  const std::string found = std::to_string(entries.size());
+  if (entries.size() < count)
+    return fail(e, "expected " + expected + ", found " + found +
+                       " (the list ends " + where(e) + ")");
+  const size_t extra = skipBlanks(text_, entries[count].first, e);
+  return fail(extra, "expected " + expected + ", found " + found + " (entry " +
+                         std::to_string(count + 1) + " starts " + where(extra) +
+                         ")");
+}
+
+bool Reader::linkEntry(size_t begin, size_t end, bool angle, double& out) {
+  const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
+  if (b == e) {
+    const bool atEnd = b >= text_.size();
+    return failExpected(
+        b, "a number",
+        atEnd ? "the end of the text" : quoted(text_.substr(b, 1)));
+  }
+  const std::string_view sub = text_.substr(b, e - b);
+  const Result<double> r =
+      angle ? angleNumber(sub, unit_) : plainNumber(sub, unit_);
+  if (!r.ok())
+    return failFromParser(r.error, sub, [b](size_t o) { return b + o; });
+  out = r.value;
+  return true;
+}
+
+bool Reader::linkAxis(size_t body) {
+  const size_t end = text_.size();
+  const size_t colon = text_.find(':', body);
+  if (colon == std::string_view::npos)
+    return failExpected(trimEnd(text_, body, end),
+                        "':' and the angle after the axis, as in "
+                        "axis:0,0,1:90",
+                        "the end of the text");
+  const size_t b = skipBlanks(text_, body, colon), e = trimEnd(text_, b, colon);
+  if (b == e)
+    return failExpected(b, "an axis of 3 numbers such as 0,0,1", "':'");
+  const std::string_view sub = text_.substr(b, e - b);
+  const Result<Vec3> axis = plainVector(sub, unit_);
+  if (!axis.ok())
+    return failFromParser(axis.error, sub, [b](size_t o) { return b + o; });
+  if (isZero(axis.value))
+    return fail(
+        b, "the axis " + where(b) + " is zero: a rotation needs a direction");
+  double angle;
+  if (!linkEntry(colon + 1, end, true, angle)) return false;
+  result_ = axisAngleInput(axis.value, angle);
+  return true;
+}
+
+// ---------------------------------------------------------------- statements
+
+// Does the line break between tokens a and b leave the statement open? After
+// an operator or a comma, and before one (the next line starts with '* ...'
+// or '.method()'), it does.
+bool continues(std::string_view prev, K prevKind, std::string_view next,
+               K nextKind) {
+  static const char* const kAfter[] = {",", "=",  "*", "+",  "-",
+                                       "/", "<<", ".", "**", "::"};
+  static const char* const kBefore[] = {"*", ".",  "+", "-", "/", "<<",
+                                        ",", "**", ")", "]", "}"};
+  if (prevKind == K::Punct && oneOf(prev, kAfter)) return true;
+  if (prevKind == K::Name && prev == "new") return true;
+  return nextKind == K::Punct && oneOf(next, kBefore);
+}
+
+bool Reader::code() {
+  Cleaned cleaned = clean(text_);
+  if (cleaned.error)
+    return fail(cleaned.errorAt,
+                std::string(text_[cleaned.errorAt] == '/' ? "the comment"
+                                                          : "the string") +
+                    " that starts " + where(cleaned.errorAt) +
+                    " does not end: expected " + cleaned.error);
+  clean_ = std::move(cleaned.text);
+  toks_ = tokenize(clean_);
+  if (toks_.empty())
+    return fail(0,
+                "expected a rotation such as ZYX:72,45,60, quat:1,0,0,0 or "
+                "R.from_euler('zyx', [72, 45, 60], degrees=True) " +
+                    where(0) + ", but the text is empty");
+  match_.assign(toks_.size(), kNone);
+  std::vector<size_t> open;
+  for (size_t i = 0; i < toks_.size(); ++i) {
+    if (toks_[i].kind != K::Punct || tokText(i).size() != 1) continue;
+    const char c = tokText(i)[0];
+    if (isOpener(c)) {
+      open.push_back(i);
+    } else if ((c == ')' || c == ']' || c == '}') && !open.empty() &&
+               closerOf(tokText(open.back())[0]) == c) {
+      match_[open.back()] = i;
+      open.pop_back();
+    }
+  }
+  if (toks_[0].kind != K::Name) return wholeMatrix();
+  return statements();
+}
+
+// Statements end at ';' or at a line break outside brackets that does not
+// continue the expression. The rotation is the last one a statement makes.
+bool Reader::statements() {
+  bool found = false;
+  size_t start = 0;
+  int depth = 0;
+  const auto run = [&](size_t end) {
+    const Got g = statement(Range{start, end});
+    if (g == Got::Rotation) found = true;
+    return g != Got::Failed;
+  };
+  for (size_t i = 0; i < toks_.size(); ++i) {
+    if (i > start && depth == 0 && toks_[i].lineBefore &&
+        !continues(tokText(i - 1), toks_[i - 1].kind, tokText(i),
+                   toks_[i].kind)) {
+      if (!run(i)) return false;
+      start = i;
+    }
+    if (toks_[i].kind != K::Punct) continue;
+    const std::string_view p = tokText(i);
+    if (p == ";" && depth == 0) {
+      if (!run(i)) return false;
+      start = i + 1;
+    } else if (p.size() == 1 && isOpener(p[0])) {
+      ++depth;
+    } else if ((p == ")" || p == "]" || p == "}") && depth > 0) {
+      --depth;
+    }
+  }
+  if (!run(toks_.size())) return false;
+  if (found) return true;
+  return failAtToken(0,
+                     "a rotation: ZYX:72,45,60, quat:w,x,y,z, rotvec:x,y,z, "
+                     "axis:x,y,z:angle, matrix:..., a 3x3 matrix, or code that "
+                     "makes one (R.from_euler, new THREE.Quaternion, "
+                     "glm::angleAxis, Eigen::AngleAxisd, ...)");
+}
+
+// A matrix typed or pasted alone: rows as parseMatrix reads them, numbers in
+// the page's unit.
+bool Reader::wholeMatrix() {
+  Rewritten rw;
+  rewrite(Range{0, toks_.size()}, rw, 0);
+  rw.from.push_back(toks_.back().end);
+  const Result<Mat3> m = plainMatrix(rw.text, unit_);
+  if (!m.ok())
+    return failFromParser(m.error, rw.text,
+                          [&rw](size_t o) { return rw.from[o]; });
+  result_ = matrixInput(m.value);
+  return true;
+}
+
+Got Reader::statement(Range r) {
+  static const char* const kKeywords[] = {"const",  "let",    "var",
+                                          "auto",   "static", "constexpr",
+                                          "export", "final",  "return"};
+  size_t i = r.begin;
+  while (i < r.end && toks_[i].kind == K::Name && oneOf(tokText(i), kKeywords))
+    ++i;
+  if (i >= r.end) return Got::None;
+  if (toks_[i].kind == K::Name) {
+    if (isPunct(i + 1, "=")) return assignment(tokText(i), Range{i + 2, r.end});
+    if (isPunct(i + 1, "<<")) return commaInitializer(i, Range{i + 2, r.end});
+    const size_t name = skipTemplate(i + 1, r.end);
+    if (name < r.end && toks_[name].kind == K::Name) {
+      const Got g = declaration(Range{i, r.end}, name);
+      if (g != Got::None || declared_) return g;
+    }
+  }
+  RotationInput out;
+  size_t j = i;
+  const Got g = product(j, r.end, out);
+  if (g != Got::Rotation) return g;
+  if (j < r.end)
+    return failAtToken(j, "the end of the statement") ? g : Got::Failed;
+  // q.setFromEuler(e) changes q (three.js); a method called for its value
+  // alone (r.inv()) is the rotation of the statement either way.
+  const std::string_view head = tokText(i);
+  const size_t dot = head.rfind('.');
+  if (toks_[i].kind == K::Name && dot != std::string_view::npos) {
+    const auto v = vars_.find(head.substr(0, dot));
+    if (v != vars_.end() && v->second.isRotation) v->second.rotation = out;
+  }
+  result_ = out;
+  return Got::Rotation;
+}
+
+// TYPE NAME; TYPE NAME = value; TYPE NAME(args) or TYPE NAME{args}.
+// declared_ says whether the statement had one of these shapes.
+Got Reader::declaration(Range r, size_t name) {
+  declared_ = false;
+  const size_t after = name + 1;
+  const std::string_view var = tokText(name);
+  const std::string_view type = tokText(r.begin);
+  if (after == r.end) {
+    Variable v;
+    v.type = type;
+    vars_[var] = v;
+    declared_ = true;
+    return Got::None;
+  }
+  if (isPunct(after, "=")) {
+    declared_ = true;
+    return assignment(var, Range{after + 1, r.end});
+  }
+  if (!(isPunct(after, "(") || isPunct(after, "{")) ||
+      closing(after, r.end) != r.end - 1)
+    return Got::None;
+  declared_ = true;
+  RotationInput out;
+  const Got g = call(r.begin, after, arguments(after), out);
+  Variable v;
+  v.type = type;
+  if (g == Got::Rotation) {
+    v.isRotation = true;
+    v.rotation = out;
+    result_ = out;
+  } else {
+    // glm::dvec3 axis(0, 0, 1): the list (0, 0, 1) is its value.
+    v.begin = after;
+    v.end = r.end;
+  }
+  vars_[var] = v;
+  return g;
+}
+
+// Eigen's comma initializer, m << r00, r01, ..., r22, for a matrix declared
+// before (Eigen::Matrix3d m;): the entries row by row.
+Got Reader::commaInitializer(size_t name, Range list) {
+  const auto v = vars_.find(tokText(name));
+  if (v == vars_.end() ||
+      v->second.type.find("Matrix") == std::string_view::npos)
+    return Got::None;
+  std::vector<double> e;
+  if (!numbers(list, 9, 9, false, AngleUnit::Rad, "matrix entries", e))
+    return Got::Failed;
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) at(m, i, j) = e[3 * i + j];
+  v->second.isRotation = true;
+  v->second.rotation = result_ = matrixInput(m);
+  return Got::Rotation;
+}
+
+// name = value. A list (a nested list, np.array(..)) is a matrix where it
+// reads as one and otherwise a value for later (angles = [72, 45, 60]).
+Got Reader::assignment(std::string_view target, Range value) {
+  if (value.empty()) return Got::None;
+  Variable v;
+  v.begin = value.begin;
+  v.end = value.end;
+  const size_t first = value.begin;
+  const bool list = isPunct(first, "[") ||
+                    (toks_[first].kind == K::Name &&
+                     isArrayName(tokText(first)) && isPunct(first + 1, "(") &&
+                     closing(first + 1, value.end) == value.end - 1);
+  RotationInput out;
+  Got g = Got::None;
+  if (list) {
+    Mat3 m;
+    if (matrixText(value, AngleUnit::Rad, m)) {
+      out = matrixInput(m);
+      g = Got::Rotation;
+    } else {
+      error_.clear();
+    }
+  } else {
+    size_t j = value.begin;
+    g = product(j, value.end, out);
+    if (g == Got::Failed) return g;
+    if (g == Got::Rotation && j < value.end) {
+      failAtToken(j, "the end of the statement");
+      return Got::Failed;
+    }
+  }
+  if (g == Got::Rotation) {
+    v.isRotation = true;
+    v.rotation = result_ = out;
+  }
+  vars_[target] = v;
+  return g;
+}
+
+// ---------------------------------------------------------------- rotations
+
+Got Reader::product(size_t& i, size_t end, RotationInput& out) {
+  std::vector<RotationInput> factors;
+  std::vector<size_t> at;
+  for (;;) {
+    at.push_back(offsetOfTok(i));
+    RotationInput f;
+    const Got g = factor(i, end, f);
+    if (g != Got::Rotation) return g;
+    factors.push_back(f);
+    if (i >= end || !isPunct(i, "*")) break;
+    ++i;
+  }
+  if (factors.size() == 1) {
+    out = factors[0];
+    return Got::Rotation;
+  }
+  return compose(factors, at, out);
+}
+
+bool Reader::failUnclosed(size_t open, size_t end) {
+  const std::string_view o = tokText(open);
+  return fail(offsetOfTok(end),
+              "expected '" + std::string(1, closerOf(o[0])) + "' " +
+                  where(offsetOfTok(end)) + " to close the '" + std::string(o) +
+                  "' " + where(toks_[open].begin) + ", found " + describe(end));
+}
+
+Got Reader::factor(size_t& i, size_t end, RotationInput& out) {
+  const Level level(depth_);
+  if (level.tooDeep())
+    return failed(offsetOfTok(i), "too many nested parentheses or calls " +
+                                      where(offsetOfTok(i)) + " (at most 64)");
+  if (i >= end) return Got::None;
+  if (isPunct(i, "(")) {
+    const size_t close = closing(i, end);
+    if (close == kNone) return failUnclosed(i, end) ? Got::None : Got::Failed;
+    size_t j = i + 1;
+    const Got g = product(j, close, out);
+    if (g != Got::Rotation) return g;
+    if (j != close) return Got::None;  // (q, 2) is a tuple
+    i = close + 1;
+    return methods(i, end, out);
+  }
+  if (isPunct(i, "[")) {
+    const size_t close = closing(i, end);
+    if (close == kNone) return failUnclosed(i, end) ? Got::None : Got::Failed;
+    Mat3 m;
+    if (!matrixText(Range{i, close + 1}, AngleUnit::Rad, m)) return Got::Failed;
+    out = matrixInput(m);
+    i = close + 1;
+    return methods(i, end, out);
+  }
+  if (toks_[i].kind == K::Name) return name(i, end, out);
+  return Got::None;
+}
+
+// A constructor or function call, a variable, or a method of a variable,
+// then any methods called on the result.
+Got Reader::name(size_t& i, size_t end, RotationInput& out) {
+  if (tokText(i) == "new") ++i;
+  if (i >= end || toks_[i].kind != K::Name) return Got::None;
+  const size_t nameTok = i;
+  const std::string_view qn = tokText(i);
+  const size_t dot = qn.rfind('.');
+  const auto receiver = dot == std::string_view::npos
+                            ? vars_.end()
+                            : vars_.find(qn.substr(0, dot));
+  const bool onVariable =
+      receiver != vars_.end() && receiver->second.isRotation;
+  const size_t open = skipTemplate(i + 1, end);
+  if (open < end && (isPunct(open, "(") || isPunct(open, "{"))) {
+    const size_t close = closing(open, end);
+    if (close == kNone)
+      return failUnclosed(open, end) ? Got::None : Got::Failed;
+    const std::vector<Arg> args = arguments(open);
+    Got g = Got::None;
+    if (onVariable) {
+      out = receiver->second.rotation;
+      g = method(qn.substr(dot + 1), toks_[nameTok].begin, args, out);
+    } else {
+      g = call(nameTok, open, args, out);
+    }
+    if (g != Got::Rotation) return g;
+    i = close + 1;
+    return methods(i, end, out);
+  }
+  i = open;
+  const auto v = vars_.find(qn);
+  if (v != vars_.end() && v->second.isRotation) {
+    out = v->second.rotation;
+    return methods(i, end, out);
+  }
+  // numpy's m.T
+  if (onVariable && qn.substr(dot + 1) == "T") {
+    out = inverted(receiver->second.rotation);
+    return methods(i, end, out);
+  }
+  return Got::None;
+}
+
+Got Reader::methods(size_t& i, size_t end, RotationInput& out) {
+  while (i + 1 < end && isPunct(i, ".") && toks_[i + 1].kind == K::Name) {
+    const std::string_view m = tokText(i + 1);
+    const size_t at = toks_[i + 1].begin;
+    if (!isPunct(i + 2, "(")) {
+      if (m != "T") return Got::None;
+      out = inverted(out);
+      i += 2;
+      continue;
+    }
+    const size_t close = closing(i + 2, end);
+    if (close == kNone)
+      return failUnclosed(i + 2, end) ? Got::None : Got::Failed;
+    const Got g = method(m, at, arguments(i + 2), out);
+    if (g != Got::Rotation) return g;
+    i = close + 1;
+  }
+  return Got::Rotation;
+}
+
+// Methods that give the same rotation in another form, its inverse, or (the
+// setters of three.js) a new rotation from their arguments.
+Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
+                   RotationInput& out) {
+  static const char* const kSame[] = {
+      "as_quat", "as_matrix", "as_dcm",     "as_rotvec",        "as_euler",
+      "as_mrp",  "normalize", "normalized", "toRotationMatrix", "matrix",
+      "clone",   "eval",      "finished"};
+  static const char* const kInverse[] = {"inv",       "inverse",    "invert",
+                                         "conjugate", "conjugated", "transpose",
+                                         "transposed"};
+  static const char* const kFromRotation[] = {
+      "setFromEuler",          "setFromQuaternion",
+      "setFromRotationMatrix", "makeRotationFromQuaternion",
+      "makeRotationFromEuler", "copy"};
+  if (oneOf(m, kSame)) return Got::Rotation;
+  if (oneOf(m, kInverse)) {
+    out = inverted(out);
+    return Got::Rotation;
+  }
+  if (oneOf(m, kFromRotation)) {
+    if (args.empty() && m == "copy") return Got::Rotation;
+    return rotationArg(argument(args, 0, ""), at, out);
+  }
+  if (m == "setFromAxisAngle" || m == "makeRotationAxis") {
+    if (!checkArity(m, at, args, 2, 2, "(axis, angle)")) return Got::Failed;
+    Vec3 axis;
+    double angle;
+    if (!vec3(args[0].range, false, AngleUnit::Rad, "numbers", axis) ||
+        !number(args[1].range, true, AngleUnit::Rad, angle))
+      return Got::Failed;
+    return axisAngle(axis, angle, args[0].range, out);
+  }
+  if (m == "makeRotationX" || m == "makeRotationY" || m == "makeRotationZ") {
+    double angle;
+    if (!checkArity(m, at, args, 1, 1, "(angle)") ||
+        !number(args[0].range, true, AngleUnit::Rad, angle))
+      return Got::Failed;
+    out = axisAngleInput(basis(m.back() - 'X'), angle);
+    return Got::Rotation;
+  }
+  if (m == "set") return threeSet(at, args, out);
+  if (m == "multiply" || m == "premultiply") {
+    RotationInput other;
+    const Got g = rotationArg(argument(args, 0, ""), at, other);
+    if (g != Got::Rotation) return g;
+    const std::vector<RotationInput> f =
+        m == "multiply" ? std::vector<RotationInput>{out, other}
+                        : std::vector<RotationInput>{other, out};
+    return compose(f, {at, at}, out);
+  }
+  return Got::None;
+}
+
+// three.js set(): a quaternion's x, y, z, w or a Matrix3's 9 entries row by
+// row.
+Got Reader::threeSet(size_t pos, const std::vector<Arg>& args,
+                     RotationInput& out) {
+  if (args.size() != 4 && args.size() != 9)
+    return failed(pos,
+                  "expected 4 numbers (x, y, z, w) or 9 (a matrix, row "
+                  "by row) for 'set' " +
+                      where(pos) + ", found " + std::to_string(args.size()));
+  std::vector<double> v(args.size());
+  for (size_t k = 0; k < args.size(); ++k)
+    if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
+  if (args.size() == 4)
+    return quaternion(Quat(v[3], v[0], v[1], v[2]), pos, out);
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) at(m, i, j) = v[3 * i + j];
+  out = matrixInput(m);
+  return Got::Rotation;
+}
+
+Got Reader::quaternion(const Quat& q, size_t at, RotationInput& out) {
+  if (isZero(q))
+    return failed(
+        at, "the quaternion " + where(at) + " is zero, which is no rotation");
+  out = quatInput(q);
+  return Got::Rotation;
+}
+
+Got Reader::axisAngle(const Vec3& axis, double angle, Range axisRange,
+                      RotationInput& out) {
+  if (isZero(axis))
+    return failed(offsetOfTok(axisRange.begin),
+                  "the axis " + where(offsetOfTok(axisRange.begin)) +
+                      " is zero: a rotation needs a direction");
+  out = axisAngleInput(axis, angle);
+  return Got::Rotation;
+}
+
+// ---------------------------------------------------------------- libraries
+
+Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args,
+                 RotationInput& out) {
+  const std::string_view qn = tokText(nameTok), f = lastPart(qn);
+  const size_t at = toks_[nameTok].begin;
+  const bool eigenStyle =
+      qn.find("::") != std::string_view::npos || isPunct(nameTok + 1, "<");
+  if (f.compare(0, 5, "from_") == 0 || f == "identity" || f == "Identity")
+    return scipy(f, at, args, out);
+  if ((f == "Quaternion" && !eigenStyle) || f == "Euler" || f == "Matrix3" ||
+      f == "Matrix4")
+    return three(f, at, args, out);
+  static const char* const kEigen[] = {
+      "Quaternion", "Quaterniond", "Quaternionf", "AngleAxis",
+      "AngleAxisd", "AngleAxisf",  "Matrix3d",    "Matrix3f"};
+  if (oneOf(f, kEigen) || (f == "Matrix" && eigenStyle))
+    return eigen(f, at, args, out);
+  const Got g = glm(f, at, args, out);
+  if (g != Got::None) return g;
+  if (isArrayName(qn)) {
+    Mat3 m;
+    if (!matrixText(Range{nameTok, match_[open] + 1}, AngleUnit::Rad, m))
+      return Got::Failed;
+    out = matrixInput(m);
+    return Got::Rotation;
+  }
+  // print(r), torch.tensor(..): a call of one argument that is a rotation
+  // passes it on; a list that is no matrix there is not an error.
+  if (args.size() != 1 || !args[0].key.empty()) return Got::None;
+  const Got passed = rotationArg(&args[0], at, out);
+  if (passed == Got::Failed && isPunct(args[0].range.begin, "[")) {
+    error_.clear();
+    return Got::None;
+  }
+  return passed;
+}
+
+Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
+                  RotationInput& out) {
+  if (f == "identity" || f == "Identity")
+    return quaternion(Quat(1, 0, 0, 0), at, out);
+  if (f == "from_euler") return scipyEuler(at, args, out);
+  bool degrees = false;
+  std::vector<double> v;
+  if (f == "from_quat") {
+    bool scalarFirst = false;
+    const Arg* q = argument(args, 0, "quat");
+    if (!checkArity(f, at, args, 1, 2, "(quat, scalar_first=False)") ||
+        !required(q, at, "the quaternion") ||
+        !flag(argument(args, kNone, "scalar_first"), scalarFirst) ||
+        !numbers(q->range, 4, 4, false, AngleUnit::Rad, "numbers", v))
+      return Got::Failed;
+    return quaternion(scalarFirst ? Quat(v[0], v[1], v[2], v[3])
+                                  : Quat(v[3], v[0], v[1], v[2]),
+                      at, out);
+  }
+  if (f == "from_matrix" || f == "from_dcm") {
+    if (!checkArity(f, at, args, 1, 1, "(matrix)")) return Got::Failed;
+    return matrixArg(argument(args, 0, "matrix"), at, out);
+  }
+  if (f == "from_rotvec") {
+    const Arg* r = argument(args, 0, "rotvec");
+    if (!checkArity(f, at, args, 1, 2, "(rotvec, degrees=False)") ||
+        !required(r, at, "the rotation vector") ||
+        !flag(argument(args, 1, "degrees"), degrees) ||
+        !numbers(r->range, 3, 3, true,
+                 degrees ? AngleUnit::Deg : AngleUnit::Rad, "numbers", v))
+      return Got::Failed;
+    out = rotvecInput(Vec3(v[0], v[1], v[2]));
+    return Got::Rotation;
+  }
+  return failed(at,
+                "RotLab reads scipy's from_euler, from_quat, from_matrix "
+                "and from_rotvec; " +
+                    (quoted(f).empty() ? std::string("this one") : quoted(f)) +
+                    " " + where(at) + " is not one of them");
+}
+
+// R.from_euler(seq, angles, degrees=False): 1 to 3 axes, all lower case
+// (extrinsic) or all upper case (intrinsic), as scipy reads them.
+Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
+                       RotationInput& out) {
+  const Arg* s = argument(args, 0, "seq");
+  const Arg* a = argument(args, 1, "angles");
+  bool degrees = false;
+  std::string_view letters;
+  if (!checkArity("from_euler", at, args, 2, 3,
+                  "(seq, angles, degrees=False)") ||
+      !required(s, at, "the sequence") || !required(a, at, "the angles") ||
+      !flag(argument(args, 2, "degrees"), degrees) ||
+      !string(s->range, letters))
+    return Got::Failed;
+  int axes[3];
+  bool upper = true, lower = true;
+  for (size_t k = 0; k < letters.size() && k < 3; ++k) {
+    const char c = letters[k];
+    (c >= 'X' && c <= 'Z' ? lower : upper) = false;
+    axes[k] = c >= 'x' ? c - 'x' : c - 'X';
+    if (!((c >= 'x' && c <= 'z') || (c >= 'X' && c <= 'Z')))
+      upper = lower = false;
+  }
+  const size_t where0 = offsetOfTok(s->range.begin);
+  if (letters.empty() || letters.size() > 3 || (!upper && !lower))
+    return failed(where0,
+                  "expected 1 to 3 of the axes x, y, z, all in lower "
+                  "case (extrinsic) or all in upper case (intrinsic), " +
+                      where(where0) + ", found " + describe(s->range.begin));
+  std::vector<double> v;
+  const AngleUnit unit = degrees ? AngleUnit::Deg : AngleUnit::Rad;
+  if (!numbers(a->range, letters.size(), letters.size(), true, unit, "angles",
+               v))
+    return Got::Failed;
+  if (!eulerOfAxes(axes, v.data(), letters.size(), upper, out))
+    return failed(where0, "the sequence " + describe(s->range.begin) + " " +
+                              where(where0) +
+                              " is not an Euler sequence: two axes in a row "
+                              "must differ");
+  return Got::Rotation;
+}
+
+Got Reader::three(std::string_view f, size_t at, const std::vector<Arg>& args,
+                  RotationInput& out) {
+  std::vector<double> v(4, 0.0);
+  if (f == "Matrix3" || f == "Matrix4") {
+    if (!args.empty()) return Got::None;
+    out = matrixInput(Mat3(1.0));
+    return Got::Rotation;
+  }
+  if (f == "Quaternion") {
+    if (args.empty()) return quaternion(Quat(1, 0, 0, 0), at, out);
+    if (!checkArity("THREE.Quaternion", at, args, 4, 4, "(x, y, z, w)"))
+      return Got::Failed;
+    for (size_t k = 0; k < 4; ++k)
+      if (!number(args[k].range, false, AngleUnit::Rad, v[k]))
+        return Got::Failed;
+    return quaternion(Quat(v[3], v[0], v[1], v[2]), at, out);
+  }
+  // THREE.Euler(x, y, z, order): the angles about x, y and z whatever the
+  // order, which is intrinsic.
+  if (!checkArity("THREE.Euler", at, args, 0, 4, "(x, y, z, order)"))
+    return Got::Failed;
+  for (size_t k = 0; k < 3 && k < args.size(); ++k)
+    if (!number(args[k].range, true, AngleUnit::Rad, v[k])) return Got::Failed;
+  std::string_view order = "XYZ";
+  if (args.size() == 4 && !string(args[3].range, order)) return Got::Failed;
+  static const char* const kOrders[] = {"XYZ", "YXZ", "ZXY",
+                                        "ZYX", "YZX", "XZY"};
+  if (!oneOf(order, kOrders)) {
+    const size_t o = offsetOfTok(args[3].range.begin);
+    return failed(o,
+                  "expected one of three.js's Euler orders XYZ, YXZ, ZXY, "
+                  "ZYX, YZX, XZY (intrinsic) " +
+                      where(o) + ", found " + describe(args[3].range.begin));
+  }
+  const EulerSeq seq = *parseEulerSeq(order);
+  out = eulerInput(seq, Vec3(v[seq.axes[0]], v[seq.axes[1]], v[seq.axes[2]]));
+  return Got::Rotation;
+}
+
+Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args,
+                RotationInput& out) {
+  static const char* const kSame[] = {"mat3_cast", "toMat3",    "quat_cast",
+                                      "toQuat",    "mat4_cast", "toMat4",
+                                      "normalize"};
+  static const char* const kInverse[] = {"inverse", "conjugate", "transpose",
+                                         "inv"};
+  if (isGlmQuatName(f)) return glmQuat(at, args, out);
+  if (isGlmMatrixName(f)) return glmMatrix(at, args, out);
+  if (f.compare(0, 10, "eulerAngle") == 0)
+    return glmEuler(f.substr(10), at, args, out);
+  if (f == "yawPitchRoll") return glmEuler("YXZ", at, args, out);
+  if (f == "angleAxis" || f == "rotate") {
+    // angleAxis(angle, axis); rotate(m, angle, axis) is m times that.
+    const size_t n = f == "rotate" ? 3 : 2;
+    if (args.size() != n) return Got::None;  // rotate(q, v) turns a vector
+    RotationInput base = quatInput(Quat(1, 0, 0, 0)), turn;
+    if (n == 3) {
+      const Got g = rotationArg(&args[0], at, base);
+      if (g != Got::Rotation) return g;
+    }
+    double angle;
+    Vec3 axis;
+    if (!number(args[n - 2].range, true, AngleUnit::Rad, angle) ||
+        !vec3(args[n - 1].range, false, AngleUnit::Rad, "numbers", axis))
+      return Got::Failed;
+    if (axisAngle(axis, angle, args[n - 1].range, turn) != Got::Rotation)
+      return Got::Failed;
+    return compose({base, turn}, {at, at}, out);
+  }
+  const bool same = oneOf(f, kSame), inverse = oneOf(f, kInverse);
+  if (!(same || inverse) || args.size() != 1) return Got::None;
+  const Got g = rotationArg(&args[0], at, out);
+  if (g == Got::Rotation && inverse) out = inverted(out);
+  return g;
+}
+
+// glm::dquat(w, x, y, z), (w, axis part), (a rotation), or (dvec3 angles):
+// GLM's quaternion of Euler angles, Rz(z) Ry(y) Rx(x), extrinsic xyz.
+Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
+                    RotationInput& out) {
+  std::vector<double> v(4);
+  switch (args.size()) {
+    case 0:
+      return quaternion(Quat(1, 0, 0, 0), at, out);
+    case 1: {
+      const Got g = rotationArg(&args[0], at, out);
+      if (g != Got::None) return g;
+      Vec3 angles;
+      if (!vec3(args[0].range, true, AngleUnit::Rad, "angles", angles))
+        return Got::Failed;
+      out = eulerInput(*parseEulerSeq("xyz"), angles);
+      return Got::Rotation;
+    }
+    case 2: {
+      Vec3 u;
+      if (!number(args[0].range, false, AngleUnit::Rad, v[0]) ||
+          !vec3(args[1].range, false, AngleUnit::Rad, "numbers", u))
+        return Got::Failed;
+      return quaternion(Quat(v[0], u.x, u.y, u.z), at, out);
+    }
+    case 4:
+      for (size_t k = 0; k < 4; ++k)
+        if (!number(args[k].range, false, AngleUnit::Rad, v[k]))
+          return Got::Failed;
+      return quaternion(Quat(v[0], v[1], v[2], v[3]), at, out);
+    default:
+      checkArity("glm::dquat", at, args, 4, 4, "(w, x, y, z)");
+      return Got::Failed;
+  }
+}
+
+// glm::eulerAngleYXZ(a, b, c) is Ry(a) Rx(b) Rz(c) (GLM 0.9.9,
+// gtx/euler_angles.hpp): intrinsic, angles in the name's order; the names
+// of one and two axes too.
+Got Reader::glmEuler(std::string_view letters, size_t at,
+                     const std::vector<Arg>& args, RotationInput& out) {
+  int axes[3];
+  if (letters.empty() || letters.size() > 3) return Got::None;
+  for (size_t k = 0; k < letters.size(); ++k) {
+    if (letters[k] < 'X' || letters[k] > 'Z') return Got::None;
+    axes[k] = letters[k] - 'X';
+  }
+  if (!checkArity("glm::eulerAngle" + std::string(letters), at, args,
+                  letters.size(), letters.size(), "(angles)"))
+    return Got::Failed;
+  double angles[3];
+  for (size_t k = 0; k < letters.size(); ++k)
+    if (!number(args[k].range, true, AngleUnit::Rad, angles[k]))
+      return Got::Failed;
+  if (!eulerOfAxes(axes, angles, letters.size(), true, out)) return Got::None;
+  return Got::Rotation;
+}
+
+// GLM's matrices are column-major: 3 dvec3 are columns, 9 numbers go column
+// by column; one number s is s I; a mat4's rotation is its upper left 3x3.
+Got Reader::glmMatrix(size_t pos, const std::vector<Arg>& args,
+                      RotationInput& out) {
+  Mat3 m(1.0);
+  if (args.size() == 1) {
+    const Got g = rotationArg(&args[0], pos, out);
+    if (g != Got::None) return g;
+    double s;
+    if (!number(args[0].range, false, AngleUnit::Rad, s)) return Got::Failed;
+    m = Mat3(s);
+  } else if (args.size() == 3) {
+    for (int j = 0; j < 3; ++j)
+      if (!vec3(args[j].range, false, AngleUnit::Rad, "numbers", m[j]))
+        return Got::Failed;
+  } else if (args.size() == 9 || args.size() == 16) {
+    const size_t rows = args.size() == 9 ? 3 : 4;
+    for (size_t j = 0; j < 3; ++j)
+      for (size_t i = 0; i < 3; ++i)
+        if (!number(args[rows * j + i].range, false, AngleUnit::Rad,
+                    at(m, static_cast<int>(i), static_cast<int>(j))))
+          return Got::Failed;
+  } else if (!args.empty()) {
+    checkArity("glm::dmat3", pos, args, 3, 3,
+               "(3 columns, or 9 numbers column by column)");
+    return Got::Failed;
+  }
+  out = matrixInput(m);
+  return Got::Rotation;
+}
+
+Got Reader::eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
+                  RotationInput& out) {
+  if (args.size() == 1) return rotationArg(&args[0], at, out);
+  if (args.empty()) return Got::None;  // declared, set later
+  std::vector<double> v(4);
+  if (f.compare(0, 9, "AngleAxis") == 0) {
+    if (!checkArity(f, at, args, 2, 2, "(angle, axis)")) return Got::Failed;
+    Vec3 axis;
+    if (!number(args[0].range, true, AngleUnit::Rad, v[0]) ||
+        !vec3(args[1].range, false, AngleUnit::Rad, "numbers", axis))
+      return Got::Failed;
+    return axisAngle(axis, v[0], args[1].range, out);
+  }
+  if (f.compare(0, 10, "Quaternion") != 0) return Got::None;
+  if (!checkArity(f, at, args, 4, 4, "(w, x, y, z)")) return Got::Failed;
+  for (size_t k = 0; k < 4; ++k)
+    if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
+  return quaternion(Quat(v[0], v[1], v[2], v[3]), at, out);
+}
+
+// A product of rotations, left to right (A * B applies B first). Identity
+// factors drop out (glm::rotate(glm::dmat4(1.0), ..)); up to three
+// rotations about coordinate axes that form a sequence are those Euler
+// angles, intrinsic; anything else is the product of the quaternions.
+Got Reader::compose(const std::vector<RotationInput>& factors,
+                    const std::vector<size_t>& at, RotationInput& out) {
+  std::vector<size_t> kept;
+  for (size_t k = 0; k < factors.size(); ++k)
+    if (!isIdentity(factors[k])) kept.push_back(k);
+  if (kept.empty()) return quaternion(Quat(1, 0, 0, 0), at[0], out);
+  if (kept.size() == 1) {
+    out = factors[kept[0]];
+    return Got::Rotation;
+  }
+  if (kept.size() <= 3) {
+    int axes[3];
+    double angles[3];
+    size_t n = 0;
+    for (size_t k : kept) {
+      axes[n] = elementaryAxis(factors[k], angles[n]);
+      if (axes[n] < 0) break;
+      ++n;
+    }
+    if (n == kept.size() && eulerOfAxes(axes, angles, n, true, out))
+      return Got::Rotation;
+  }
+  Quat q(1, 0, 0, 0);
+  for (size_t k : kept) {
+    Quat f;
+    if (!quatOf(factors[k], at[k], f)) return Got::Failed;
+    q = multiply(q, f);
+  }
+  out = quatInput(q);
+  return Got::Rotation;
+}
+
+bool Reader::quatOf(const RotationInput& r, size_t at, Quat& q) {
+  switch (r.kind) {
+    case RotationInput::Kind::Matrix:
+      if (!checkMatrix(r.matrix).isRotation)
+        return fail(at, "the matrix " + where(at) +
+                            " is not a rotation, so it cannot be multiplied "
+                            "as one");
+      q = quatFromMatrix(r.matrix);
+      return true;
+    case RotationInput::Kind::Quat:
+      q = normalized(r.quat);
+      return true;
+    case RotationInput::Kind::Euler:
+      q = quatFromEuler(r.seq, r.vec);
+      return true;
+    case RotationInput::Kind::AxisAngle:
+      q = quatFromAxisAngle(r.vec, r.angle);
+      return true;
+    case RotationInput::Kind::Rotvec:
+      q = quatFromRotvec(r.vec);
+      return true;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------- arguments
+
+// The arguments of the call whose '(' is at `open`: split at commas outside
+// brackets; name=value is a keyword argument. A trailing comma is allowed.
+std::vector<Arg> Reader::arguments(size_t open) {
+  const size_t close = match_[open];
+  std::vector<Arg> args;
+  const auto add = [&](size_t b, size_t e) {
+    Arg a{Range{b, e}, ""};
+    const std::string_view first = b < e ? tokText(b) : "";
+    if (e - b >= 2 && toks_[b].kind == K::Name &&
+        first.find_first_of(".:") == std::string_view::npos &&
+        isPunct(b + 1, "=")) {
+      a.key = first;
+      a.range.begin = b + 2;
+    }
+    args.push_back(a);
+  };
+  size_t start = open + 1;
+  for (size_t j = open + 1; j < close; ++j) {
+    if (match_[j] != kNone) {
+      j = match_[j];
+    } else if (isPunct(j, ",")) {
+      add(start, j);
+      start = j + 1;
+    }
+  }
+  if (start < close) add(start, close);
+  return args;
+}
+
+// A keyword argument named `key`, or else the positional one at `position`.
+const Arg* Reader::argument(const std::vector<Arg>& args, size_t position,
+                            std::string_view key) {
+  for (const Arg& a : args)
+    if (!key.empty() && a.key == key) return &a;
+  size_t k = 0;
+  for (const Arg& a : args) {
+    if (!a.key.empty()) continue;
+    if (k++ == position) return &a;
+  }
+  return nullptr;
+}
+
+bool Reader::checkArity(std::string_view f, size_t at,
+                        const std::vector<Arg>& args, size_t least, size_t most,
+                        const char* signature) {
+  if (args.size() >= least && args.size() <= most) return true;
+  const std::string count =
+      least == most ? std::to_string(least)
+                    : std::to_string(least) + " to " + std::to_string(most);
+  const std::string name = quoted(f);
+  return fail(at, "expected " + count +
+                      (most == 1 ? " argument " : " arguments ") + signature +
+                      (name.empty() ? "" : " for " + name) + " " + where(at) +
+                      ", found " + std::to_string(args.size()));
+}
+
+bool Reader::required(const Arg* a, size_t at, const char* what) {
+  return a != nullptr ||
+         failExpected(at, std::string(what) + " as an argument", "");
+}
+
+// An argument that is a rotation: a call, a variable, a product, a matrix
+// written as a nested list.
+Got Reader::rotationArg(const Arg* a, size_t at, RotationInput& out) {
+  if (a == nullptr || a->range.empty())
+    return failed(at, "expected a rotation as the argument " + where(at));
+  size_t j = a->range.begin;
+  const Got g = product(j, a->range.end, out);
+  if (g == Got::Rotation && j < a->range.end) {
+    failAtToken(j, "')' or ','");
+    return Got::Failed;
+  }
+  return g;
+}
+
+// from_matrix(m): a rotation, or else the text of a 3x3 matrix.
+Got Reader::matrixArg(const Arg* a, size_t at, RotationInput& out) {
+  const Got g = rotationArg(a, at, out);
+  if (g != Got::None) return g;
+  Mat3 m;
+  if (!matrixText(a->range, AngleUnit::Rad, m)) return Got::Failed;
+  out = matrixInput(m);
+  return Got::Rotation;
+}
+
+// A variable whose value is text to read (a list, a number, a string).
+const Variable* Reader::variable(Range r) {
+  if (r.end != r.begin + 1 || toks_[r.begin].kind != K::Name) return nullptr;
+  const auto v = vars_.find(tokText(r.begin));
+  if (v == vars_.end() || v->second.isRotation ||
+      v->second.end <= v->second.begin)
+    return nullptr;
+  return &v->second;
+}
+
+bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
+  const Level level(depth_);
+  if (level.tooDeep())
+    return fail(0, "too many variables read through variables " +
+                       where(offsetOfTok(r.begin)) + " (at most 64)");
+  if (r.empty()) return failAtToken(r.begin, "a number");
+  if (const Variable* v = variable(r))
+    return number(Range{v->begin, v->end}, angle, unit, out);
+  Rewritten rw;
+  rewrite(r, rw, 0);
+  rw.from.push_back(toks_[r.end - 1].end);
+  const Result<double> x =
+      angle ? angleNumber(rw.text, unit) : plainNumber(rw.text, unit);
+  if (!x.ok())
+    return failFromParser(x.error, rw.text,
+                          [&rw](size_t o) { return rw.from[o]; });
+  out = x.value;
+  return true;
+}
+
+bool Reader::matrixText(Range r, AngleUnit unit, Mat3& out) {
+  const Level level(depth_);
+  if (level.tooDeep())
+    return fail(0, "too many variables read through variables " +
+                       where(offsetOfTok(r.begin)) + " (at most 64)");
+  if (r.empty()) return failAtToken(r.begin, "a 3x3 matrix");
+  if (const Variable* v = variable(r))
+    return matrixText(Range{v->begin, v->end}, unit, out);
+  Rewritten rw;
+  rewrite(r, rw, 0);
+  rw.from.push_back(toks_[r.end - 1].end);
+  const Result<Mat3> m = plainMatrix(rw.text, unit);
+  if (!m.ok())
+    return failFromParser(m.error, rw.text,
+                          [&rw](size_t o) { return rw.from[o]; });
+  out = m.value;
+  return true;
+}
+
+// Between `least` and `most` numbers.
+bool Reader::numbers(Range r, size_t least, size_t most, bool angles,
+                     AngleUnit unit, const char* what,
+                     std::vector<double>& out) {
+  out.clear();
+  if (!listItems(r, angles, unit, out)) return false;
+  if (out.size() >= least && out.size() <= most) return true;
+  const size_t at = offsetOfTok(r.begin);
+  const std::string count =
+      least == most ? std::to_string(least)
+                    : std::to_string(least) + " to " + std::to_string(most);
+  return fail(at, "expected " + count + " " + what + " " + where(at) +
+                      ", found " + std::to_string(out.size()));
+}
+
+bool Reader::vec3(Range r, bool angles, AngleUnit unit, const char* what,
+                  Vec3& out) {
+  std::vector<double> v;
+  if (!numbers(r, 3, 3, angles, unit, what, v)) return false;
+  out = Vec3(v[0], v[1], v[2]);
+  return true;
+}
+
+// The numbers of a list as code writes one: a, b, c; [a, b, c]; (a, b, c);
+// np.array([..]); np.deg2rad([..]) (its numbers in degrees);
+// glm::dvec3(..), Eigen::Vector3d(..), new THREE.Vector3(..);
+// Eigen::Vector3d::UnitZ(); v.normalized(); a variable; or one number.
+bool Reader::listItems(Range r, bool angles, AngleUnit unit,
+                       std::vector<double>& out) {
+  const Level level(depth_);
+  if (level.tooDeep())
+    return fail(0, "too many nested lists or variables " +
+                       where(offsetOfTok(r.begin)) + " (at most 64)");
+  if (r.empty()) return failAtToken(r.begin, "a list of numbers");
+  if (const Variable* v = variable(r))
+    return listItems(Range{v->begin, v->end}, angles, unit, out);
+  std::vector<Range> items;
+  size_t start = r.begin;
+  for (size_t j = r.begin; j < r.end; ++j) {
+    if (match_[j] != kNone && match_[j] < r.end) {
+      j = match_[j];
+    } else if (isPunct(j, ",")) {
+      items.push_back(Range{start, j});
+      start = j + 1;
+    }
+  }
+  if (!items.empty()) {
+    if (start < r.end) items.push_back(Range{start, r.end});
+    for (const Range& item : items) {
+      double x;
+      if (!number(item, angles, unit, x)) return false;
+      out.push_back(x);
+    }
+    return true;
+  }
+  const size_t b = r.begin, e = r.end;
+  if ((isPunct(b, "[") || isPunct(b, "(")) && closing(b, e) == e - 1)
+    return b + 1 == e - 1 || listItems(Range{b + 1, e - 1}, angles, unit, out);
+  // v.normalized(): the direction is what counts
+  if (e - b >= 4 && isPunct(e - 4, ".") &&
+      (tokText(e - 3) == "normalized" || tokText(e - 3) == "normalize") &&
+      isPunct(e - 2, "(") && isPunct(e - 1, ")"))
+    return listItems(Range{b, e - 4}, angles, unit, out);
+  if (toks_[b].kind == K::Name) return listCall(r, angles, unit, out);
+  double x;
+  if (!number(r, angles, unit, x)) return false;
+  out.push_back(x);
+  return true;
+}
+
+bool Reader::listCall(Range r, bool angles, AngleUnit unit,
+                      std::vector<double>& out) {
+  size_t k = r.begin;
+  if (tokText(k) == "new" && k + 1 < r.end) ++k;
+  const std::string_view qn = tokText(k), last = lastPart(qn);
+  const size_t open = skipTemplate(k + 1, r.end);
+  const bool call = isPunct(open, "(") && closing(open, r.end) == r.end - 1;
+  const auto v = vars_.find(qn.substr(0, qn.size() - last.size() - 1));
+  if (call && open == r.end - 2 &&
+      (last == "UnitX" || last == "UnitY" || last == "UnitZ")) {
+    const Vec3 u = basis(last.back() - 'X');
+    out.insert(out.end(), {u.x, u.y, u.z});
+    return true;
+  }
+  if (call && (last == "normalized" || last == "normalize") &&
+      last.size() < qn.size() && v != vars_.end() && !v->second.isRotation)
+    return listItems(Range{v->second.begin, v->second.end}, angles, unit, out);
+  if (call) {
+    const std::vector<Arg> args = arguments(open);
+    const bool wrapper = isArrayName(qn) || last == "normalize" ||
+                         last == "tuple" || last == "list";
+    if ((wrapper || isDegToRad(qn)) && !args.empty()) {
+      if (isDegToRad(qn))
+        return listItems(args[0].range, true, AngleUnit::Deg, out);
+      return listItems(args[0].range, angles, unit, out);
+    }
+    if (isVectorName(last))
+      return open + 1 == r.end - 1 ||
+             listItems(Range{open + 1, r.end - 1}, angles, unit, out);
+  }
+  double x;
+  if (!number(r, angles, unit, x)) return false;
+  out.push_back(x);
+  return true;
+}
+
+bool Reader::string(Range r, std::string_view& out) {
+  const Level level(depth_);
+  if (!level.tooDeep() && r.end == r.begin + 1 &&
+      toks_[r.begin].kind == K::String) {
+    const std::string_view s = tokText(r.begin);
+    const size_t q = s.size() >= 6 && s[1] == s[0] && s[2] == s[0] ? 3 : 1;
+    out = s.substr(q, s.size() - 2 * q);
+    return true;
+  }
+  if (!level.tooDeep())
+    if (const Variable* v = variable(r))
+      return string(Range{v->begin, v->end}, out);
+  return failAtToken(r.begin, "a string such as 'zyx'");
+}
+
+bool Reader::flag(const Arg* a, bool& out) {
+  if (a == nullptr) return true;
+  const std::string_view s =
+      a->range.end == a->range.begin + 1 ? tokText(a->range.begin) : "";
+  if (s == "True" || s == "true" || s == "1") {
+    out = true;
+  } else if (s == "False" || s == "false" || s == "0") {
+    out = false;
+  } else {
+    return failAtToken(a->range.begin, "True or False");
+  }
+  return true;
+}
+
+// Copies the tokens of r with library spellings turned into the grammar's:
+// np.pi -> pi, np.arctan2 -> atan2, glm::radians(x) -> (x)deg, 1.0f -> 1.0,
+// ** -> ^. White space between tokens is kept: in a matrix it separates
+// entries.
+void Reader::rewrite(Range r, Rewritten& out, int depth) {
+  if (r.empty()) return;
+  size_t pos = toks_[r.begin].begin;
+  for (size_t j = r.begin; j < r.end; ++j) {
+    const Tok& t = toks_[j];
+    out.copy(clean_, pos, t.begin);
+    pos = t.end;
+    const std::string_view s = tokText(j);
+    if (t.kind == K::Name) {
+      if (const char* c = constantFor(s)) {
+        out.add(c, t.begin);
+        const size_t k = skipTemplate(j + 1, r.end);  // glm::pi<double>()
+        if (k > j + 1 && k + 1 < r.end && isPunct(k, "(") &&
+            isPunct(k + 1, ")")) {
+          j = k + 1;
+          pos = toks_[j].end;
+        }
+        continue;
+      }
+      const size_t close = isPunct(j + 1, "(") ? closing(j + 1, r.end) : kNone;
+      if (isDegToRad(s) && close != kNone && depth < kMaxDepth) {
+        out.add("(", t.begin);
+        rewrite(Range{j + 2, close}, out, depth + 1);
+        out.add(")deg", toks_[close].begin);
+        j = close;
+        pos = toks_[close].end;
+        continue;
+      }
+      if (const char* f = functionFor(s)) {
+        out.add(f, t.begin);
+        continue;
+      }
+    } else if (t.kind == K::Number && isLetter(clean_[t.end - 1])) {
+      out.copy(clean_, t.begin, t.end - 1);
+      continue;
+    } else if (s == "**") {
+      out.add("^", t.begin);
+      continue;
+    }
+    out.copy(clean_, t.begin, t.end);
+  }
+}
+
+size_t Reader::closing(size_t open, size_t end) {
+  const size_t m = open < match_.size() ? match_[open] : kNone;
+  return m != kNone && m < end ? m : kNone;
+}
+
+// After a name, template arguments such as <double> or <double, 3, 3>.
+size_t Reader::skipTemplate(size_t i, size_t end) {
+  if (!isPunct(i, "<")) return i;
+  for (size_t k = i + 1; k < end && k < i + 16; ++k) {
+    if (isPunct(k, ">")) return k + 1;
+    if (!(toks_[k].kind == K::Name || toks_[k].kind == K::Number ||
+          isPunct(k, ",")))
+      return i;
+  }
+  return i;
+}
+
+// ---------------------------------------------------------------- entry
+
+Result<RotationText> Reader::read() {
+  // A link's head: a word, then ':' that is not '::'.
+  const size_t headBegin = skipBlanks(text_, 0, text_.size());
+  size_t headEnd = headBegin;
+  while (headEnd < text_.size() &&
+         (isLetter(text_[headEnd]) || isDigit(text_[headEnd])))
+    ++headEnd;
+  size_t colon = headEnd;
+  while (colon < text_.size() && (text_[colon] == ' ' || text_[colon] == '\t'))
+    ++colon;
+  const bool head = headEnd > headBegin && isLetter(text_[headBegin]) &&
+                    colon < text_.size() && text_[colon] == ':' &&
+                    text_.compare(colon, 2, "::") != 0;
+  bool ok;
+  if (head) {
+    const std::string_view word = text_.substr(headBegin, headEnd - headBegin);
+    if (isAxisLetters(word) || isLinkWord(word)) {
+      ok = link(headBegin, headEnd, colon);
+    } else if (text_.find_first_of("(=", colon) == std::string_view::npos) {
+      ok = fail(headBegin,
+                "expected a rotation's form before ':' " + where(headBegin) +
+                    ": an Euler sequence such as ZYX or zyx, or quat, wxyz, "
+                    "xyzw, rotvec, axis or matrix" +
+                    (quoted(word).empty() ? "" : ", found " + quoted(word)));
+    } else {
+      ok = code();
+    }
+  } else {
+    ok = code();
+  }
+  if (!ok) return Result<RotationText>::fail(error_);
+  return Result<RotationText>::of(result_);
+}
+
+}  // namespace
+
+Result<RotationText> parseRotation(std::string_view text, AngleUnit unit,
+                                   QuatOrder order) {
+  return Reader(text, unit, order).read();
+}
+
+}  // namespace rotlab
