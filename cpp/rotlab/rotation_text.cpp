@@ -218,9 +218,6 @@ std::string quoted(std::string_view text) {
   return "'" + std::string(text) + "'";
 }
 
-std::string plural(size_t n, const char* word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-}
 
 // ---------------------------------------------------------------- rotations
 
@@ -734,6 +731,7 @@ class Reader {
   RotationInput result_{RotationInput::Kind::Quat};
   std::string error_;
   bool declared_ = false;  // the last statement declared a variable
+  int soft_ = 0;           // > 0 while a failure would be dropped
   int severalLines_ = -1;  // not yet known
   int depth_ = 0;
 };
@@ -749,6 +747,9 @@ struct Level {
 // ---------------------------------------------------------------- messages
 
 std::string Reader::where(size_t offset) {
+  // A failure that will be dropped (soft_) is not worth locating: a text of
+  // many such statements would take quadratic time.
+  if (soft_ > 0) return "";
   if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
   const LineColumn p = locate(text_, offset);
   if (severalLines_)
@@ -790,6 +791,7 @@ bool Reader::failAtToken(size_t tok, const std::string& expected) {
 template <typename Map>
 bool Reader::failFromParser(const std::string& message, std::string_view sub,
                             Map toWhole) {
+  if (soft_ > 0) return fail(0, message);
   std::string out;
   for (size_t i = 0; i < message.size();) {
     size_t j = i, offset = kNone;
@@ -1136,7 +1138,7 @@ Got Reader::statement(Range r) {
     if (isPunct(i + 1, "=")) return assignment(tokText(i), Range{i + 2, r.end});
     if (isPunct(i + 1, "<<")) return commaInitializer(i, Range{i + 2, r.end});
     const size_t name = skipTemplate(i + 1, r.end);
-    if (name < r.end && toks_[name].kind == K::Name) {
+    if (name < r.end && toks_[name].kind == K::Name && tokText(i) != "new") {
       const Got g = declaration(Range{i, r.end}, name);
       if (g != Got::None || declared_) return g;
     }
@@ -1232,7 +1234,10 @@ Got Reader::assignment(std::string_view target, Range value) {
   Got g = Got::None;
   if (list) {
     Mat3 m;
-    if (matrixText(value, AngleUnit::Rad, m)) {
+    ++soft_;
+    const bool read = matrixText(value, AngleUnit::Rad, m);
+    --soft_;
+    if (read) {
       out = matrixInput(m);
       g = Got::Rotation;
     } else {
@@ -1500,12 +1505,16 @@ Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args,
   // print(r), torch.tensor(..): a call of one argument that is a rotation
   // passes it on; a list that is no matrix there is not an error.
   if (args.size() != 1 || !args[0].key.empty()) return Got::None;
+  ++soft_;
   const Got passed = rotationArg(&args[0], at, out);
-  if (passed == Got::Failed && isPunct(args[0].range.begin, "[")) {
+  --soft_;
+  if (passed != Got::Failed) return passed;
+  if (isPunct(args[0].range.begin, "[")) {
     error_.clear();
     return Got::None;
   }
-  return passed;
+  // Read again for the message, once: inner calls of this kind are soft.
+  return soft_ > 0 ? passed : rotationArg(&args[0], at, out);
 }
 
 Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
