@@ -98,6 +98,8 @@ size_t lineBreakAt(std::string_view s, size_t i) {
 // The length of the white space or line break at s[i], or 0.
 size_t blankAt(std::string_view s, size_t i) {
   if (i >= s.size()) return 0;
+  const unsigned char b = static_cast<unsigned char>(s[i]);
+  if (b > ' ' && b < 0x80) return 0;  // the common case, printable ASCII
   if (const size_t n = lineBreakAt(s, i)) return n;
   char32_t cp;
   const size_t n = decode(s, i, cp);
@@ -217,7 +219,6 @@ std::string quoted(std::string_view text) {
     return "";
   return "'" + std::string(text) + "'";
 }
-
 
 // ---------------------------------------------------------------- rotations
 
@@ -643,7 +644,7 @@ class Reader {
   bool link(size_t headBegin, size_t headEnd, size_t colon);
   bool linkEuler(std::string_view head, size_t headBegin, size_t body);
   bool linkList(size_t begin, size_t end, size_t count, bool angles,
-                const char* what, std::vector<double>& out);
+                const char* what, double* out);
   bool linkEntry(size_t begin, size_t end, bool angle, double& out);
   bool linkAxis(size_t body);
 
@@ -842,6 +843,9 @@ size_t skipBlanks(std::string_view s, size_t i, size_t end) {
 // The end of s[begin, end) without the white space after it.
 size_t trimEnd(std::string_view s, size_t begin, size_t end) {
   size_t last = begin;
+  if (end > begin && blankAt(s, end - 1) == 0 &&
+      static_cast<unsigned char>(s[end - 1]) < 0x80)
+    return end;  // ends in printable ASCII: nothing to trim
   for (size_t i = begin; i < end;) {
     const size_t n = blankAt(s, i);
     if (n == 0) {
@@ -872,7 +876,7 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
   const std::string_view head = text_.substr(headBegin, headEnd - headBegin);
   const size_t body = colon + 1, end = text_.size();
   if (isAxisLetters(head)) return linkEuler(head, headBegin, body);
-  std::vector<double> v;
+  double v[4];
   if (equalsIgnoreCase(head, "rotvec")) {
     if (!linkList(body, end, 3, true, "angles", v)) return false;
     result_ = rotvecInput(Vec3(v[0], v[1], v[2]));
@@ -920,16 +924,23 @@ bool Reader::linkEuler(std::string_view head, size_t headBegin, size_t body) {
     return fail(headBegin, "the sequence " + name + " " + where(headBegin) +
                                " is not an Euler sequence: two axes in a row "
                                "must differ, as in ZYX or ZXZ");
-  std::vector<double> v;
+  double v[3];
   if (!linkList(body, text_.size(), 3, true, "angles", v)) return false;
   result_ = eulerInput(*seq, Vec3(v[0], v[1], v[2]));
   return true;
 }
 
 // The entries of s[b, e): separated by commas outside parentheses and
-// brackets, the whole optionally enclosed in [ ] or ( ).
-std::vector<std::pair<size_t, size_t>> splitEntries(std::string_view s,
-                                                    size_t b, size_t e) {
+// brackets, the whole optionally enclosed in [ ] or ( ). The first few are
+// kept (a link has at most 4), all are counted; no allocation, since a link
+// is read on every change of a field.
+struct Entries {
+  static constexpr size_t kKept = 5;
+  size_t begin[kKept], end[kKept];
+  size_t count = 0;
+};
+
+Entries splitEntries(std::string_view s, size_t b, size_t e) {
   const char first = s[b];
   if ((first == '[' || first == '(') &&
       s[e - 1] == (first == '[' ? ']' : ')')) {
@@ -943,43 +954,47 @@ std::vector<std::pair<size_t, size_t>> splitEntries(std::string_view s,
     }
     if (close == e - 1) ++b, --e;
   }
-  std::vector<std::pair<size_t, size_t>> entries;
+  Entries entries;
+  const auto add = [&entries](size_t from, size_t to) {
+    if (entries.count < Entries::kKept) {
+      entries.begin[entries.count] = from;
+      entries.end[entries.count] = to;
+    }
+    ++entries.count;
+  };
   int depth = 0;
   size_t start = b;
   for (size_t i = b; i < e; ++i) {
     if (isOpener(s[i])) ++depth;
     if ((s[i] == ')' || s[i] == ']' || s[i] == '}') && depth > 0) --depth;
     if (s[i] == ',' && depth == 0) {
-      entries.emplace_back(start, i);
+      add(start, i);
       start = i + 1;
     }
   }
-  entries.emplace_back(start, e);
+  add(start, e);
   return entries;
 }
 
-// `count` expressions separated by commas.
+// `count` (at most 4) expressions separated by commas.
 bool Reader::linkList(size_t begin, size_t end, size_t count, bool angles,
-                      const char* what, std::vector<double>& out) {
+                      const char* what, double* out) {
   const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
-  const std::string expected = std::to_string(count) + " " + what;
   if (b == e)
-    return failExpected(b, expected + " separated by commas",
-                        "the end of the text");
-  const auto entries = splitEntries(text_, b, e);
-  out.clear();
-  for (size_t k = 0; k < entries.size() && k < count; ++k) {
-    double v;
-    if (!linkEntry(entries[k].first, entries[k].second, angles, v))
+    return failExpected(
+        b, std::to_string(count) + " " + what + " separated by commas",
+        "the end of the text");
+  const Entries entries = splitEntries(text_, b, e);
+  for (size_t k = 0; k < entries.count && k < count; ++k)
+    if (!linkEntry(entries.begin[k], entries.end[k], angles, out[k]))
       return false;
-    out.push_back(v);
-  }
-  if (entries.size() == count) return true;
-  const std::string found = std::to_string(entries.size());
-  if (entries.size() < count)
+  if (entries.count == count) return true;
+  const std::string expected = std::to_string(count) + " " + what;
+  const std::string found = std::to_string(entries.count);
+  if (entries.count < count)
     return fail(e, "expected " + expected + ", found " + found +
                        " (the list ends " + where(e) + ")");
-  const size_t extra = skipBlanks(text_, entries[count].first, e);
+  const size_t extra = skipBlanks(text_, entries.begin[count], e);
   return fail(extra, "expected " + expected + ", found " + found + " (entry " +
                          std::to_string(count + 1) + " starts " + where(extra) +
                          ")");
