@@ -52,8 +52,26 @@ const CODES = [null, {"name":"GIMBAL_LOCK","params":[["seq","seq"],["distance","
   {"name":"VELOCITY_HALF_TURN","params":[["tolerance","angle"]]},
   {"name":"TWIST_UNDEFINED","params":[]},
   {"name":"TWIST_NEAR_UNDEFINED","params":[["tolerance","angle"],["sensitivity","num"]]},
+  {"name":"ROTATION_EMPTY","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["comments","bool"]]},
+  {"name":"ROTATION_UNRECOGNISED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["seen","token:rotationSeen"],["found","text"]]},
+  {"name":"ROTATION_BAD_HEAD","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["head","text"]]},
+  {"name":"ROTATION_MIXED_CASE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["sequence","text"]]},
+  {"name":"ROTATION_NOT_A_SEQUENCE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["sequence","text"]]},
+  {"name":"ROTATION_SCIPY_AXES","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["seen","token:rotationSeen"],["found","text"]]},
+  {"name":"ROTATION_COUNT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["expected","int"],["most","int"],["count","int"],["items","token:rotationItems"]]},
+  {"name":"ROTATION_EXPECTED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["expected","token:rotationExpected"],["seen","token:rotationSeen"],["found","text"]]},
+  {"name":"ROTATION_UNCLOSED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["bracket","text"],["openLine","int"],["openColumn","int"],["seen","token:rotationSeen"],["found","text"]]},
+  {"name":"ROTATION_UNTERMINATED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["what","token:rotationUnterminated"],["closer","text"]]},
+  {"name":"ROTATION_ZERO_QUATERNION","params":[["function","text"],["argument","text"],["line","int"],["column","int"]]},
+  {"name":"ROTATION_ZERO_AXIS","params":[["function","text"],["argument","text"],["line","int"],["column","int"]]},
+  {"name":"ROTATION_FACTOR_NOT_ROTATION","params":[["function","text"],["argument","text"],["line","int"],["column","int"]]},
+  {"name":"ROTATION_TOO_DEEP","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["limit","int"]]},
+  {"name":"ROTATION_ARGUMENTS","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["name","text"],["least","int"],["most","int"],["count","int"],["signature","text"]]},
+  {"name":"ROTATION_SCIPY_FORM","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["name","text"]]},
+  {"name":"ROTATION_THREE_ORDER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["seen","token:rotationSeen"],["found","text"]]},
+  {"name":"ROTATION_NUMBER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["detail","text"]]},
   {"name":"PARSE_FAILED","params":[["function","text"],["argument","text"],["detail","text"]]}];
-const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"]};
+const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"],"rotationSeen":["end","text","other"],"rotationExpected":["number","list","string","flag","rotation","axis","axis-angle","matrix","statement-end","argument-end"],"rotationItems":["angles","numbers","entries"],"rotationUnterminated":["string","comment"]};
 
 function read_euler(w, r, p) {
   const o = {

@@ -133,6 +133,24 @@ export interface MessageParams {
   VELOCITY_HALF_TURN: { "tolerance": number };
   TWIST_UNDEFINED: {  };
   TWIST_NEAR_UNDEFINED: { "tolerance": number; "sensitivity": number };
+  ROTATION_EMPTY: { "function": string; "argument": string; "line": number; "column": number; "comments": boolean };
+  ROTATION_UNRECOGNISED: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_BAD_HEAD: { "function": string; "argument": string; "line": number; "column": number; "head": string };
+  ROTATION_MIXED_CASE: { "function": string; "argument": string; "line": number; "column": number; "sequence": string };
+  ROTATION_NOT_A_SEQUENCE: { "function": string; "argument": string; "line": number; "column": number; "sequence": string };
+  ROTATION_SCIPY_AXES: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_COUNT: { "function": string; "argument": string; "line": number; "column": number; "expected": number; "most": number; "count": number; "items": 'angles' | 'numbers' | 'entries' };
+  ROTATION_EXPECTED: { "function": string; "argument": string; "line": number; "column": number; "expected": 'number' | 'list' | 'string' | 'flag' | 'rotation' | 'axis' | 'axis-angle' | 'matrix' | 'statement-end' | 'argument-end'; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_UNCLOSED: { "function": string; "argument": string; "line": number; "column": number; "bracket": string; "openLine": number; "openColumn": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_UNTERMINATED: { "function": string; "argument": string; "line": number; "column": number; "what": 'string' | 'comment'; "closer": string };
+  ROTATION_ZERO_QUATERNION: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_ZERO_AXIS: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_FACTOR_NOT_ROTATION: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_TOO_DEEP: { "function": string; "argument": string; "line": number; "column": number; "limit": number };
+  ROTATION_ARGUMENTS: { "function": string; "argument": string; "line": number; "column": number; "name": string; "least": number; "most": number; "count": number; "signature": string };
+  ROTATION_SCIPY_FORM: { "function": string; "argument": string; "line": number; "column": number; "name": string };
+  ROTATION_THREE_ORDER: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_NUMBER: { "function": string; "argument": string; "line": number; "column": number; "detail": string };
   PARSE_FAILED: { "function": string; "argument": string; "detail": string };
 }
 export type MessageCode = keyof MessageParams;

@@ -49,7 +49,25 @@ enum class Code : std::uint16_t {
   VELOCITY_HALF_TURN = 36,
   TWIST_UNDEFINED = 37,
   TWIST_NEAR_UNDEFINED = 38,
-  PARSE_FAILED = 39,
+  ROTATION_EMPTY = 39,
+  ROTATION_UNRECOGNISED = 40,
+  ROTATION_BAD_HEAD = 41,
+  ROTATION_MIXED_CASE = 42,
+  ROTATION_NOT_A_SEQUENCE = 43,
+  ROTATION_SCIPY_AXES = 44,
+  ROTATION_COUNT = 45,
+  ROTATION_EXPECTED = 46,
+  ROTATION_UNCLOSED = 47,
+  ROTATION_UNTERMINATED = 48,
+  ROTATION_ZERO_QUATERNION = 49,
+  ROTATION_ZERO_AXIS = 50,
+  ROTATION_FACTOR_NOT_ROTATION = 51,
+  ROTATION_TOO_DEEP = 52,
+  ROTATION_ARGUMENTS = 53,
+  ROTATION_SCIPY_FORM = 54,
+  ROTATION_THREE_ORDER = 55,
+  ROTATION_NUMBER = 56,
+  PARSE_FAILED = 57,
 };
 
 // The code as wire/codes spells it (for tests and debugging; the wire
@@ -95,6 +113,24 @@ constexpr std::string_view codeName(Code c) {
     case Code::VELOCITY_HALF_TURN: return "VELOCITY_HALF_TURN";
     case Code::TWIST_UNDEFINED: return "TWIST_UNDEFINED";
     case Code::TWIST_NEAR_UNDEFINED: return "TWIST_NEAR_UNDEFINED";
+    case Code::ROTATION_EMPTY: return "ROTATION_EMPTY";
+    case Code::ROTATION_UNRECOGNISED: return "ROTATION_UNRECOGNISED";
+    case Code::ROTATION_BAD_HEAD: return "ROTATION_BAD_HEAD";
+    case Code::ROTATION_MIXED_CASE: return "ROTATION_MIXED_CASE";
+    case Code::ROTATION_NOT_A_SEQUENCE: return "ROTATION_NOT_A_SEQUENCE";
+    case Code::ROTATION_SCIPY_AXES: return "ROTATION_SCIPY_AXES";
+    case Code::ROTATION_COUNT: return "ROTATION_COUNT";
+    case Code::ROTATION_EXPECTED: return "ROTATION_EXPECTED";
+    case Code::ROTATION_UNCLOSED: return "ROTATION_UNCLOSED";
+    case Code::ROTATION_UNTERMINATED: return "ROTATION_UNTERMINATED";
+    case Code::ROTATION_ZERO_QUATERNION: return "ROTATION_ZERO_QUATERNION";
+    case Code::ROTATION_ZERO_AXIS: return "ROTATION_ZERO_AXIS";
+    case Code::ROTATION_FACTOR_NOT_ROTATION: return "ROTATION_FACTOR_NOT_ROTATION";
+    case Code::ROTATION_TOO_DEEP: return "ROTATION_TOO_DEEP";
+    case Code::ROTATION_ARGUMENTS: return "ROTATION_ARGUMENTS";
+    case Code::ROTATION_SCIPY_FORM: return "ROTATION_SCIPY_FORM";
+    case Code::ROTATION_THREE_ORDER: return "ROTATION_THREE_ORDER";
+    case Code::ROTATION_NUMBER: return "ROTATION_NUMBER";
     case Code::PARSE_FAILED: return "PARSE_FAILED";
   }
   return "?";
@@ -131,5 +167,39 @@ constexpr int kBoolean = 7;
 constexpr int kFunction = 8;
 constexpr int kOther = 9;
 }  // namespace token_received
+
+// tokens.rotationSeen
+namespace token_rotationSeen {
+constexpr int kEnd = 0;
+constexpr int kText = 1;
+constexpr int kOther = 2;
+}  // namespace token_rotationSeen
+
+// tokens.rotationExpected
+namespace token_rotationExpected {
+constexpr int kNumber = 0;
+constexpr int kList = 1;
+constexpr int kString = 2;
+constexpr int kFlag = 3;
+constexpr int kRotation = 4;
+constexpr int kAxis = 5;
+constexpr int kAxisAngle = 6;
+constexpr int kMatrix = 7;
+constexpr int kStatementEnd = 8;
+constexpr int kArgumentEnd = 9;
+}  // namespace token_rotationExpected
+
+// tokens.rotationItems
+namespace token_rotationItems {
+constexpr int kAngles = 0;
+constexpr int kNumbers = 1;
+constexpr int kEntries = 2;
+}  // namespace token_rotationItems
+
+// tokens.rotationUnterminated
+namespace token_rotationUnterminated {
+constexpr int kString = 0;
+constexpr int kComment = 1;
+}  // namespace token_rotationUnterminated
 
 }  // namespace rotlab

@@ -267,6 +267,200 @@ inline Message twistNearUndefined(double tolerance, double sensitivity) {
   return m;
 }
 
+inline Message rotationEmpty(std::string_view function, std::string_view argument, double line, double column, bool comments) {
+  Message m(Code::ROTATION_EMPTY);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(comments ? 1 : 0);
+  return m;
+}
+
+inline Message rotationUnrecognised(std::string_view function, std::string_view argument, double line, double column, int seen, std::string_view found) {
+  Message m(Code::ROTATION_UNRECOGNISED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(seen);
+  m.text(found);
+  return m;
+}
+
+inline Message rotationBadHead(std::string_view function, std::string_view argument, double line, double column, std::string_view head) {
+  Message m(Code::ROTATION_BAD_HEAD);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(head);
+  return m;
+}
+
+inline Message rotationMixedCase(std::string_view function, std::string_view argument, double line, double column, std::string_view sequence) {
+  Message m(Code::ROTATION_MIXED_CASE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(sequence);
+  return m;
+}
+
+inline Message rotationNotASequence(std::string_view function, std::string_view argument, double line, double column, std::string_view sequence) {
+  Message m(Code::ROTATION_NOT_A_SEQUENCE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(sequence);
+  return m;
+}
+
+inline Message rotationScipyAxes(std::string_view function, std::string_view argument, double line, double column, int seen, std::string_view found) {
+  Message m(Code::ROTATION_SCIPY_AXES);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(seen);
+  m.text(found);
+  return m;
+}
+
+inline Message rotationCount(std::string_view function, std::string_view argument, double line, double column, double expected, double most, double count, int items) {
+  Message m(Code::ROTATION_COUNT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(expected);
+  m.put(most);
+  m.put(count);
+  m.put(items);
+  return m;
+}
+
+inline Message rotationExpected(std::string_view function, std::string_view argument, double line, double column, int expected, int seen, std::string_view found) {
+  Message m(Code::ROTATION_EXPECTED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(expected);
+  m.put(seen);
+  m.text(found);
+  return m;
+}
+
+inline Message rotationUnclosed(std::string_view function, std::string_view argument, double line, double column, std::string_view bracket, double openLine, double openColumn, int seen, std::string_view found) {
+  Message m(Code::ROTATION_UNCLOSED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(bracket);
+  m.put(openLine);
+  m.put(openColumn);
+  m.put(seen);
+  m.text(found);
+  return m;
+}
+
+inline Message rotationUnterminated(std::string_view function, std::string_view argument, double line, double column, int what, std::string_view closer) {
+  Message m(Code::ROTATION_UNTERMINATED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(what);
+  m.text(closer);
+  return m;
+}
+
+inline Message rotationZeroQuaternion(std::string_view function, std::string_view argument, double line, double column) {
+  Message m(Code::ROTATION_ZERO_QUATERNION);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  return m;
+}
+
+inline Message rotationZeroAxis(std::string_view function, std::string_view argument, double line, double column) {
+  Message m(Code::ROTATION_ZERO_AXIS);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  return m;
+}
+
+inline Message rotationFactorNotRotation(std::string_view function, std::string_view argument, double line, double column) {
+  Message m(Code::ROTATION_FACTOR_NOT_ROTATION);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  return m;
+}
+
+inline Message rotationTooDeep(std::string_view function, std::string_view argument, double line, double column, double limit) {
+  Message m(Code::ROTATION_TOO_DEEP);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(limit);
+  return m;
+}
+
+inline Message rotationArguments(std::string_view function, std::string_view argument, double line, double column, std::string_view name, double least, double most, double count, std::string_view signature) {
+  Message m(Code::ROTATION_ARGUMENTS);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(name);
+  m.put(least);
+  m.put(most);
+  m.put(count);
+  m.text(signature);
+  return m;
+}
+
+inline Message rotationScipyForm(std::string_view function, std::string_view argument, double line, double column, std::string_view name) {
+  Message m(Code::ROTATION_SCIPY_FORM);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(name);
+  return m;
+}
+
+inline Message rotationThreeOrder(std::string_view function, std::string_view argument, double line, double column, int seen, std::string_view found) {
+  Message m(Code::ROTATION_THREE_ORDER);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(seen);
+  m.text(found);
+  return m;
+}
+
+inline Message rotationNumber(std::string_view function, std::string_view argument, double line, double column, std::string_view detail) {
+  Message m(Code::ROTATION_NUMBER);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.text(detail);
+  return m;
+}
+
 inline Message parseFailed(std::string_view function, std::string_view argument, std::string_view detail) {
   Message m(Code::PARSE_FAILED);
   m.text(function);

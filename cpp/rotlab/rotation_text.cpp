@@ -9,6 +9,7 @@
 #include "axis_angle.hpp"
 #include "euler.hpp"
 #include "matrix.hpp"
+#include "messages.gen.hpp"
 #include "quaternion.hpp"
 
 namespace rotlab {
@@ -208,17 +209,21 @@ bool oneOf(std::string_view word, const char* const (&words)[N]) {
   return false;
 }
 
-// Text of the input inside a message: short, printable ASCII, and never
-// something that reads as NaN or Infinity; "" means "do not quote it".
-std::string quoted(std::string_view text) {
+// Text of the input that a message may show: short, printable ASCII, and
+// never something that reads as NaN or Infinity.
+bool showable(std::string_view text) {
   constexpr size_t kLongest = 24;
-  if (text.empty() || text.size() > kLongest) return "";
+  if (text.empty() || text.size() > kLongest) return false;
   for (char c : text)
-    if (c < 0x20 || c > 0x7E) return "";
-  if (containsIgnoreCase(text, "nan") || containsIgnoreCase(text, "inf"))
-    return "";
-  return "'" + std::string(text) + "'";
+    if (c < 0x20 || c > 0x7E) return false;
+  return !containsIgnoreCase(text, "nan") && !containsIgnoreCase(text, "inf");
 }
+
+// What a message says was found where reading stopped.
+struct Found {
+  int seen;               // token_rotationSeen
+  std::string_view text;  // as typed, when showable
+};
 
 // ---------------------------------------------------------------- rotations
 
@@ -375,7 +380,9 @@ Cleaned clean(std::string_view s) {
       const size_t end = skipString(s, i);
       if (end == kNone) {
         c.errorAt = i;
-        c.error = ch == '"' ? "'\"'" : "\"'\"";
+        const bool triple = s.compare(i, 3, std::string(3, ch)) == 0;
+        c.error =
+            ch == '"' ? (triple ? "\"\"\"" : "\"") : (triple ? "'''" : "'");
         return c;
       }
       i = end;
@@ -388,7 +395,7 @@ Cleaned clean(std::string_view s) {
       const size_t close = s.find("*/", i + 2);
       if (close == std::string_view::npos) {
         c.errorAt = i;
-        c.error = "'*/'";
+        c.error = "*/";
         return c;
       }
       blank(i, close + 2);
@@ -624,27 +631,41 @@ class Reader {
   Result<RotationText> read();
 
  private:
-  // ---- messages
-  std::string where(size_t offset);
-  std::string describe(size_t tok);
-  bool fail(size_t offset, std::string message);
-  bool failExpected(size_t offset, const std::string& expected,
-                    const std::string& found);
-  bool failAtToken(size_t tok, const std::string& expected);
-  bool failUnclosed(size_t open, size_t end);
-  template <typename Map>
-  bool failFromParser(const std::string& message, std::string_view sub,
-                      Map toWhole);
-  Got failed(size_t offset, std::string message) {
-    fail(offset, std::move(message));
+  // ---- messages (codes and params: wire/codes/rotation-text.cjs)
+  LineColumn position(size_t offset);
+  Found found(size_t tok) const;
+  Found foundAt(size_t offset) const;
+  // The message of `make` (a maker of messages.gen.hpp) at `offset`: the
+  // function and argument are left for the api layer, then the line and
+  // column, then `params`.
+  template <typename Make, typename... Params>
+  bool fail(size_t offset, Make make, Params&&... params) {
+    const LineColumn p = position(offset);
+    error_ =
+        make("", "", static_cast<double>(p.line), static_cast<double>(p.column),
+             std::forward<Params>(params)...);
+    return false;
+  }
+  template <typename Make, typename... Params>
+  Got failed(size_t offset, Make make, Params&&... params) {
+    fail(offset, make, std::forward<Params>(params)...);
     return Got::Failed;
   }
+  bool failExpected(size_t offset, int expected, const Found& f);
+  bool failAtToken(size_t tok, int expected);
+  bool failUnclosed(size_t open, size_t end);
+  bool failTooDeep(size_t offset);
+  template <typename Map>
+  bool failFromParser(const Message& parser, std::string_view sub, Map toWhole);
+  std::string shiftPositions(const std::string& detail, std::string_view sub,
+                             const std::vector<size_t>& wholeOffsets,
+                             size_t& first);
 
   // ---- the link notation
   bool link(size_t headBegin, size_t headEnd, size_t colon);
   bool linkEuler(std::string_view head, size_t headBegin, size_t body);
-  bool linkList(size_t begin, size_t end, size_t count, bool angles,
-                const char* what, double* out);
+  bool linkList(size_t begin, size_t end, size_t count, bool angles, int items,
+                double* out);
   bool linkEntry(size_t begin, size_t end, bool angle, double& out);
   bool linkAxis(size_t body);
 
@@ -693,15 +714,15 @@ class Reader {
                       std::string_view key);
   bool checkArity(std::string_view f, size_t at, const std::vector<Arg>& args,
                   size_t least, size_t most, const char* signature);
-  bool required(const Arg* a, size_t at, const char* what);
+  bool required(const Arg* a, size_t at, int expected);
   Got rotationArg(const Arg* a, size_t at, RotationInput& out);
   Got matrixArg(const Arg* a, size_t at, RotationInput& out);
   const Variable* variable(Range r);
   bool number(Range r, bool angle, AngleUnit unit, double& out);
   bool matrixText(Range r, AngleUnit unit, Mat3& out);
   bool numbers(Range r, size_t least, size_t most, bool angles, AngleUnit unit,
-               const char* what, std::vector<double>& out);
-  bool vec3(Range r, bool angles, AngleUnit unit, const char* what, Vec3& out);
+               int items, std::vector<double>& out);
+  bool vec3(Range r, bool angles, AngleUnit unit, Vec3& out);
   bool listItems(Range r, bool angles, AngleUnit unit,
                  std::vector<double>& out);
   bool listCall(Range r, bool angles, AngleUnit unit, std::vector<double>& out);
@@ -730,7 +751,7 @@ class Reader {
   std::vector<size_t> match_;  // the bracket that closes each opener
   std::unordered_map<std::string_view, Variable> vars_;
   RotationInput result_{RotationInput::Kind::Quat};
-  std::string error_;
+  Message error_;
   bool declared_ = false;  // the last statement declared a variable
   int soft_ = 0;           // > 0 while a failure would be dropped
   int severalLines_ = -1;  // not yet known
@@ -747,86 +768,115 @@ struct Level {
 
 // ---------------------------------------------------------------- messages
 
-std::string Reader::where(size_t offset) {
+LineColumn Reader::position(size_t offset) {
   // A failure that will be dropped (soft_) is not worth locating: a text of
   // many such statements would take quadratic time.
-  if (soft_ > 0) return "";
-  if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
-  const LineColumn p = locate(text_, offset);
-  if (severalLines_)
-    return "at line " + std::to_string(p.line) + ", column " +
-           std::to_string(p.column);
-  return "at column " + std::to_string(p.column);
+  if (soft_ > 0) return LineColumn{};
+  return locate(text_, offset);
 }
 
-std::string Reader::describe(size_t tok) {
-  if (tok >= toks_.size()) return "the end of the text";
+// What was found at a token: its text where a message can show it (short,
+// printable; a string without its quotes).
+Found Reader::found(size_t tok) const {
+  if (tok >= toks_.size()) return Found{token_rotationSeen::kEnd, ""};
   const Tok& t = toks_[tok];
-  const std::string shown = quoted(text_.substr(t.begin, t.end - t.begin));
-  if (t.kind == K::String)
-    return shown.empty() ? "a string"
-                         : "the string " + shown.substr(1, shown.size() - 2);
-  if (!shown.empty()) return shown;
-  return t.kind == K::Other ? "a character that has no place there" : "a name";
+  std::string_view text = text_.substr(t.begin, t.end - t.begin);
+  if (t.kind == K::String) {
+    const size_t q =
+        text.size() >= 6 && text[1] == text[0] && text[2] == text[0] ? 3 : 1;
+    text = text.substr(q, text.size() - 2 * q);
+  }
+  if (!showable(text)) return Found{token_rotationSeen::kOther, ""};
+  return Found{token_rotationSeen::kText, text};
 }
 
-bool Reader::fail(size_t, std::string message) {
-  error_ = std::move(message);
-  return false;
+Found Reader::foundAt(size_t offset) const {
+  if (offset >= text_.size()) return Found{token_rotationSeen::kEnd, ""};
+  const std::string_view c = text_.substr(offset, 1);
+  if (!showable(c)) return Found{token_rotationSeen::kOther, ""};
+  return Found{token_rotationSeen::kText, c};
 }
 
-bool Reader::failExpected(size_t offset, const std::string& expected,
-                          const std::string& found) {
-  return fail(offset, "expected " + expected + " " + where(offset) +
-                          (found.empty() ? "" : ", found " + found));
+bool Reader::failExpected(size_t offset, int expected, const Found& f) {
+  return fail(offset, msg::rotationExpected, expected, f.seen, f.text);
 }
 
-bool Reader::failAtToken(size_t tok, const std::string& expected) {
-  return failExpected(offsetOfTok(tok), expected, describe(tok));
+bool Reader::failAtToken(size_t tok, int expected) {
+  return failExpected(offsetOfTok(tok), expected, found(tok));
+}
+
+bool Reader::failTooDeep(size_t offset) {
+  return fail(offset, msg::rotationTooDeep, static_cast<double>(kMaxDepth));
 }
 
 // The parser's message about `sub` (a part of the text, or a rewriting of
-// one), with every position in it moved to the whole text: "at column C",
-// "at line L, column C" and "the end of line L". toWhole maps an offset in
-// sub to one in the text.
+// one) as ROTATION_NUMBER: its sentence with every position moved to the
+// whole text, and the first of them (where the parser stopped) as the line
+// and column. toWhole maps an offset in sub to one in the text.
+// Transitional: once the parser's errors are codes with a column, this
+// keeps the parser's code and moves the column.
 template <typename Map>
-bool Reader::failFromParser(const std::string& message, std::string_view sub,
+bool Reader::failFromParser(const Message& parser, std::string_view sub,
                             Map toWhole) {
-  if (soft_ > 0) return fail(0, message);
+  if (soft_ > 0) return fail(0, msg::rotationNumber, "");
+  const std::string detail =
+      parser.texts().size() > 2 ? parser.texts()[2] : std::string();
+  std::vector<size_t> whole;
+  for (size_t i = 0; i <= sub.size(); ++i) whole.push_back(toWhole(i));
+  size_t first = kNone;
+  const std::string moved = shiftPositions(detail, sub, whole, first);
+  return fail(first == kNone ? whole[0] : first, msg::rotationNumber, moved);
+}
+
+std::string Reader::shiftPositions(const std::string& detail,
+                                   std::string_view sub,
+                                   const std::vector<size_t>& whole,
+                                   size_t& first) {
+  if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
   std::string out;
-  for (size_t i = 0; i < message.size();) {
+  for (size_t i = 0; i < detail.size();) {
     size_t j = i, offset = kNone;
     LineColumn p;
-    bool endOfLine = false;
-    if (startsWith(message, i, "at line ")) {
+    const bool endOfLine = startsWith(detail, i, "end of line ");
+    if (startsWith(detail, i, "at line ")) {
       j += 8;
-      p.line = readDigits(message, j);
-      if (startsWith(message, j, ", column ")) {
+      p.line = readDigits(detail, j);
+      if (startsWith(detail, j, ", column ")) {
         j += 9;
-        p.column = readDigits(message, j);
+        p.column = readDigits(detail, j);
         offset = offsetOf(sub, p);
       }
-    } else if (startsWith(message, i, "at column ")) {
+    } else if (startsWith(detail, i, "at column ")) {
       j += 10;
-      p.column = readDigits(message, j);
+      p.column = readDigits(detail, j);
       offset = offsetOf(sub, p);
-    } else if (startsWith(message, i, "end of line ")) {
+    } else if (endOfLine) {
       j += 12;
-      p.line = readDigits(message, j);
+      p.line = readDigits(detail, j);
       offset = offsetOf(sub, p);
-      endOfLine = true;
     }
     if (offset == kNone) {
-      out += message[i++];
+      out += detail[i++];
       continue;
     }
-    const size_t whole = toWhole(offset);
-    out += endOfLine
-               ? "end of line " + std::to_string(locate(text_, whole).line)
-               : where(whole);
+    const LineColumn at = locate(text_, whole[offset]);
+    if (first == kNone && !endOfLine) {
+      // where the parser stopped: the message's line and column
+      first = whole[offset];
+      if (!out.empty() && out.back() == ' ') out.pop_back();
+      i = j;
+      continue;
+    }
+    if (endOfLine)
+      out += "end of line " + std::to_string(at.line);
+    else if (severalLines_)
+      out += "at line " + std::to_string(at.line) + ", column " +
+             std::to_string(at.column);
+    else
+      out += "at column " + std::to_string(at.column);
     i = j;
   }
-  return fail(0, out);
+  return out;
 }
 
 // ---------------------------------------------------------------- links
@@ -878,7 +928,8 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
   if (isAxisLetters(head)) return linkEuler(head, headBegin, body);
   double v[4];
   if (equalsIgnoreCase(head, "rotvec")) {
-    if (!linkList(body, end, 3, true, "angles", v)) return false;
+    if (!linkList(body, end, 3, true, token_rotationItems::kAngles, v))
+      return false;
     result_ = rotvecInput(Vec3(v[0], v[1], v[2]));
     return true;
   }
@@ -886,8 +937,7 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
   if (equalsIgnoreCase(head, "matrix")) {
     const size_t b = skipBlanks(text_, body, end), e = trimEnd(text_, b, end);
     if (b == e)
-      return failExpected(b, "a matrix of 3 rows after 'matrix:'",
-                          "the end of the text");
+      return failExpected(b, token_rotationExpected::kMatrix, foundAt(b));
     const std::string_view sub = text_.substr(b, e - b);
     const Result<Mat3> m = plainMatrix(sub, unit_);
     if (!m.ok())
@@ -895,16 +945,15 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
     result_ = matrixInput(m.value);
     return true;
   }
-  if (!linkList(body, end, 4, false, "numbers", v)) return false;
+  if (!linkList(body, end, 4, false, token_rotationItems::kNumbers, v))
+    return false;
   const bool xyzw =
       equalsIgnoreCase(head, "xyzw") ||
       (equalsIgnoreCase(head, "quat") && order_ == QuatOrder::Xyzw);
   const Quat q =
       xyzw ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
   if (isZero(q))
-    return fail(body, "the quaternion after '" + std::string(head) + ":' " +
-                          where(skipBlanks(text_, body, end)) +
-                          " is zero, which is no rotation");
+    return fail(skipBlanks(text_, body, end), msg::rotationZeroQuaternion);
   result_ = quatInput(q);
   return true;
 }
@@ -912,20 +961,12 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
 bool Reader::linkEuler(std::string_view head, size_t headBegin, size_t body) {
   bool upper = true, lower = true;
   for (char c : head) (c >= 'X' && c <= 'Z' ? lower : upper) = false;
-  const std::string name = "'" + std::string(head) + "'";
-  if (!upper && !lower)
-    return fail(headBegin,
-                "the sequence " + name + " " + where(headBegin) +
-                    " mixes upper and lower case: write it in upper case "
-                    "for intrinsic rotations (ZYX) or in lower case for "
-                    "extrinsic ones (zyx)");
+  if (!upper && !lower) return fail(headBegin, msg::rotationMixedCase, head);
   const std::optional<EulerSeq> seq = parseEulerSeq(head);
-  if (!seq)
-    return fail(headBegin, "the sequence " + name + " " + where(headBegin) +
-                               " is not an Euler sequence: two axes in a row "
-                               "must differ, as in ZYX or ZXZ");
+  if (!seq) return fail(headBegin, msg::rotationNotASequence, head);
   double v[3];
-  if (!linkList(body, text_.size(), 3, true, "angles", v)) return false;
+  if (!linkList(body, text_.size(), 3, true, token_rotationItems::kAngles, v))
+    return false;
   result_ = eulerInput(*seq, Vec3(v[0], v[1], v[2]));
   return true;
 }
@@ -977,37 +1018,28 @@ Entries splitEntries(std::string_view s, size_t b, size_t e) {
 }
 
 // `count` (at most 4) expressions separated by commas.
+// The count is wrong where the list ends (too few) or where the entry one
+// too many starts.
 bool Reader::linkList(size_t begin, size_t end, size_t count, bool angles,
-                      const char* what, double* out) {
+                      int items, double* out) {
   const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
-  if (b == e)
-    return failExpected(
-        b, std::to_string(count) + " " + what + " separated by commas",
-        "the end of the text");
+  const double n = static_cast<double>(count);
+  if (b == e) return fail(b, msg::rotationCount, n, n, 0.0, items);
   const Entries entries = splitEntries(text_, b, e);
   for (size_t k = 0; k < entries.count && k < count; ++k)
     if (!linkEntry(entries.begin[k], entries.end[k], angles, out[k]))
       return false;
   if (entries.count == count) return true;
-  const std::string expected = std::to_string(count) + " " + what;
-  const std::string found = std::to_string(entries.count);
-  if (entries.count < count)
-    return fail(e, "expected " + expected + ", found " + found +
-                       " (the list ends " + where(e) + ")");
-  const size_t extra = skipBlanks(text_, entries.begin[count], e);
-  return fail(extra, "expected " + expected + ", found " + found + " (entry " +
-                         std::to_string(count + 1) + " starts " + where(extra) +
-                         ")");
+  const size_t at =
+      entries.count < count ? e : skipBlanks(text_, entries.begin[count], e);
+  return fail(at, msg::rotationCount, n, n, static_cast<double>(entries.count),
+              items);
 }
 
 bool Reader::linkEntry(size_t begin, size_t end, bool angle, double& out) {
   const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
-  if (b == e) {
-    const bool atEnd = b >= text_.size();
-    return failExpected(
-        b, "a number",
-        atEnd ? "the end of the text" : quoted(text_.substr(b, 1)));
-  }
+  if (b == e)
+    return failExpected(b, token_rotationExpected::kNumber, foundAt(b));
   const std::string_view sub = text_.substr(b, e - b);
   const Result<double> r =
       angle ? angleNumber(sub, unit_) : plainNumber(sub, unit_);
@@ -1020,21 +1052,17 @@ bool Reader::linkEntry(size_t begin, size_t end, bool angle, double& out) {
 bool Reader::linkAxis(size_t body) {
   const size_t end = text_.size();
   const size_t colon = text_.find(':', body);
-  if (colon == std::string_view::npos)
-    return failExpected(trimEnd(text_, body, end),
-                        "':' and the angle after the axis, as in "
-                        "axis:0,0,1:90",
-                        "the end of the text");
+  if (colon == std::string_view::npos) {
+    const size_t at = trimEnd(text_, body, end);
+    return failExpected(at, token_rotationExpected::kAxisAngle, foundAt(at));
+  }
   const size_t b = skipBlanks(text_, body, colon), e = trimEnd(text_, b, colon);
-  if (b == e)
-    return failExpected(b, "an axis of 3 numbers such as 0,0,1", "':'");
+  if (b == e) return failExpected(b, token_rotationExpected::kAxis, foundAt(b));
   const std::string_view sub = text_.substr(b, e - b);
   const Result<Vec3> axis = plainVector(sub, unit_);
   if (!axis.ok())
     return failFromParser(axis.error, sub, [b](size_t o) { return b + o; });
-  if (isZero(axis.value))
-    return fail(
-        b, "the axis " + where(b) + " is zero: a rotation needs a direction");
+  if (isZero(axis.value)) return fail(b, msg::rotationZeroAxis);
   double angle;
   if (!linkEntry(colon + 1, end, true, angle)) return false;
   result_ = axisAngleInput(axis.value, angle);
@@ -1059,19 +1087,19 @@ bool continues(std::string_view prev, K prevKind, std::string_view next,
 
 bool Reader::code() {
   Cleaned cleaned = clean(text_);
-  if (cleaned.error)
-    return fail(cleaned.errorAt,
-                std::string(text_[cleaned.errorAt] == '/' ? "the comment"
-                                                          : "the string") +
-                    " that starts " + where(cleaned.errorAt) +
-                    " does not end: expected " + cleaned.error);
+  if (cleaned.error) {
+    const bool comment = text_[cleaned.errorAt] == '/';
+    return fail(cleaned.errorAt, msg::rotationUnterminated,
+                comment ? token_rotationUnterminated::kComment
+                        : token_rotationUnterminated::kString,
+                cleaned.error);
+  }
   clean_ = std::move(cleaned.text);
   toks_ = tokenize(clean_);
   if (toks_.empty())
-    return fail(0,
-                "expected a rotation such as ZYX:72,45,60, quat:1,0,0,0 or "
-                "R.from_euler('zyx', [72, 45, 60], degrees=True) " +
-                    where(0) + ", but the text is empty");
+    return fail(0, msg::rotationEmpty,
+                hasSeveralLines(clean_) ||
+                    skipBlanks(text_, 0, text_.size()) < text_.size());
   match_.assign(toks_.size(), kNone);
   std::vector<size_t> open;
   for (size_t i = 0; i < toks_.size(); ++i) {
@@ -1092,12 +1120,12 @@ bool Reader::code() {
 // Statements end at ';' or at a line break outside brackets that does not
 // continue the expression. The rotation is the last one a statement makes.
 bool Reader::statements() {
-  bool found = false;
+  bool made = false;
   size_t start = 0;
   int depth = 0;
   const auto run = [&](size_t end) {
     const Got g = statement(Range{start, end});
-    if (g == Got::Rotation) found = true;
+    if (g == Got::Rotation) made = true;
     return g != Got::Failed;
   };
   for (size_t i = 0; i < toks_.size(); ++i) {
@@ -1119,12 +1147,9 @@ bool Reader::statements() {
     }
   }
   if (!run(toks_.size())) return false;
-  if (found) return true;
-  return failAtToken(0,
-                     "a rotation: ZYX:72,45,60, quat:w,x,y,z, rotvec:x,y,z, "
-                     "axis:x,y,z:angle, matrix:..., a 3x3 matrix, or code that "
-                     "makes one (R.from_euler, new THREE.Quaternion, "
-                     "glm::angleAxis, Eigen::AngleAxisd, ...)");
+  if (made) return true;
+  const Found f = found(0);
+  return fail(toks_[0].begin, msg::rotationUnrecognised, f.seen, f.text);
 }
 
 // A matrix typed or pasted alone: rows as parseMatrix reads them, numbers in
@@ -1162,8 +1187,10 @@ Got Reader::statement(Range r) {
   size_t j = i;
   const Got g = product(j, r.end, out);
   if (g != Got::Rotation) return g;
-  if (j < r.end)
-    return failAtToken(j, "the end of the statement") ? g : Got::Failed;
+  if (j < r.end) {
+    failAtToken(j, token_rotationExpected::kStatementEnd);
+    return Got::Failed;
+  }
   // q.setFromEuler(e) changes q (three.js); a method called for its value
   // alone (r.inv()) is the rotation of the statement either way.
   const std::string_view head = tokText(i);
@@ -1223,7 +1250,8 @@ Got Reader::commaInitializer(size_t name, Range list) {
       v->second.type.find("Matrix") == std::string_view::npos)
     return Got::None;
   std::vector<double> e;
-  if (!numbers(list, 9, 9, false, AngleUnit::Rad, "matrix entries", e))
+  if (!numbers(list, 9, 9, false, AngleUnit::Rad, token_rotationItems::kEntries,
+               e))
     return Got::Failed;
   Mat3 m;
   for (int i = 0; i < 3; ++i)
@@ -1256,14 +1284,14 @@ Got Reader::assignment(std::string_view target, Range value) {
       out = matrixInput(m);
       g = Got::Rotation;
     } else {
-      error_.clear();
+      error_ = Message();
     }
   } else {
     size_t j = value.begin;
     g = product(j, value.end, out);
     if (g == Got::Failed) return g;
     if (g == Got::Rotation && j < value.end) {
-      failAtToken(j, "the end of the statement");
+      failAtToken(j, token_rotationExpected::kStatementEnd);
       return Got::Failed;
     }
   }
@@ -1297,18 +1325,20 @@ Got Reader::product(size_t& i, size_t end, RotationInput& out) {
 }
 
 bool Reader::failUnclosed(size_t open, size_t end) {
-  const std::string_view o = tokText(open);
-  return fail(offsetOfTok(end),
-              "expected '" + std::string(1, closerOf(o[0])) + "' " +
-                  where(offsetOfTok(end)) + " to close the '" + std::string(o) +
-                  "' " + where(toks_[open].begin) + ", found " + describe(end));
+  static const char* const kClosers[] = {")", "]", "}"};
+  const char o = tokText(open)[0];
+  const char* closer = kClosers[o == '(' ? 0 : o == '[' ? 1 : 2];
+  const LineColumn opened = position(toks_[open].begin);
+  const Found f = found(end);
+  return fail(offsetOfTok(end), msg::rotationUnclosed, closer,
+              static_cast<double>(opened.line),
+              static_cast<double>(opened.column), f.seen, f.text);
 }
 
 Got Reader::factor(size_t& i, size_t end, RotationInput& out) {
   const Level level(depth_);
   if (level.tooDeep())
-    return failed(offsetOfTok(i), "too many nested parentheses or calls " +
-                                      where(offsetOfTok(i)) + " (at most 64)");
+    return failTooDeep(offsetOfTok(i)) ? Got::None : Got::Failed;
   if (i >= end) return Got::None;
   if (isPunct(i, "(")) {
     const size_t close = closing(i, end);
@@ -1425,7 +1455,7 @@ Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
     if (!checkArity(m, at, args, 2, 2, "(axis, angle)")) return Got::Failed;
     Vec3 axis;
     double angle;
-    if (!vec3(args[0].range, false, AngleUnit::Rad, "numbers", axis) ||
+    if (!vec3(args[0].range, false, AngleUnit::Rad, axis) ||
         !number(args[1].range, true, AngleUnit::Rad, angle))
       return Got::Failed;
     return axisAngle(axis, angle, args[0].range, out);
@@ -1455,11 +1485,11 @@ Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
 // row.
 Got Reader::threeSet(size_t pos, const std::vector<Arg>& args,
                      RotationInput& out) {
-  if (args.size() != 4 && args.size() != 9)
-    return failed(pos,
-                  "expected 4 numbers (x, y, z, w) or 9 (a matrix, row "
-                  "by row) for 'set' " +
-                      where(pos) + ", found " + std::to_string(args.size()));
+  if (args.size() != 4 && args.size() != 9) {
+    checkArity("set", pos, args, 4, 9,
+               "(x, y, z, w) or (9 entries, row by row)");
+    return Got::Failed;
+  }
   std::vector<double> v(args.size());
   for (size_t k = 0; k < args.size(); ++k)
     if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
@@ -1473,9 +1503,7 @@ Got Reader::threeSet(size_t pos, const std::vector<Arg>& args,
 }
 
 Got Reader::quaternion(const Quat& q, size_t at, RotationInput& out) {
-  if (isZero(q))
-    return failed(
-        at, "the quaternion " + where(at) + " is zero, which is no rotation");
+  if (isZero(q)) return failed(at, msg::rotationZeroQuaternion);
   out = quatInput(q);
   return Got::Rotation;
 }
@@ -1483,9 +1511,7 @@ Got Reader::quaternion(const Quat& q, size_t at, RotationInput& out) {
 Got Reader::axisAngle(const Vec3& axis, double angle, Range axisRange,
                       RotationInput& out) {
   if (isZero(axis))
-    return failed(offsetOfTok(axisRange.begin),
-                  "the axis " + where(offsetOfTok(axisRange.begin)) +
-                      " is zero: a rotation needs a direction");
+    return failed(offsetOfTok(axisRange.begin), msg::rotationZeroAxis);
   out = axisAngleInput(axis, angle);
   return Got::Rotation;
 }
@@ -1525,7 +1551,7 @@ Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args,
   --soft_;
   if (passed != Got::Failed) return passed;
   if (isPunct(args[0].range.begin, "[")) {
-    error_.clear();
+    error_ = Message();
     return Got::None;
   }
   // Read again for the message, once: inner calls of this kind are soft.
@@ -1543,9 +1569,10 @@ Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
     bool scalarFirst = false;
     const Arg* q = argument(args, 0, "quat");
     if (!checkArity(f, at, args, 1, 2, "(quat, scalar_first=False)") ||
-        !required(q, at, "the quaternion") ||
+        !required(q, at, token_rotationExpected::kList) ||
         !flag(argument(args, kNone, "scalar_first"), scalarFirst) ||
-        !numbers(q->range, 4, 4, false, AngleUnit::Rad, "numbers", v))
+        !numbers(q->range, 4, 4, false, AngleUnit::Rad,
+                 token_rotationItems::kNumbers, v))
       return Got::Failed;
     return quaternion(scalarFirst ? Quat(v[0], v[1], v[2], v[3])
                                   : Quat(v[3], v[0], v[1], v[2]),
@@ -1558,19 +1585,16 @@ Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
   if (f == "from_rotvec") {
     const Arg* r = argument(args, 0, "rotvec");
     if (!checkArity(f, at, args, 1, 2, "(rotvec, degrees=False)") ||
-        !required(r, at, "the rotation vector") ||
+        !required(r, at, token_rotationExpected::kList) ||
         !flag(argument(args, 1, "degrees"), degrees) ||
         !numbers(r->range, 3, 3, true,
-                 degrees ? AngleUnit::Deg : AngleUnit::Rad, "numbers", v))
+                 degrees ? AngleUnit::Deg : AngleUnit::Rad,
+                 token_rotationItems::kNumbers, v))
       return Got::Failed;
     out = rotvecInput(Vec3(v[0], v[1], v[2]));
     return Got::Rotation;
   }
-  return failed(at,
-                "RotLab reads scipy's from_euler, from_quat, from_matrix "
-                "and from_rotvec; " +
-                    (quoted(f).empty() ? std::string("this one") : quoted(f)) +
-                    " " + where(at) + " is not one of them");
+  return failed(at, msg::rotationScipyForm, showable(f) ? f : "");
 }
 
 // R.from_euler(seq, angles, degrees=False): 1 to 3 axes, all lower case
@@ -1583,7 +1607,8 @@ Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
   std::string_view letters;
   if (!checkArity("from_euler", at, args, 2, 3,
                   "(seq, angles, degrees=False)") ||
-      !required(s, at, "the sequence") || !required(a, at, "the angles") ||
+      !required(s, at, token_rotationExpected::kString) ||
+      !required(a, at, token_rotationExpected::kList) ||
       !flag(argument(args, 2, "degrees"), degrees) ||
       !string(s->range, letters))
     return Got::Failed;
@@ -1597,21 +1622,16 @@ Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
       upper = lower = false;
   }
   const size_t where0 = offsetOfTok(s->range.begin);
+  const Found f = found(s->range.begin);
   if (letters.empty() || letters.size() > 3 || (!upper && !lower))
-    return failed(where0,
-                  "expected 1 to 3 of the axes x, y, z, all in lower "
-                  "case (extrinsic) or all in upper case (intrinsic), " +
-                      where(where0) + ", found " + describe(s->range.begin));
+    return failed(where0, msg::rotationScipyAxes, f.seen, f.text);
   std::vector<double> v;
   const AngleUnit unit = degrees ? AngleUnit::Deg : AngleUnit::Rad;
-  if (!numbers(a->range, letters.size(), letters.size(), true, unit, "angles",
-               v))
+  if (!numbers(a->range, letters.size(), letters.size(), true, unit,
+               token_rotationItems::kAngles, v))
     return Got::Failed;
   if (!eulerOfAxes(axes, v.data(), letters.size(), upper, out))
-    return failed(where0, "the sequence " + describe(s->range.begin) + " " +
-                              where(where0) +
-                              " is not an Euler sequence: two axes in a row "
-                              "must differ");
+    return failed(where0, msg::rotationNotASequence, f.text);
   return Got::Rotation;
 }
 
@@ -1643,11 +1663,9 @@ Got Reader::three(std::string_view f, size_t at, const std::vector<Arg>& args,
   static const char* const kOrders[] = {"XYZ", "YXZ", "ZXY",
                                         "ZYX", "YZX", "XZY"};
   if (!oneOf(order, kOrders)) {
-    const size_t o = offsetOfTok(args[3].range.begin);
-    return failed(o,
-                  "expected one of three.js's Euler orders XYZ, YXZ, ZXY, "
-                  "ZYX, YZX, XZY (intrinsic) " +
-                      where(o) + ", found " + describe(args[3].range.begin));
+    const Found f = found(args[3].range.begin);
+    return failed(offsetOfTok(args[3].range.begin), msg::rotationThreeOrder,
+                  f.seen, f.text);
   }
   const EulerSeq seq = *parseEulerSeq(order);
   out = eulerInput(seq, Vec3(v[seq.axes[0]], v[seq.axes[1]], v[seq.axes[2]]));
@@ -1678,7 +1696,7 @@ Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args,
     double angle;
     Vec3 axis;
     if (!number(args[n - 2].range, true, AngleUnit::Rad, angle) ||
-        !vec3(args[n - 1].range, false, AngleUnit::Rad, "numbers", axis))
+        !vec3(args[n - 1].range, false, AngleUnit::Rad, axis))
       return Got::Failed;
     if (axisAngle(axis, angle, args[n - 1].range, turn) != Got::Rotation)
       return Got::Failed;
@@ -1703,7 +1721,7 @@ Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
       const Got g = rotationArg(&args[0], at, out);
       if (g != Got::None) return g;
       Vec3 angles;
-      if (!vec3(args[0].range, true, AngleUnit::Rad, "angles", angles))
+      if (!vec3(args[0].range, true, AngleUnit::Rad, angles))
         return Got::Failed;
       out = eulerInput(*parseEulerSeq("xyz"), angles);
       return Got::Rotation;
@@ -1711,7 +1729,7 @@ Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
     case 2: {
       Vec3 u;
       if (!number(args[0].range, false, AngleUnit::Rad, v[0]) ||
-          !vec3(args[1].range, false, AngleUnit::Rad, "numbers", u))
+          !vec3(args[1].range, false, AngleUnit::Rad, u))
         return Got::Failed;
       return quaternion(Quat(v[0], u.x, u.y, u.z), at, out);
     }
@@ -1761,8 +1779,7 @@ Got Reader::glmMatrix(size_t pos, const std::vector<Arg>& args,
     m = Mat3(s);
   } else if (args.size() == 3) {
     for (int j = 0; j < 3; ++j)
-      if (!vec3(args[j].range, false, AngleUnit::Rad, "numbers", m[j]))
-        return Got::Failed;
+      if (!vec3(args[j].range, false, AngleUnit::Rad, m[j])) return Got::Failed;
   } else if (args.size() == 9 || args.size() == 16) {
     const size_t rows = args.size() == 9 ? 3 : 4;
     for (size_t j = 0; j < 3; ++j)
@@ -1788,7 +1805,7 @@ Got Reader::eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
     if (!checkArity(f, at, args, 2, 2, "(angle, axis)")) return Got::Failed;
     Vec3 axis;
     if (!number(args[0].range, true, AngleUnit::Rad, v[0]) ||
-        !vec3(args[1].range, false, AngleUnit::Rad, "numbers", axis))
+        !vec3(args[1].range, false, AngleUnit::Rad, axis))
       return Got::Failed;
     return axisAngle(axis, v[0], args[1].range, out);
   }
@@ -1839,9 +1856,7 @@ bool Reader::quatOf(const RotationInput& r, size_t at, Quat& q) {
   switch (r.kind) {
     case RotationInput::Kind::Matrix:
       if (!checkMatrix(r.matrix).isRotation)
-        return fail(at, "the matrix " + where(at) +
-                            " is not a rotation, so it cannot be multiplied "
-                            "as one");
+        return fail(at, msg::rotationFactorNotRotation);
       q = quatFromMatrix(r.matrix);
       return true;
     case RotationInput::Kind::Quat:
@@ -1908,30 +1923,29 @@ bool Reader::checkArity(std::string_view f, size_t at,
                         const std::vector<Arg>& args, size_t least, size_t most,
                         const char* signature) {
   if (args.size() >= least && args.size() <= most) return true;
-  const std::string count =
-      least == most ? std::to_string(least)
-                    : std::to_string(least) + " to " + std::to_string(most);
-  const std::string name = quoted(f);
-  return fail(at, "expected " + count +
-                      (most == 1 ? " argument " : " arguments ") + signature +
-                      (name.empty() ? "" : " for " + name) + " " + where(at) +
-                      ", found " + std::to_string(args.size()));
+  return fail(at, msg::rotationArguments, showable(f) ? f : "",
+              static_cast<double>(least), static_cast<double>(most),
+              static_cast<double>(args.size()), signature);
 }
 
-bool Reader::required(const Arg* a, size_t at, const char* what) {
+// A positional or keyword argument that must be there (R.from_euler(x=1)).
+bool Reader::required(const Arg* a, size_t at, int expected) {
   return a != nullptr ||
-         failExpected(at, std::string(what) + " as an argument", "");
+         failExpected(at, expected, Found{token_rotationSeen::kOther, ""});
 }
 
 // An argument that is a rotation: a call, a variable, a product, a matrix
 // written as a nested list.
 Got Reader::rotationArg(const Arg* a, size_t at, RotationInput& out) {
-  if (a == nullptr || a->range.empty())
-    return failed(at, "expected a rotation as the argument " + where(at));
+  if (a == nullptr || a->range.empty()) {
+    failExpected(at, token_rotationExpected::kRotation,
+                 Found{token_rotationSeen::kOther, ""});
+    return Got::Failed;
+  }
   size_t j = a->range.begin;
   const Got g = product(j, a->range.end, out);
   if (g == Got::Rotation && j < a->range.end) {
-    failAtToken(j, "')' or ','");
+    failAtToken(j, token_rotationExpected::kArgumentEnd);
     return Got::Failed;
   }
   return g;
@@ -1959,10 +1973,8 @@ const Variable* Reader::variable(Range r) {
 
 bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
   const Level level(depth_);
-  if (level.tooDeep())
-    return fail(0, "too many variables read through variables " +
-                       where(offsetOfTok(r.begin)) + " (at most 64)");
-  if (r.empty()) return failAtToken(r.begin, "a number");
+  if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
+  if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kNumber);
   if (const Variable* v = variable(r))
     return number(Range{v->begin, v->end}, angle, unit, out);
   Rewritten rw;
@@ -1979,10 +1991,8 @@ bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
 
 bool Reader::matrixText(Range r, AngleUnit unit, Mat3& out) {
   const Level level(depth_);
-  if (level.tooDeep())
-    return fail(0, "too many variables read through variables " +
-                       where(offsetOfTok(r.begin)) + " (at most 64)");
-  if (r.empty()) return failAtToken(r.begin, "a 3x3 matrix");
+  if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
+  if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kMatrix);
   if (const Variable* v = variable(r))
     return matrixText(Range{v->begin, v->end}, unit, out);
   Rewritten rw;
@@ -1998,23 +2008,20 @@ bool Reader::matrixText(Range r, AngleUnit unit, Mat3& out) {
 
 // Between `least` and `most` numbers.
 bool Reader::numbers(Range r, size_t least, size_t most, bool angles,
-                     AngleUnit unit, const char* what,
-                     std::vector<double>& out) {
+                     AngleUnit unit, int items, std::vector<double>& out) {
   out.clear();
   if (!listItems(r, angles, unit, out)) return false;
   if (out.size() >= least && out.size() <= most) return true;
-  const size_t at = offsetOfTok(r.begin);
-  const std::string count =
-      least == most ? std::to_string(least)
-                    : std::to_string(least) + " to " + std::to_string(most);
-  return fail(at, "expected " + count + " " + what + " " + where(at) +
-                      ", found " + std::to_string(out.size()));
+  return fail(offsetOfTok(r.begin), msg::rotationCount,
+              static_cast<double>(least), static_cast<double>(most),
+              static_cast<double>(out.size()), items);
 }
 
-bool Reader::vec3(Range r, bool angles, AngleUnit unit, const char* what,
-                  Vec3& out) {
+bool Reader::vec3(Range r, bool angles, AngleUnit unit, Vec3& out) {
   std::vector<double> v;
-  if (!numbers(r, 3, 3, angles, unit, what, v)) return false;
+  const int items =
+      angles ? token_rotationItems::kAngles : token_rotationItems::kNumbers;
+  if (!numbers(r, 3, 3, angles, unit, items, v)) return false;
   out = Vec3(v[0], v[1], v[2]);
   return true;
 }
@@ -2026,10 +2033,8 @@ bool Reader::vec3(Range r, bool angles, AngleUnit unit, const char* what,
 bool Reader::listItems(Range r, bool angles, AngleUnit unit,
                        std::vector<double>& out) {
   const Level level(depth_);
-  if (level.tooDeep())
-    return fail(0, "too many nested lists or variables " +
-                       where(offsetOfTok(r.begin)) + " (at most 64)");
-  if (r.empty()) return failAtToken(r.begin, "a list of numbers");
+  if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
+  if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kList);
   if (const Variable* v = variable(r))
     return listItems(Range{v->begin, v->end}, angles, unit, out);
   std::vector<Range> items;
@@ -2114,7 +2119,7 @@ bool Reader::string(Range r, std::string_view& out) {
   if (!level.tooDeep())
     if (const Variable* v = variable(r))
       return string(Range{v->begin, v->end}, out);
-  return failAtToken(r.begin, "a string such as 'zyx'");
+  return failAtToken(r.begin, token_rotationExpected::kString);
 }
 
 bool Reader::flag(const Arg* a, bool& out) {
@@ -2126,7 +2131,7 @@ bool Reader::flag(const Arg* a, bool& out) {
   } else if (s == "False" || s == "false" || s == "0") {
     out = false;
   } else {
-    return failAtToken(a->range.begin, "True or False");
+    return failAtToken(a->range.begin, token_rotationExpected::kFlag);
   }
   return true;
 }
@@ -2216,11 +2221,7 @@ Result<RotationText> Reader::read() {
     if (isAxisLetters(word) || isLinkWord(word)) {
       ok = link(headBegin, headEnd, colon);
     } else if (text_.find_first_of("(=", colon) == std::string_view::npos) {
-      ok = fail(headBegin,
-                "expected a rotation's form before ':' " + where(headBegin) +
-                    ": an Euler sequence such as ZYX or zyx, or quat, wxyz, "
-                    "xyzw, rotvec, axis or matrix" +
-                    (quoted(word).empty() ? "" : ", found " + quoted(word)));
+      ok = fail(headBegin, msg::rotationBadHead, showable(word) ? word : "");
     } else {
       ok = code();
     }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "expect.hpp"
+#include "message.hpp"
 #include "rotlab/axis_angle.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/quaternion.hpp"
@@ -33,22 +34,52 @@ RotationText read(std::string_view text, AngleUnit unit = kDegrees,
   return r.value;
 }
 
-std::string errorOf(std::string_view text, AngleUnit unit = kDegrees) {
-  const Result<RotationText> r = parseRotation(text, unit, QuatOrder::Wxyz);
-  EXPECT_FALSE(r.ok()) << "'" << text << "' was read, but should not be";
-  return r.error;
-}
-
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-#define EXPECT_ERROR_HAS(text, part)                            \
-  do {                                                          \
-    const std::string e_ = errorOf(text);                       \
-    EXPECT_TRUE(contains(e_, part)) << "'" << (text) << "': " << e_; \
+// An error as the tests read it: its code, where reading stopped, the
+// number params after line and column, and its texts after function and
+// argument (a ROTATION_NUMBER's detail is the first).
+struct TextError {
+  std::string code;
+  int line = 0, column = 0;
+  std::vector<double> numbers;
+  std::vector<std::string> texts;
+  std::string text() const { return texts.empty() ? "" : texts[0]; }
+};
+
+TextError errorOf(std::string_view text, AngleUnit unit = kDegrees) {
+  const Result<RotationText> r = parseRotation(text, unit, QuatOrder::Wxyz);
+  EXPECT_FALSE(r.ok()) << "'" << text << "' was read, but should not be";
+  TextError e;
+  e.code = std::string(codeName(r.error.code));
+  if (r.error.count() >= 2) {
+    e.line = static_cast<int>(r.error.number(0));
+    e.column = static_cast<int>(r.error.number(1));
+  }
+  for (int i = 2; i < r.error.count(); ++i) e.numbers.push_back(r.error.number(i));
+  const auto& t = r.error.texts();
+  if (t.size() > 2) e.texts.assign(t.begin() + 2, t.end());
+  return e;
+}
+
+// The code and the place of a text's error.
+#define EXPECT_ERROR_AT(text, code_, line_, column_)                    \
+  do {                                                                  \
+    const TextError e_ = errorOf(text);                                 \
+    EXPECT_EQ(e_.code, code_) << "'" << (text) << "'";                  \
+    EXPECT_EQ(e_.line, line_) << "'" << (text) << "': " << e_.code;     \
+    EXPECT_EQ(e_.column, column_) << "'" << (text) << "': " << e_.code; \
   } while (0)
 
+// ... and a part of the parser's sentence (ROTATION_NUMBER's detail).
+#define EXPECT_NUMBER_ERROR(text, line_, column_, part)                     \
+  do {                                                                      \
+    EXPECT_ERROR_AT(text, "ROTATION_NUMBER", line_, column_);               \
+    const TextError e_ = errorOf(text);                                     \
+    EXPECT_TRUE(contains(e_.text(), part)) << "'" << (text) << "': " << e_.text(); \
+  } while (0)
 // The rotation as a unit quaternion with w >= 0, whatever the form.
 Quat quatOf(const RotationText& r) {
   return analyze(r, *parseEulerSeq("XYZ")).quat;
@@ -106,36 +137,43 @@ TEST(RotationTextLink, AllowsWhiteSpaceAndAnEnclosingBracket) {
   EXPECT_EQ(read("ZYX:(1+1),2,3", kRadians).vec, Vec3(2, 2, 3));
 }
 
-TEST(RotationTextLink, MixedCaseSequenceIsAnErrorThatExplainsTheCase) {
-  const std::string e = errorOf("xYz:1,2,3");
-  EXPECT_TRUE(contains(e, "'xYz' at column 1 mixes upper and lower case")) << e;
-  EXPECT_TRUE(contains(e, "intrinsic")) << e;
+TEST(RotationTextLink, MixedCaseSequenceIsAnErrorThatNamesTheSequence) {
+  EXPECT_ERROR_AT("xYz:1,2,3", "ROTATION_MIXED_CASE", 1, 1);
+  EXPECT_EQ(errorOf("  xYz:1,2,3").text(), "xYz");
+  EXPECT_ERROR_AT("  xYz:1,2,3", "ROTATION_MIXED_CASE", 1, 3);
 }
 
 TEST(RotationTextLink, ASequenceWithRepeatedAxesIsAnError) {
-  EXPECT_ERROR_HAS("XXY:1,2,3", "'XXY' at column 1 is not an Euler sequence");
-  EXPECT_ERROR_HAS("zzz:1,2,3", "not an Euler sequence");
+  EXPECT_ERROR_AT("XXY:1,2,3", "ROTATION_NOT_A_SEQUENCE", 1, 1);
+  EXPECT_ERROR_AT("zzz:1,2,3", "ROTATION_NOT_A_SEQUENCE", 1, 1);
+  EXPECT_EQ(errorOf("zzz:1,2,3").text(), "zzz");
 }
 
 TEST(RotationTextLink, WrongNumberOfAnglesNamesTheCountAndTheColumn) {
-  EXPECT_ERROR_HAS("ZYX:72,45",
-                   "expected 3 angles, found 2 (the list ends at column 10)");
-  EXPECT_ERROR_HAS("ZYX:72,45,60,1",
-                   "expected 3 angles, found 4 (entry 4 starts at column 14)");
-  EXPECT_ERROR_HAS("ZYX:", "expected 3 angles separated by commas at column 5");
-  EXPECT_ERROR_HAS("ZYX:1,,3", "expected a number at column 7");
+  // too few: where the list ends; too many: where the extra entry starts
+  EXPECT_ERROR_AT("ZYX:72,45", "ROTATION_COUNT", 1, 10);
+  EXPECT_EQ(errorOf("ZYX:72,45").numbers,
+            (std::vector<double>{3, 3, 2, token_rotationItems::kAngles}));
+  EXPECT_ERROR_AT("ZYX:72,45,60,1", "ROTATION_COUNT", 1, 14);
+  EXPECT_EQ(errorOf("ZYX:72,45,60,1").numbers[2], 4);
+  EXPECT_ERROR_AT("ZYX:", "ROTATION_COUNT", 1, 5);
+  EXPECT_EQ(errorOf("ZYX:").numbers[2], 0);
+  EXPECT_ERROR_AT("ZYX:1,,3", "ROTATION_EXPECTED", 1, 7);
+  EXPECT_EQ(errorOf("ZYX:1,,3").numbers[0], token_rotationExpected::kNumber);
 }
 
 TEST(RotationTextLink, AnErrorInsideANumberIsAtItsColumnInTheWholeText) {
-  EXPECT_ERROR_HAS("ZYX:72,45,60+", "at column 14");
-  EXPECT_ERROR_HAS("ZYX: 72, foo, 60", "unknown name 'foo' at column 10");
-  EXPECT_ERROR_HAS("ZYX:atan2(1,1,0,0", "at column 18 to close the '(' at column 10");
-  EXPECT_ERROR_HAS("quat:1,0,0,1/0", "division by zero at column 13");
+  EXPECT_NUMBER_ERROR("ZYX:72,45,60+", 1, 14, "expected a number");
+  EXPECT_NUMBER_ERROR("ZYX: 72, foo, 60", 1, 10, "unknown name 'foo'");
+  // the place where the parser stopped is the message's; another it names
+  // (where the '(' opened) is moved to the whole text too
+  EXPECT_NUMBER_ERROR("ZYX:atan2(1,1,0,0", 1, 18, "to close the '(' at column 10");
+  EXPECT_NUMBER_ERROR("quat:1,0,0,1/0", 1, 13, "division by zero");
 }
 
 TEST(RotationTextLink, ColumnsCountCodePointsNotBytes) {
   // π and ° are two bytes each in UTF-8, one column each
-  EXPECT_ERROR_HAS("ZYX:\u03C0,90\u00B0,x", "unknown name 'x' at column 11");
+  EXPECT_NUMBER_ERROR("ZYX:\u03C0,90\u00B0,x", 1, 11, "unknown name 'x'");
 }
 
 TEST(RotationTextLink, QuaternionFollowsTheOrderUnlessTheHeadNamesOne) {
@@ -153,10 +191,9 @@ TEST(RotationTextLink, QuaternionEntriesArePlainNumbersNotAngles) {
   EXPECT_EQ(read("quat:90,0,0,0", kDegrees).quat.w, 90);
 }
 
-TEST(RotationTextLink, AZeroQuaternionOrAxisIsAnError) {
-  EXPECT_ERROR_HAS("quat:0,0,0,0", "is zero, which is no rotation");
-  EXPECT_ERROR_HAS("axis:0,0,0:90", "the axis at column 6 is zero");
-  EXPECT_ERROR_HAS("quat:1,0,0", "expected 4 numbers, found 3");
+TEST(RotationTextLink, AZeroQuaternionOrAxisIsAnError) {  EXPECT_ERROR_AT("quat:0,0,0,0", "ROTATION_ZERO_QUATERNION", 1, 6);
+  EXPECT_ERROR_AT("axis:0,0,0:90", "ROTATION_ZERO_AXIS", 1, 6);
+  EXPECT_ERROR_AT("quat:1,0,0", "ROTATION_COUNT", 1, 11);
 }
 
 TEST(RotationTextLink, RotationVectorComponentsAreAngles) {
@@ -173,9 +210,9 @@ TEST(RotationTextLink, AxisAngleTakesAnyVectorFormAndAnAngle) {
     ASSERT_EQ(r.kind, Kind::AxisAngle) << text;
     EXPECT_EQ(r.vec, Vec3(0, 0, 1)) << text;
     EXPECT_EQ(r.angle, kPi / 2) << text;
-  }
-  EXPECT_ERROR_HAS("axis:0,0,1", "expected ':' and the angle after the axis");
-  EXPECT_ERROR_HAS("axis:0,0,1:", "expected a number at column 12");
+  }  EXPECT_ERROR_AT("axis:0,0,1", "ROTATION_EXPECTED", 1, 11);
+  EXPECT_EQ(errorOf("axis:0,0,1").numbers[0], token_rotationExpected::kAxisAngle);
+  EXPECT_ERROR_AT("axis:0,0,1:", "ROTATION_EXPECTED", 1, 12);
 }
 
 TEST(RotationTextLink, MatrixTakesEveryParseMatrixForm) {
@@ -186,21 +223,20 @@ TEST(RotationTextLink, MatrixTakesEveryParseMatrixForm) {
     ASSERT_EQ(r.kind, Kind::Matrix) << text;
     EXPECT_EQ(at(r.matrix, 0, 1), -1) << text;
     EXPECT_EQ(at(r.matrix, 1, 0), 1) << text;
-  }
-  EXPECT_ERROR_HAS("matrix:1,0,0;0,1,0", "expected 3 rows, found 2");
-  EXPECT_ERROR_HAS("matrix:1,0,0;0,1,0;0,0,x", "unknown name 'x' at column 24");
+  }  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0", 1, 19, "expected 3 rows, found 2");
+  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0;0,0,x", 1, 24, "unknown name 'x'");
 }
 
-TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {
-  EXPECT_ERROR_HAS("euler:1,2,3", "expected a rotation's form before ':' at column 1");
-  EXPECT_ERROR_HAS("XY:1,2", "quat, wxyz, xyzw, rotvec, axis or matrix");
+TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {  EXPECT_ERROR_AT("euler:1,2,3", "ROTATION_BAD_HEAD", 1, 1);
+  EXPECT_EQ(errorOf("euler:1,2,3").text(), "euler");
+  EXPECT_ERROR_AT(" XY:1,2", "ROTATION_BAD_HEAD", 1, 2);
 }
 
 TEST(RotationTextLink, NonFiniteWordsAreErrorsThatDoNotSayNaN) {
   for (const char* text : {"ZYX:nan,0,0", "quat:inf,0,0,0", "ZYX:1e400,0,0",
-                           "rotvec:Infinity,0,0"}) {
-    const std::string e = errorOf(text);
-    EXPECT_TRUE(contains(e, "column")) << text << ": " << e;
+                           "rotvec:Infinity,0,0"}) {    const TextError e = errorOf(text);
+    EXPECT_EQ(e.code, "ROTATION_NUMBER") << text;
+    EXPECT_GE(e.column, 5) << text;
   }
 }
 
@@ -317,16 +353,17 @@ TEST(RotationTextScipy, MethodsKeepOrInvertTheRotation) {
                        1e-15);
 }
 
-TEST(RotationTextScipy, ErrorsNameTheArgument) {
-  EXPECT_ERROR_HAS("R.from_euler('zyx', [1, 2])", "expected 3 angles at column 21, found 2");
-  EXPECT_ERROR_HAS("R.from_euler('zyx', [1, 2, 3, 4])", "found 4");
-  EXPECT_ERROR_HAS("R.from_euler('zYx', [1, 2, 3])",
-                   "expected 1 to 3 of the axes x, y, z");
-  EXPECT_ERROR_HAS("R.from_euler('zzx', [1, 2, 3])", "is not an Euler sequence");
-  EXPECT_ERROR_HAS("R.from_quat([0, 0, 0, 0])", "is zero, which is no rotation");
-  EXPECT_ERROR_HAS("R.from_euler('zyx', [1, 2, 3], degrees=Maybe)", "expected True or False");
-  EXPECT_ERROR_HAS("R.from_mrp([0, 0, 1])", "RotLab reads scipy's from_euler");
-  EXPECT_ERROR_HAS("R.from_euler('zyx', [1, 2, np.nan])", "not a finite number at column 28");
+TEST(RotationTextScipy, ErrorsNameTheArgument) {  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2])", "ROTATION_COUNT", 1, 21);
+  EXPECT_EQ(errorOf("R.from_euler('zyx', [1, 2])").numbers[2], 2);
+  EXPECT_EQ(errorOf("R.from_euler('zyx', [1, 2, 3, 4])").numbers[2], 4);
+  EXPECT_ERROR_AT("R.from_euler('zYx', [1, 2, 3])", "ROTATION_SCIPY_AXES", 1, 14);
+  EXPECT_EQ(errorOf("R.from_euler('zYx', [1, 2, 3])").text(), "zYx");
+  EXPECT_ERROR_AT("R.from_euler('zzx', [1, 2, 3])", "ROTATION_NOT_A_SEQUENCE", 1, 14);
+  EXPECT_ERROR_AT("R.from_quat([0, 0, 0, 0])", "ROTATION_ZERO_QUATERNION", 1, 1);
+  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2, 3], degrees=Maybe)", "ROTATION_EXPECTED", 1, 40);
+  EXPECT_ERROR_AT("R.from_mrp([0, 0, 1])", "ROTATION_SCIPY_FORM", 1, 1);
+  EXPECT_EQ(errorOf("R.from_mrp([0, 0, 1])").text(), "from_mrp");
+  EXPECT_NUMBER_ERROR("R.from_euler('zyx', [1, 2, np.nan])", 1, 28, "not a finite number");
 }
 
 // ------------------------------------------------------------ three.js
@@ -350,9 +387,8 @@ TEST(RotationTextThree, EulerOrderIsIntrinsicAndArgumentsAreByAxis) {
                                          axisQuat(Vec3(1, 0, 0), 0.1)),
                                 axisQuat(Vec3(0, 1, 0), 0.2)),
                        1e-15);
-  EXPECT_EQ(read("new THREE.Euler(0.1, 0.2, 0.3)").seq.name(), "XYZ");
-  EXPECT_ERROR_HAS("new THREE.Euler(0, 0, 0, 'zxy')", "three.js's Euler orders");
-  EXPECT_ERROR_HAS("new THREE.Euler(0, 0, 0, 'ZXZ')", "three.js's Euler orders");
+  EXPECT_EQ(read("new THREE.Euler(0.1, 0.2, 0.3)").seq.name(), "XYZ");  EXPECT_ERROR_AT("new THREE.Euler(0, 0, 0, 'zxy')", "ROTATION_THREE_ORDER", 1, 26);
+  EXPECT_EQ(errorOf("new THREE.Euler(0, 0, 0, 'ZXZ')").text(), "ZXZ");
 }
 
 TEST(RotationTextThree, DegToRadMathPiAndSetters) {
@@ -397,8 +433,7 @@ TEST(RotationTextGlm, AngleAxisRadiansAndPi) {
   EXPECT_EQ(r.angle, kPi / 2);
   EXPECT_EQ(read("glm::angleAxis(glm::pi<double>() / 2, glm::normalize(glm::dvec3(0, 0, 2)))")
                 .angle,
-            kPi / 2);
-  EXPECT_ERROR_HAS("glm::angleAxis(1.0, glm::dvec3(0, 0, 0))", "is zero");
+            kPi / 2);  EXPECT_ERROR_AT("glm::angleAxis(1.0, glm::dvec3(0, 0, 0))", "ROTATION_ZERO_AXIS", 1, 21);
 }
 
 // GLM 0.9.9's eulerAngleABC(a, b, c) is Ra(a) Rb(b) Rc(c): intrinsic, angles
@@ -413,8 +448,8 @@ TEST(RotationTextGlm, EveryEulerAngleFunctionIsIntrinsicInTheNamesOrder) {
   }
   EXPECT_EQ(read("glm::yawPitchRoll(0.1, 0.2, 0.3)").seq.name(), "YXZ");
   EXPECT_SAME_ROTATION(read("glm::eulerAngleZY(0.1, 0.2)"), eulerQuat("ZYX", 0.1, 0.2, 0), 1e-15);
-  EXPECT_EQ(read("glm::eulerAngleX(0.5)").kind, Kind::AxisAngle);
-  EXPECT_ERROR_HAS("glm::eulerAngleXYZ(0.1, 0.2)", "expected 3 arguments");
+  EXPECT_EQ(read("glm::eulerAngleX(0.5)").kind, Kind::AxisAngle);  EXPECT_ERROR_AT("glm::eulerAngleXYZ(0.1, 0.2)", "ROTATION_ARGUMENTS", 1, 1);
+  EXPECT_EQ(errorOf("glm::eulerAngleXYZ(0.1, 0.2)").numbers, (std::vector<double>{3, 3, 2}));
 }
 
 TEST(RotationTextGlm, MatrixArgumentsAreColumns) {
@@ -528,36 +563,46 @@ TEST(RotationTextCode, CommentsOfEveryLanguageAreSkipped) {
   EXPECT_EQ(r.quat, Quat(1, 0, 0, 0));
 }
 
-TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {
-  EXPECT_ERROR_HAS("import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])",
-                   "unknown name 'foo' at line 2, column 32");
-  EXPECT_ERROR_HAS("x = 1\nr = R.from_euler('zyx', [1, 2, 3]",
-                   "to close the '(' at line 2, column 17");
-  EXPECT_ERROR_HAS("a = 1\nr = R.from_euler('zyx, [1, 2, 3])",
-                   "the string that starts at line 2, column 18 does not end");
-  EXPECT_ERROR_HAS("/* one\ntwo", "the comment that starts at line 1, column 1 does not end");
-  EXPECT_ERROR_HAS("m = np.array([[1, 0, 0],\n              [0, 1, 0],\n              [0, 0, x]])\n"
-                   "R.from_matrix(m)",
-                   "unknown name 'x' at line 3, column 22");
+TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {  EXPECT_NUMBER_ERROR("import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])", 2, 32,
+                      "unknown name 'foo'");
+  EXPECT_ERROR_AT("x = 1\nr = R.from_euler('zyx', [1, 2, 3]", "ROTATION_UNCLOSED", 2, 34);
+  EXPECT_EQ(errorOf("x = 1\nr = R.from_euler('zyx', [1, 2, 3]").numbers,
+            (std::vector<double>{2, 17, token_rotationSeen::kEnd}));
+  EXPECT_ERROR_AT("a = 1\nr = R.from_euler('zyx, [1, 2, 3])", "ROTATION_UNTERMINATED", 2, 18);
+  EXPECT_ERROR_AT("/* one\ntwo", "ROTATION_UNTERMINATED", 1, 1);
+  EXPECT_NUMBER_ERROR(
+      "m = np.array([[1, 0, 0],\n              [0, 1, 0],\n              [0, 0, x]])\n"
+      "R.from_matrix(m)",
+      3, 22, "unknown name 'x'");
+  EXPECT_ERROR_AT("q = glm::dquat(1, 0, 0, 0) q", "ROTATION_EXPECTED", 1, 28);
 }
 
-TEST(RotationTextCode, TextWithNoRotationSaysWhatWasExpected) {
-  EXPECT_ERROR_HAS("import numpy as np\nprint(1)", "expected a rotation: ZYX:72,45,60");
-  EXPECT_ERROR_HAS("# only a comment", "expected a rotation such as ZYX:72,45,60");
-  EXPECT_ERROR_HAS("", "but the text is empty");
+TEST(RotationTextCode, TextWithNoRotationSaysWhatWasExpected) {  EXPECT_ERROR_AT("import numpy as np\nprint(1)", "ROTATION_UNRECOGNISED", 1, 1);
+  EXPECT_EQ(errorOf("import numpy as np\nprint(1)").text(), "import");
+  EXPECT_ERROR_AT("# only a comment", "ROTATION_EMPTY", 1, 1);
+  EXPECT_EQ(errorOf("# only a comment").numbers[0], 1);  // comments
+  EXPECT_EQ(errorOf(" \n ").numbers[0], 0);
+  EXPECT_ERROR_AT("", "ROTATION_EMPTY", 1, 1);
 }
 
 // ------------------------------------------------------------ hostile input
 
+// A failure is a code with a line and a column, and texts that a page can
+// show: valid UTF-8 that never says NaN or Infinity.
 void expectCleanFailure(std::string_view text) {
   for (AngleUnit unit : {kDegrees, kRadians}) {
     const Result<RotationText> r = parseRotation(text, unit, QuatOrder::Xyzw);
     if (r.ok()) continue;
-    EXPECT_TRUE(isValidUtf8(r.error)) << r.error;
-    EXPECT_TRUE(contains(r.error, "column")) << r.error;
-    std::string lower;
-    for (char c : r.error) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    EXPECT_FALSE(contains(lower, "nan") || contains(lower, "inf")) << r.error;
+    EXPECT_EQ(codeName(r.error.code).rfind("ROTATION_", 0), 0u) << r.error;
+    ASSERT_GE(r.error.count(), 2) << r.error;
+    EXPECT_GE(r.error.number(0), 1) << r.error;
+    EXPECT_GE(r.error.number(1), 1) << r.error;
+    for (const std::string& t : r.error.texts()) {
+      EXPECT_TRUE(isValidUtf8(t)) << t;
+      std::string lower;
+      for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      EXPECT_FALSE(contains(lower, "nan") || contains(lower, "inf")) << t;
+    }
   }
 }
 
@@ -734,8 +779,7 @@ TEST(RotationTextCopyAsCode, EveryStatementOfEverySnippetReadsBack) {
     for (size_t end : statementEnds(s.code)) {
       const std::string part = s.code.substr(0, end);
       const Result<RotationText> r = parseRotation(part, kRadians, QuatOrder::Wxyz);
-      // before the first rotation (imports, #include) there is none to read
-      if (kinds.empty() && !r.ok() && contains(r.error, "expected a rotation")) continue;
+      // before the first rotation (imports, #include) there is none to read      if (kinds.empty() && !r.ok() && r.error.code == Code::ROTATION_UNRECOGNISED) continue;
       ASSERT_TRUE(r.ok()) << s.name << ": " << r.error << "\n" << part;
       kinds.insert(r.value.kind);
       ++statements;
