@@ -58,28 +58,31 @@ TextError errorOf(std::string_view text, AngleUnit unit = kDegrees) {
     e.line = static_cast<int>(r.error.number(0));
     e.column = static_cast<int>(r.error.number(1));
   }
-  for (int i = 2; i < r.error.count(); ++i) e.numbers.push_back(r.error.number(i));
+  for (int i = 2; i < r.error.count(); ++i)
+    e.numbers.push_back(r.error.number(i));
   const auto& t = r.error.texts();
   if (t.size() > 2) e.texts.assign(t.begin() + 2, t.end());
   return e;
 }
 
 // The code and the place of a text's error.
-#define EXPECT_ERROR_AT(text, code_, line_, column_)                    \
-  do {                                                                  \
-    const TextError e_ = errorOf(text);                                 \
-    EXPECT_EQ(e_.code, code_) << "'" << (text) << "'";                  \
-    EXPECT_EQ(e_.line, line_) << "'" << (text) << "': " << e_.code;     \
-    EXPECT_EQ(e_.column, column_) << "'" << (text) << "': " << e_.code; \
+#define EXPECT_ERROR_AT(input, code_, line_, column_)                    \
+  do {                                                                   \
+    const TextError e_ = errorOf(input);                                 \
+    EXPECT_EQ(e_.code, code_) << "'" << (input) << "'";                  \
+    EXPECT_EQ(e_.line, line_) << "'" << (input) << "': " << e_.code;     \
+    EXPECT_EQ(e_.column, column_) << "'" << (input) << "': " << e_.code; \
   } while (0)
 
 // ... and a part of the parser's sentence (ROTATION_NUMBER's detail).
-#define EXPECT_NUMBER_ERROR(text, line_, column_, part)                     \
-  do {                                                                      \
-    EXPECT_ERROR_AT(text, "ROTATION_NUMBER", line_, column_);               \
-    const TextError e_ = errorOf(text);                                     \
-    EXPECT_TRUE(contains(e_.text(), part)) << "'" << (text) << "': " << e_.text(); \
+#define EXPECT_NUMBER_ERROR(input, line_, column_, part)       \
+  do {                                                         \
+    EXPECT_ERROR_AT(input, "ROTATION_NUMBER", line_, column_); \
+    const TextError n_ = errorOf(input);                       \
+    EXPECT_TRUE(contains(n_.text(), part))                     \
+        << "'" << (input) << "': " << n_.text();               \
   } while (0)
+
 // The rotation as a unit quaternion with w >= 0, whatever the form.
 Quat quatOf(const RotationText& r) {
   return analyze(r, *parseEulerSeq("XYZ")).quat;
@@ -117,8 +120,7 @@ TEST(RotationTextLink, ReadsEulerAnglesForEverySequenceInDegrees) {
 
 TEST(RotationTextLink, ReadsAnglesInTheUnitUnlessASuffixSaysOtherwise) {
   EXPECT_EQ(read("ZYX:1,2,3", kRadians).vec, Vec3(1, 2, 3));
-  EXPECT_EQ(read("ZYX:90,pi/2 rad,45deg").vec,
-            Vec3(kPi / 2, kPi / 2, kPi / 4));
+  EXPECT_EQ(read("ZYX:90,pi/2 rad,45deg").vec, Vec3(kPi / 2, kPi / 2, kPi / 4));
   EXPECT_EQ(read("ZYX:pi/2,90\u00B0,0", kRadians).vec,
             Vec3(kPi / 2, kPi / 2, 0));
 }
@@ -167,7 +169,8 @@ TEST(RotationTextLink, AnErrorInsideANumberIsAtItsColumnInTheWholeText) {
   EXPECT_NUMBER_ERROR("ZYX: 72, foo, 60", 1, 10, "unknown name 'foo'");
   // the place where the parser stopped is the message's; another it names
   // (where the '(' opened) is moved to the whole text too
-  EXPECT_NUMBER_ERROR("ZYX:atan2(1,1,0,0", 1, 18, "to close the '(' at column 10");
+  EXPECT_NUMBER_ERROR("ZYX:atan2(1,1,0,0", 1, 18,
+                      "to close the '(' at column 10");
   EXPECT_NUMBER_ERROR("quat:1,0,0,1/0", 1, 13, "division by zero");
 }
 
@@ -183,7 +186,8 @@ TEST(RotationTextLink, QuaternionFollowsTheOrderUnlessTheHeadNamesOne) {
   EXPECT_EQ(read("wxyz:0.5,0.5,-0.5,0.5", kDegrees, QuatOrder::Xyzw).quat, q);
   EXPECT_EQ(read("xyzw:0.5,-0.5,0.5,0.5", kDegrees, QuatOrder::Wxyz).quat, q);
   EXPECT_EQ(read("Quat:[0.5, 0.5, -0.5, 0.5]").kind, Kind::Quat);
-  EXPECT_EQ(read("QUAT: sqrt(2)/2, 0, 0, sqrt(2)/2").quat.w, std::sqrt(2.0) / 2);
+  EXPECT_EQ(read("QUAT: sqrt(2)/2, 0, 0, sqrt(2)/2").quat.w,
+            std::sqrt(2.0) / 2);
 }
 
 TEST(RotationTextLink, QuaternionEntriesArePlainNumbersNotAngles) {
@@ -191,7 +195,8 @@ TEST(RotationTextLink, QuaternionEntriesArePlainNumbersNotAngles) {
   EXPECT_EQ(read("quat:90,0,0,0", kDegrees).quat.w, 90);
 }
 
-TEST(RotationTextLink, AZeroQuaternionOrAxisIsAnError) {  EXPECT_ERROR_AT("quat:0,0,0,0", "ROTATION_ZERO_QUATERNION", 1, 6);
+TEST(RotationTextLink, AZeroQuaternionOrAxisIsAnError) {
+  EXPECT_ERROR_AT("quat:0,0,0,0", "ROTATION_ZERO_QUATERNION", 1, 6);
   EXPECT_ERROR_AT("axis:0,0,0:90", "ROTATION_ZERO_AXIS", 1, 6);
   EXPECT_ERROR_AT("quat:1,0,0", "ROTATION_COUNT", 1, 11);
 }
@@ -204,14 +209,16 @@ TEST(RotationTextLink, RotationVectorComponentsAreAngles) {
 }
 
 TEST(RotationTextLink, AxisAngleTakesAnyVectorFormAndAnAngle) {
-  for (const char* text :
-       {"axis:0,0,1:90", "axis:0 0 1:90", "axis:[0, 0, 1]:90", "axis: 0,0,1 : 90deg"}) {
+  for (const char* text : {"axis:0,0,1:90", "axis:0 0 1:90",
+                           "axis:[0, 0, 1]:90", "axis: 0,0,1 : 90deg"}) {
     const RotationText r = read(text);
     ASSERT_EQ(r.kind, Kind::AxisAngle) << text;
     EXPECT_EQ(r.vec, Vec3(0, 0, 1)) << text;
     EXPECT_EQ(r.angle, kPi / 2) << text;
-  }  EXPECT_ERROR_AT("axis:0,0,1", "ROTATION_EXPECTED", 1, 11);
-  EXPECT_EQ(errorOf("axis:0,0,1").numbers[0], token_rotationExpected::kAxisAngle);
+  }
+  EXPECT_ERROR_AT("axis:0,0,1", "ROTATION_EXPECTED", 1, 11);
+  EXPECT_EQ(errorOf("axis:0,0,1").numbers[0],
+            token_rotationExpected::kAxisAngle);
   EXPECT_ERROR_AT("axis:0,0,1:", "ROTATION_EXPECTED", 1, 12);
 }
 
@@ -223,18 +230,21 @@ TEST(RotationTextLink, MatrixTakesEveryParseMatrixForm) {
     ASSERT_EQ(r.kind, Kind::Matrix) << text;
     EXPECT_EQ(at(r.matrix, 0, 1), -1) << text;
     EXPECT_EQ(at(r.matrix, 1, 0), 1) << text;
-  }  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0", 1, 19, "expected 3 rows, found 2");
+  }
+  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0", 1, 19, "expected 3 rows, found 2");
   EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0;0,0,x", 1, 24, "unknown name 'x'");
 }
 
-TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {  EXPECT_ERROR_AT("euler:1,2,3", "ROTATION_BAD_HEAD", 1, 1);
+TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {
+  EXPECT_ERROR_AT("euler:1,2,3", "ROTATION_BAD_HEAD", 1, 1);
   EXPECT_EQ(errorOf("euler:1,2,3").text(), "euler");
   EXPECT_ERROR_AT(" XY:1,2", "ROTATION_BAD_HEAD", 1, 2);
 }
 
 TEST(RotationTextLink, NonFiniteWordsAreErrorsThatDoNotSayNaN) {
   for (const char* text : {"ZYX:nan,0,0", "quat:inf,0,0,0", "ZYX:1e400,0,0",
-                           "rotvec:Infinity,0,0"}) {    const TextError e = errorOf(text);
+                           "rotvec:Infinity,0,0"}) {
+    const TextError e = errorOf(text);
     EXPECT_EQ(e.code, "ROTATION_NUMBER") << text;
     EXPECT_GE(e.column, 5) << text;
   }
@@ -295,29 +305,37 @@ TEST(RotationTextScipy, NumpySpellingsInsideNumbersAndLists) {
             Vec3(kPi / 2, kPi / 4, 0));
   EXPECT_EQ(read("R.from_euler('zyx', [np.deg2rad(90), math.pi, 2**-1])").vec,
             Vec3(kPi / 2, kPi, 0.5));
-  EXPECT_EQ(read("R.from_euler('zyx', np.array([1, 2, 3]))").vec, Vec3(1, 2, 3));
-  EXPECT_DOUBLE_EQ(read("R.from_quat([0, 0, np.sin(np.pi/4), np.cos(np.pi/4)])").quat.w,
-                   std::sqrt(0.5));
+  EXPECT_EQ(read("R.from_euler('zyx', np.array([1, 2, 3]))").vec,
+            Vec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(
+      read("R.from_quat([0, 0, np.sin(np.pi/4), np.cos(np.pi/4)])").quat.w,
+      std::sqrt(0.5));
 }
 
 TEST(RotationTextScipy, FromQuatIsScalarLastUnlessScalarFirst) {
-  EXPECT_EQ(read("R.from_quat([0.1, 0.2, 0.3, 0.9])").quat, Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("R.from_quat([0.1, 0.2, 0.3, 0.9])").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
   EXPECT_EQ(read("R.from_quat([0.9, 0.1, 0.2, 0.3], scalar_first=True)").quat,
             Quat(0.9, 0.1, 0.2, 0.3));
   // the page's order does not apply to code
-  EXPECT_EQ(read("R.from_quat([0.1, 0.2, 0.3, 0.9])", kDegrees, QuatOrder::Xyzw).quat,
-            Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(
+      read("R.from_quat([0.1, 0.2, 0.3, 0.9])", kDegrees, QuatOrder::Xyzw).quat,
+      Quat(0.9, 0.1, 0.2, 0.3));
 }
 
 TEST(RotationTextScipy, FromMatrixAndFromRotvec) {
-  const RotationText m = read("R.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])");
+  const RotationText m =
+      read("R.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])");
   ASSERT_EQ(m.kind, Kind::Matrix);
   EXPECT_EQ(at(m.matrix, 0, 1), -1);
-  EXPECT_EQ(read("R.from_matrix(np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]]))").kind,
+  EXPECT_EQ(
+      read("R.from_matrix(np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]]))").kind,
+      Kind::Matrix);
+  EXPECT_EQ(read("R.from_dcm([[1, 0, 0], [0, 1, 0], [0, 0, 1]])").kind,
             Kind::Matrix);
-  EXPECT_EQ(read("R.from_dcm([[1, 0, 0], [0, 1, 0], [0, 0, 1]])").kind, Kind::Matrix);
   EXPECT_EQ(read("R.from_rotvec([0, 0, np.pi/2])").vec, Vec3(0, 0, kPi / 2));
-  EXPECT_EQ(read("R.from_rotvec([0, 0, 90], degrees=True)").vec, Vec3(0, 0, kPi / 2));
+  EXPECT_EQ(read("R.from_rotvec([0, 0, 90], degrees=True)").vec,
+            Vec3(0, 0, kPi / 2));
 }
 
 TEST(RotationTextScipy, VariablesAssignedBeforeAreReadWhereTheyAreUsed) {
@@ -340,38 +358,48 @@ TEST(RotationTextScipy, VariablesAssignedBeforeAreReadWhereTheyAreUsed) {
 }
 
 TEST(RotationTextScipy, MethodsKeepOrInvertTheRotation) {
-  EXPECT_EQ(read("R.from_euler('z', 90, degrees=True).as_quat()").kind, Kind::AxisAngle);
+  EXPECT_EQ(read("R.from_euler('z', 90, degrees=True).as_quat()").kind,
+            Kind::AxisAngle);
   const RotationText inv = read("r = R.from_rotvec([0.1, 0.2, 0.3])\nr.inv()");
   EXPECT_EQ(inv.vec, -Vec3(0.1, 0.2, 0.3));
-  const RotationText product =
-      read("a = R.from_euler('x', 30, degrees=True)\n"
-           "b = R.from_rotvec([0.1, 0.2, 0.3])\n"
-           "c = a * b\n");
+  const RotationText product = read(
+      "a = R.from_euler('x', 30, degrees=True)\n"
+      "b = R.from_rotvec([0.1, 0.2, 0.3])\n"
+      "c = a * b\n");
   EXPECT_SAME_ROTATION(product,
                        multiply(axisQuat(Vec3(1, 0, 0), 30 * kDeg),
                                 quatFromRotvec(Vec3(0.1, 0.2, 0.3))),
                        1e-15);
 }
 
-TEST(RotationTextScipy, ErrorsNameTheArgument) {  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2])", "ROTATION_COUNT", 1, 21);
+TEST(RotationTextScipy, ErrorsNameTheArgument) {
+  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2])", "ROTATION_COUNT", 1, 21);
   EXPECT_EQ(errorOf("R.from_euler('zyx', [1, 2])").numbers[2], 2);
   EXPECT_EQ(errorOf("R.from_euler('zyx', [1, 2, 3, 4])").numbers[2], 4);
-  EXPECT_ERROR_AT("R.from_euler('zYx', [1, 2, 3])", "ROTATION_SCIPY_AXES", 1, 14);
+  EXPECT_ERROR_AT("R.from_euler('zYx', [1, 2, 3])", "ROTATION_SCIPY_AXES", 1,
+                  14);
   EXPECT_EQ(errorOf("R.from_euler('zYx', [1, 2, 3])").text(), "zYx");
-  EXPECT_ERROR_AT("R.from_euler('zzx', [1, 2, 3])", "ROTATION_NOT_A_SEQUENCE", 1, 14);
-  EXPECT_ERROR_AT("R.from_quat([0, 0, 0, 0])", "ROTATION_ZERO_QUATERNION", 1, 1);
-  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2, 3], degrees=Maybe)", "ROTATION_EXPECTED", 1, 40);
+  EXPECT_ERROR_AT("R.from_euler('zzx', [1, 2, 3])", "ROTATION_NOT_A_SEQUENCE",
+                  1, 14);
+  EXPECT_ERROR_AT("R.from_quat([0, 0, 0, 0])", "ROTATION_ZERO_QUATERNION", 1,
+                  1);
+  EXPECT_ERROR_AT("R.from_euler('zyx', [1, 2, 3], degrees=Maybe)",
+                  "ROTATION_EXPECTED", 1, 40);
   EXPECT_ERROR_AT("R.from_mrp([0, 0, 1])", "ROTATION_SCIPY_FORM", 1, 1);
   EXPECT_EQ(errorOf("R.from_mrp([0, 0, 1])").text(), "from_mrp");
-  EXPECT_NUMBER_ERROR("R.from_euler('zyx', [1, 2, np.nan])", 1, 28, "not a finite number");
+  EXPECT_NUMBER_ERROR("R.from_euler('zyx', [1, 2, np.nan])", 1, 28,
+                      "not a finite number");
 }
 
 // ------------------------------------------------------------ three.js
 
 TEST(RotationTextThree, QuaternionIsXyzw) {
-  EXPECT_EQ(read("new THREE.Quaternion(0.1, 0.2, 0.3, 0.9)").quat, Quat(0.9, 0.1, 0.2, 0.3));
-  EXPECT_EQ(read("new Quaternion(0.1, 0.2, 0.3, 0.9)", kDegrees, QuatOrder::Wxyz).quat,
+  EXPECT_EQ(read("new THREE.Quaternion(0.1, 0.2, 0.3, 0.9)").quat,
             Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(
+      read("new Quaternion(0.1, 0.2, 0.3, 0.9)", kDegrees, QuatOrder::Wxyz)
+          .quat,
+      Quat(0.9, 0.1, 0.2, 0.3));
   EXPECT_EQ(read("new THREE.Quaternion().set(0.1, 0.2, 0.3, 0.9)").quat,
             Quat(0.9, 0.1, 0.2, 0.3));
 }
@@ -387,12 +415,16 @@ TEST(RotationTextThree, EulerOrderIsIntrinsicAndArgumentsAreByAxis) {
                                          axisQuat(Vec3(1, 0, 0), 0.1)),
                                 axisQuat(Vec3(0, 1, 0), 0.2)),
                        1e-15);
-  EXPECT_EQ(read("new THREE.Euler(0.1, 0.2, 0.3)").seq.name(), "XYZ");  EXPECT_ERROR_AT("new THREE.Euler(0, 0, 0, 'zxy')", "ROTATION_THREE_ORDER", 1, 26);
+  EXPECT_EQ(read("new THREE.Euler(0.1, 0.2, 0.3)").seq.name(), "XYZ");
+  EXPECT_ERROR_AT("new THREE.Euler(0, 0, 0, 'zxy')", "ROTATION_THREE_ORDER", 1,
+                  26);
   EXPECT_EQ(errorOf("new THREE.Euler(0, 0, 0, 'ZXZ')").text(), "ZXZ");
 }
 
 TEST(RotationTextThree, DegToRadMathPiAndSetters) {
-  EXPECT_EQ(read("new THREE.Euler(THREE.MathUtils.degToRad(90), 0, Math.PI / 4, 'XYZ')").vec,
+  EXPECT_EQ(read("new THREE.Euler(THREE.MathUtils.degToRad(90), 0, Math.PI / "
+                 "4, 'XYZ')")
+                .vec,
             Vec3(kPi / 2, 0, kPi / 4));
   const RotationText aa = read(
       "const q = new THREE.Quaternion();\n"
@@ -404,17 +436,23 @@ TEST(RotationTextThree, DegToRadMathPiAndSetters) {
       "const e = new THREE.Euler(0.1, 0.2, 0.3, 'YXZ');\n"
       "const q2 = new THREE.Quaternion().setFromEuler(e);\n");
   EXPECT_EQ(e.seq.name(), "YXZ");
-  EXPECT_EQ(read("new THREE.Matrix3().set(0, -1, 0, 1, 0, 0, 0, 0, 1)").kind, Kind::Matrix);
-  EXPECT_EQ(at(read("new THREE.Matrix3().set(0, -1, 0, 1, 0, 0, 0, 0, 1)").matrix, 0, 1),
-            -1);  // set() is row by row
+  EXPECT_EQ(read("new THREE.Matrix3().set(0, -1, 0, 1, 0, 0, 0, 0, 1)").kind,
+            Kind::Matrix);
+  EXPECT_EQ(
+      at(read("new THREE.Matrix3().set(0, -1, 0, 1, 0, 0, 0, 0, 1)").matrix, 0,
+         1),
+      -1);  // set() is row by row
 }
 
 // ------------------------------------------------------------ GLM
 
 TEST(RotationTextGlm, QuaternionIsWxyzAlsoAsADeclaration) {
-  EXPECT_EQ(read("glm::dquat(0.9, 0.1, 0.2, 0.3)").quat, Quat(0.9, 0.1, 0.2, 0.3));
-  EXPECT_EQ(read("glm::dquat q(0.9, 0.1, 0.2, 0.3);").quat, Quat(0.9, 0.1, 0.2, 0.3));
-  EXPECT_EQ(read("glm::quat q{0.9f, 0.1f, 0.2f, 0.3f};").quat, Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("glm::dquat(0.9, 0.1, 0.2, 0.3)").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("glm::dquat q(0.9, 0.1, 0.2, 0.3);").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("glm::quat q{0.9f, 0.1f, 0.2f, 0.3f};").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
   EXPECT_EQ(read("auto q = glm::dquat(1.0, glm::dvec3(0.0, 0.0, 0.0));").quat,
             Quat(1, 0, 0, 0));
 }
@@ -428,12 +466,16 @@ TEST(RotationTextGlm, QuaternionOfAVectorIsGlmsExtrinsicXyz) {
 }
 
 TEST(RotationTextGlm, AngleAxisRadiansAndPi) {
-  const RotationText r = read("glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 0, 1))");
+  const RotationText r =
+      read("glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 0, 1))");
   ASSERT_EQ(r.kind, Kind::AxisAngle);
   EXPECT_EQ(r.angle, kPi / 2);
-  EXPECT_EQ(read("glm::angleAxis(glm::pi<double>() / 2, glm::normalize(glm::dvec3(0, 0, 2)))")
+  EXPECT_EQ(read("glm::angleAxis(glm::pi<double>() / 2, "
+                 "glm::normalize(glm::dvec3(0, 0, 2)))")
                 .angle,
-            kPi / 2);  EXPECT_ERROR_AT("glm::angleAxis(1.0, glm::dvec3(0, 0, 0))", "ROTATION_ZERO_AXIS", 1, 21);
+            kPi / 2);
+  EXPECT_ERROR_AT("glm::angleAxis(1.0, glm::dvec3(0, 0, 0))",
+                  "ROTATION_ZERO_AXIS", 1, 21);
 }
 
 // GLM 0.9.9's eulerAngleABC(a, b, c) is Ra(a) Rb(b) Rc(c): intrinsic, angles
@@ -447,9 +489,12 @@ TEST(RotationTextGlm, EveryEulerAngleFunctionIsIntrinsicInTheNamesOrder) {
     EXPECT_EQ(r.vec, Vec3(0.1, 0.2, 0.3));
   }
   EXPECT_EQ(read("glm::yawPitchRoll(0.1, 0.2, 0.3)").seq.name(), "YXZ");
-  EXPECT_SAME_ROTATION(read("glm::eulerAngleZY(0.1, 0.2)"), eulerQuat("ZYX", 0.1, 0.2, 0), 1e-15);
-  EXPECT_EQ(read("glm::eulerAngleX(0.5)").kind, Kind::AxisAngle);  EXPECT_ERROR_AT("glm::eulerAngleXYZ(0.1, 0.2)", "ROTATION_ARGUMENTS", 1, 1);
-  EXPECT_EQ(errorOf("glm::eulerAngleXYZ(0.1, 0.2)").numbers, (std::vector<double>{3, 3, 2}));
+  EXPECT_SAME_ROTATION(read("glm::eulerAngleZY(0.1, 0.2)"),
+                       eulerQuat("ZYX", 0.1, 0.2, 0), 1e-15);
+  EXPECT_EQ(read("glm::eulerAngleX(0.5)").kind, Kind::AxisAngle);
+  EXPECT_ERROR_AT("glm::eulerAngleXYZ(0.1, 0.2)", "ROTATION_ARGUMENTS", 1, 1);
+  EXPECT_EQ(errorOf("glm::eulerAngleXYZ(0.1, 0.2)").numbers,
+            (std::vector<double>{3, 3, 2}));
 }
 
 TEST(RotationTextGlm, MatrixArgumentsAreColumns) {
@@ -459,13 +504,15 @@ TEST(RotationTextGlm, MatrixArgumentsAreColumns) {
       "             glm::dvec3(0, 0, 1));");
   ASSERT_EQ(r.kind, Kind::Matrix);
   EXPECT_EQ(at(r.matrix, 0, 1), -1);  // column 1 is (-1, 0, 0)
-  EXPECT_EQ(at(read("glm::dmat3(0, 1, 0, -1, 0, 0, 0, 0, 1)").matrix, 0, 1), -1);
+  EXPECT_EQ(at(read("glm::dmat3(0, 1, 0, -1, 0, 0, 0, 0, 1)").matrix, 0, 1),
+            -1);
   EXPECT_EQ(read("glm::mat3_cast(glm::dquat(1, 0, 0, 0))").kind, Kind::Quat);
 }
 
 TEST(RotationTextGlm, RotateOfTheIdentityIsAnAxisAngle) {
-  const RotationText r =
-      read("glm::mat4 m = glm::rotate(glm::mat4(1.0f), glm::radians(45.0f), glm::vec3(0, 1, 0));");
+  const RotationText r = read(
+      "glm::mat4 m = glm::rotate(glm::mat4(1.0f), glm::radians(45.0f), "
+      "glm::vec3(0, 1, 0));");
   ASSERT_EQ(r.kind, Kind::AxisAngle);
   EXPECT_EQ(r.angle, kPi / 4);
 }
@@ -473,22 +520,27 @@ TEST(RotationTextGlm, RotateOfTheIdentityIsAnAxisAngle) {
 // ------------------------------------------------------------ Eigen
 
 TEST(RotationTextEigen, QuaternionIsWxyz) {
-  EXPECT_EQ(read("Eigen::Quaterniond q(0.9, 0.1, 0.2, 0.3);").quat, Quat(0.9, 0.1, 0.2, 0.3));
-  EXPECT_EQ(read("Quaterniond(0.9, 0.1, 0.2, 0.3)").quat, Quat(0.9, 0.1, 0.2, 0.3));
-  EXPECT_EQ(read("Eigen::Quaternion<double>(0.9, 0.1, 0.2, 0.3)").quat, Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("Eigen::Quaterniond q(0.9, 0.1, 0.2, 0.3);").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("Quaterniond(0.9, 0.1, 0.2, 0.3)").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
+  EXPECT_EQ(read("Eigen::Quaternion<double>(0.9, 0.1, 0.2, 0.3)").quat,
+            Quat(0.9, 0.1, 0.2, 0.3));
 }
 
 TEST(RotationTextEigen, AProductOfThreeAxisRotationsIsIntrinsicEuler) {
   const RotationText r = read(
       "Eigen::Quaterniond q(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ())\n"
       "                   * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY())\n"
-      "                   * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));");
+      "                   * Eigen::AngleAxisd(0.3, "
+      "Eigen::Vector3d::UnitX()));");
   ASSERT_EQ(r.kind, Kind::Euler);
   EXPECT_EQ(r.seq.name(), "ZYX");
   EXPECT_EQ(r.vec, Vec3(0.1, 0.2, 0.3));
   // a negative axis flips the angle; ZXZ is a sequence too
   const RotationText p = read(
-      "AngleAxisd(0.1, Vector3d(0, 0, -1)) * AngleAxisd(0.2, Vector3d::UnitX()) * "
+      "AngleAxisd(0.1, Vector3d(0, 0, -1)) * AngleAxisd(0.2, "
+      "Vector3d::UnitX()) * "
       "AngleAxisd(0.3, Vector3d::UnitZ())");
   EXPECT_EQ(p.seq.name(), "ZXZ");
   EXPECT_EQ(p.vec, Vec3(-0.1, 0.2, 0.3));
@@ -496,15 +548,19 @@ TEST(RotationTextEigen, AProductOfThreeAxisRotationsIsIntrinsicEuler) {
 
 TEST(RotationTextEigen, OtherProductsAreComposed) {
   const RotationText r = read(
-      "AngleAxisd(0.1, Vector3d::UnitZ()) * AngleAxisd(0.2, Vector3d::UnitZ())");
+      "AngleAxisd(0.1, Vector3d::UnitZ()) * AngleAxisd(0.2, "
+      "Vector3d::UnitZ())");
   EXPECT_EQ(r.kind, Kind::Quat);
   EXPECT_SAME_ROTATION(r, axisQuat(Vec3(0, 0, 1), 0.3), 1e-15);
   const RotationText four = read(
-      "AngleAxisd(0.1, Vector3d::UnitZ()) * AngleAxisd(0.2, Vector3d::UnitY()) * "
-      "AngleAxisd(0.3, Vector3d::UnitX()) * AngleAxisd(0.4, Vector3d(1, 1, 0).normalized())");
-  EXPECT_SAME_ROTATION(four,
-                       multiply(eulerQuat("ZYX", 0.1, 0.2, 0.3), axisQuat(Vec3(1, 1, 0), 0.4)),
-                       1e-15);
+      "AngleAxisd(0.1, Vector3d::UnitZ()) * AngleAxisd(0.2, Vector3d::UnitY()) "
+      "* "
+      "AngleAxisd(0.3, Vector3d::UnitX()) * AngleAxisd(0.4, Vector3d(1, 1, "
+      "0).normalized())");
+  EXPECT_SAME_ROTATION(
+      four,
+      multiply(eulerQuat("ZYX", 0.1, 0.2, 0.3), axisQuat(Vec3(1, 1, 0), 0.4)),
+      1e-15);
 }
 
 TEST(RotationTextEigen, CommaInitializerFillsRowsAndMPiReads) {
@@ -515,23 +571,30 @@ TEST(RotationTextEigen, CommaInitializerFillsRowsAndMPiReads) {
       "     0, 0, 1;\n");
   ASSERT_EQ(m.kind, Kind::Matrix);
   EXPECT_EQ(at(m.matrix, 0, 1), -1);
-  EXPECT_EQ(read("Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d(0, 0, 1)).toRotationMatrix()").angle,
+  EXPECT_EQ(read("Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d(0, 0, "
+                 "1)).toRotationMatrix()")
+                .angle,
             kPi / 2);
-  EXPECT_EQ(read("Eigen::AngleAxisd(90.0 * EIGEN_PI / 180, Eigen::Vector3d::UnitZ())").angle,
-            kPi / 2);
-  EXPECT_EQ(read("std::cout << q.coeffs() << std::endl;\nEigen::Quaterniond q(1, 0, 0, 0);").kind,
+  EXPECT_EQ(
+      read("Eigen::AngleAxisd(90.0 * EIGEN_PI / 180, Eigen::Vector3d::UnitZ())")
+          .angle,
+      kPi / 2);
+  EXPECT_EQ(read("std::cout << q.coeffs() << std::endl;\nEigen::Quaterniond "
+                 "q(1, 0, 0, 0);")
+                .kind,
             Kind::Quat);
 }
 
 // ------------------------------------------------------------ matrices
 
 TEST(RotationTextMatrix, APastedBlockIsAMatrix) {
-  for (const char* text :
-       {"[[0, -1, 0], [1, 0, 0], [0, 0, 1]]", "[0 -1 0; 1 0 0; 0 0 1]",
-        "0 -1 0\n1 0 0\n0 0 1\n", "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n"
-                                  "       [ 0.,  0.,  1.]])",
-        "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "R = [0 -1 0; 1 0 0; 0 0 1];",
-        "[[0. -1.  0.]\n [1.  0.  0.]\n [0.  0.  1.]]"}) {
+  for (const char* text : {"[[0, -1, 0], [1, 0, 0], [0, 0, 1]]",
+                           "[0 -1 0; 1 0 0; 0 0 1]", "0 -1 0\n1 0 0\n0 0 1\n",
+                           "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n"
+                           "       [ 0.,  0.,  1.]])",
+                           "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])",
+                           "R = [0 -1 0; 1 0 0; 0 0 1];",
+                           "[[0. -1.  0.]\n [1.  0.  0.]\n [0.  0.  1.]]"}) {
     const RotationText r = read(text);
     ASSERT_EQ(r.kind, Kind::Matrix) << text;
     EXPECT_EQ(at(r.matrix, 0, 1), -1) << text;
@@ -559,25 +622,33 @@ TEST(RotationTextCode, CommentsOfEveryLanguageAreSkipped) {
   const RotationText r = read(
       "// three.js \u56db\u5143\u6570 (x, y, z, w)\n"
       "/* new THREE.Quaternion(1, 0, 0, 0)\n   spans lines */\n"
-      "const q = new THREE.Quaternion(0, 0, 0, 1); # not this: new THREE.Quaternion(1,0,0,0)\n");
+      "const q = new THREE.Quaternion(0, 0, 0, 1); # not this: new "
+      "THREE.Quaternion(1,0,0,0)\n");
   EXPECT_EQ(r.quat, Quat(1, 0, 0, 0));
 }
 
-TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {  EXPECT_NUMBER_ERROR("import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])", 2, 32,
-                      "unknown name 'foo'");
-  EXPECT_ERROR_AT("x = 1\nr = R.from_euler('zyx', [1, 2, 3]", "ROTATION_UNCLOSED", 2, 34);
+TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {
+  EXPECT_NUMBER_ERROR(
+      "import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])", 2, 32,
+      "unknown name 'foo'");
+  EXPECT_ERROR_AT("x = 1\nr = R.from_euler('zyx', [1, 2, 3]",
+                  "ROTATION_UNCLOSED", 2, 34);
   EXPECT_EQ(errorOf("x = 1\nr = R.from_euler('zyx', [1, 2, 3]").numbers,
             (std::vector<double>{2, 17, token_rotationSeen::kEnd}));
-  EXPECT_ERROR_AT("a = 1\nr = R.from_euler('zyx, [1, 2, 3])", "ROTATION_UNTERMINATED", 2, 18);
+  EXPECT_ERROR_AT("a = 1\nr = R.from_euler('zyx, [1, 2, 3])",
+                  "ROTATION_UNTERMINATED", 2, 18);
   EXPECT_ERROR_AT("/* one\ntwo", "ROTATION_UNTERMINATED", 1, 1);
   EXPECT_NUMBER_ERROR(
-      "m = np.array([[1, 0, 0],\n              [0, 1, 0],\n              [0, 0, x]])\n"
+      "m = np.array([[1, 0, 0],\n              [0, 1, 0],\n              [0, "
+      "0, x]])\n"
       "R.from_matrix(m)",
       3, 22, "unknown name 'x'");
   EXPECT_ERROR_AT("q = glm::dquat(1, 0, 0, 0) q", "ROTATION_EXPECTED", 1, 28);
 }
 
-TEST(RotationTextCode, TextWithNoRotationSaysWhatWasExpected) {  EXPECT_ERROR_AT("import numpy as np\nprint(1)", "ROTATION_UNRECOGNISED", 1, 1);
+TEST(RotationTextCode, TextWithNoRotationSaysWhatWasExpected) {
+  EXPECT_ERROR_AT("import numpy as np\nprint(1)", "ROTATION_UNRECOGNISED", 1,
+                  1);
   EXPECT_EQ(errorOf("import numpy as np\nprint(1)").text(), "import");
   EXPECT_ERROR_AT("# only a comment", "ROTATION_EMPTY", 1, 1);
   EXPECT_EQ(errorOf("# only a comment").numbers[0], 1);  // comments
@@ -600,7 +671,8 @@ void expectCleanFailure(std::string_view text) {
     for (const std::string& t : r.error.texts()) {
       EXPECT_TRUE(isValidUtf8(t)) << t;
       std::string lower;
-      for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      for (char c : t)
+        lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       EXPECT_FALSE(contains(lower, "nan") || contains(lower, "inf")) << t;
     }
   }
@@ -608,17 +680,20 @@ void expectCleanFailure(std::string_view text) {
 
 TEST(RotationTextHostile, UnbalancedQuotesAndBracketsFailCleanly) {
   for (const char* text :
-       {"R.from_euler('zyx", "R.from_euler(\"zyx', [1,2,3])", "R.from_euler('zyx', [1, 2, 3]",
-        "R.from_euler('zyx', [1, 2, 3]))", "ZYX:(1,2,3", "ZYX:1),2,3", "]]]", "((((", "'''",
-        "new THREE.Quaternion(", "glm::dquat q(1, 0, 0, 0", "Eigen::Matrix3d m;\nm << 1, 0"}) {
+       {"R.from_euler('zyx", "R.from_euler(\"zyx', [1,2,3])",
+        "R.from_euler('zyx', [1, 2, 3]", "R.from_euler('zyx', [1, 2, 3]))",
+        "ZYX:(1,2,3", "ZYX:1),2,3", "]]]", "((((", "'''",
+        "new THREE.Quaternion(", "glm::dquat q(1, 0, 0, 0",
+        "Eigen::Matrix3d m;\nm << 1, 0"}) {
     EXPECT_FALSE(parseRotation(text, kDegrees, QuatOrder::Wxyz).ok()) << text;
     expectCleanFailure(text);
   }
 }
 
 TEST(RotationTextHostile, DeepNestingIsAnErrorNotACrash) {
-  for (const std::string& open : {std::string("("), std::string("["),
-                                  std::string("R.from_matrix("), std::string("glm::radians(")}) {
+  for (const std::string& open :
+       {std::string("("), std::string("["), std::string("R.from_matrix("),
+        std::string("glm::radians(")}) {
     std::string text;
     for (int i = 0; i < 100000; ++i) text += open;
     text += "1";
@@ -635,7 +710,8 @@ TEST(RotationTextHostile, DeepNestingIsAnErrorNotACrash) {
 TEST(RotationTextHostile, InvalidUtf8AndControlCharactersFailCleanly) {
   for (const std::string& text :
        {std::string("ZYX:\xff,0,0"), std::string("\xc3(R.from_quat([0,0,0,1])"),
-        std::string("quat:1,0,0,\xe2\x88"), std::string("R.from_euler('\xff\xfe', [1,2,3])"),
+        std::string("quat:1,0,0,\xe2\x88"),
+        std::string("R.from_euler('\xff\xfe', [1,2,3])"),
         std::string("ZYX:1\0,2,3", 10), std::string("\x01\x02\x03")}) {
     expectCleanFailure(text);
   }
@@ -643,7 +719,8 @@ TEST(RotationTextHostile, InvalidUtf8AndControlCharactersFailCleanly) {
 
 TEST(RotationTextHostile, HugeTextsAreReadInLinearTime) {
   std::string statements;
-  for (int i = 0; i < 20000; ++i) statements += "a" + std::to_string(i) + " = [1, 2, 3]\n";
+  for (int i = 0; i < 20000; ++i)
+    statements += "a" + std::to_string(i) + " = [1, 2, 3]\n";
   statements += "r = R.from_euler('zyx', a19999)\n";
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(read(statements).vec, Vec3(1, 2, 3));
@@ -656,13 +733,17 @@ TEST(RotationTextHostile, HugeTextsAreReadInLinearTime) {
     chain += "v" + std::to_string(i) + " = v" + std::to_string(i - 1) + "\n";
   chain += "R.from_euler('z', v999)";
   expectCleanFailure(chain);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5);
+  EXPECT_LT(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count(),
+      5);
 }
 
 TEST(RotationTextHostile, NonFiniteWordsInCodeAreErrors) {
-  for (const char* text : {"R.from_quat([np.nan, 0, 0, 1])", "R.from_euler('z', np.inf)",
-                           "new THREE.Quaternion(NaN, 0, 0, 1)", "glm::dquat(Infinity, 0, 0, 1)",
-                           "R.from_euler('z', 1e308 * 10)", "R.from_rotvec([inf, 0, 0])"}) {
+  for (const char* text :
+       {"R.from_quat([np.nan, 0, 0, 1])", "R.from_euler('z', np.inf)",
+        "new THREE.Quaternion(NaN, 0, 0, 1)", "glm::dquat(Infinity, 0, 0, 1)",
+        "R.from_euler('z', 1e308 * 10)", "R.from_rotvec([inf, 0, 0])"}) {
     EXPECT_FALSE(parseRotation(text, kDegrees, QuatOrder::Wxyz).ok()) << text;
     expectCleanFailure(text);
   }
@@ -694,7 +775,8 @@ std::vector<std::string> splitAt(const std::string& s, const std::string& sep) {
 
 std::vector<Snippet> readSnippets() {
   const std::string here = __FILE__;
-  const std::string file = here.substr(0, here.rfind('/')) + "/data/codegen_snippets.txt";
+  const std::string file =
+      here.substr(0, here.rfind('/')) + "/data/codegen_snippets.txt";
   std::ifstream in(file);
   EXPECT_TRUE(in.good()) << file;
   std::vector<Snippet> out;
@@ -729,7 +811,8 @@ std::vector<Snippet> readSnippets() {
 // What a statement of each kind stands for: the Euler angles as printed, or
 // the quaternion (a matrix is the quaternion's, to rounding).
 Quat expected(const Snippet& s, Kind kind) {
-  if (kind == Kind::Euler) return quatFromEuler(*parseEulerSeq(s.eulerSeq), s.euler);
+  if (kind == Kind::Euler)
+    return quatFromEuler(*parseEulerSeq(s.eulerSeq), s.euler);
   return s.quat;
 }
 
@@ -745,9 +828,13 @@ std::vector<size_t> statementEnds(const std::string& code) {
     offset += lines[i].size() + 1;
     const std::string& l = lines[i];
     const bool closes = !l.empty() && (l.back() == ';' || l.back() == ')');
-    const size_t next = i + 1 < lines.size() ? lines[i + 1].find_first_not_of(' ') : std::string::npos;
-    const bool continued = next != std::string::npos && lines[i + 1][next] == '*';
-    if (closes && !continued && l[0] != '#' && l.rfind("//", 0) != 0) ends.push_back(offset);
+    const size_t next = i + 1 < lines.size()
+                            ? lines[i + 1].find_first_not_of(' ')
+                            : std::string::npos;
+    const bool continued =
+        next != std::string::npos && lines[i + 1][next] == '*';
+    if (closes && !continued && l[0] != '#' && l.rfind("//", 0) != 0)
+      ends.push_back(offset);
   }
   return ends;
 }
@@ -757,7 +844,8 @@ TEST(RotationTextCopyAsCode, EverySnippetReadsBackAsItsRotation) {
   ASSERT_EQ(snippets.size(), 24u * 4 * 2 * 4);
   int failures = 0;
   for (const Snippet& s : snippets) {
-    const Result<RotationText> r = parseRotation(s.code, kDegrees, QuatOrder::Xyzw);
+    const Result<RotationText> r =
+        parseRotation(s.code, kDegrees, QuatOrder::Xyzw);
     if (!r.ok()) {
       ADD_FAILURE() << s.name << ": " << r.error << "\n" << s.code;
       if (++failures > 5) return;
@@ -778,15 +866,21 @@ TEST(RotationTextCopyAsCode, EveryStatementOfEverySnippetReadsBack) {
     std::set<Kind> kinds;
     for (size_t end : statementEnds(s.code)) {
       const std::string part = s.code.substr(0, end);
-      const Result<RotationText> r = parseRotation(part, kRadians, QuatOrder::Wxyz);
-      // before the first rotation (imports, #include) there is none to read      if (kinds.empty() && !r.ok() && r.error.code == Code::ROTATION_UNRECOGNISED) continue;
+      const Result<RotationText> r =
+          parseRotation(part, kRadians, QuatOrder::Wxyz);
+      // before the first rotation (imports, #include) there is none to read
+      if (kinds.empty() && !r.ok() &&
+          r.error.code == Code::ROTATION_UNRECOGNISED)
+        continue;
       ASSERT_TRUE(r.ok()) << s.name << ": " << r.error << "\n" << part;
       kinds.insert(r.value.kind);
       ++statements;
       EXPECT_LE(quatDistance(quatOf(r.value), expected(s, r.value.kind)), 1e-12)
-          << s.name << "\n" << part;
+          << s.name << "\n"
+          << part;
     }
-    const bool proper = s.seq[0] == s.seq[2] || s.seq[0] == s.seq[2] + ('a' - 'A') ||
+    const bool proper = s.seq[0] == s.seq[2] ||
+                        s.seq[0] == s.seq[2] + ('a' - 'A') ||
                         s.seq[0] + ('a' - 'A') == s.seq[2];
     std::set<Kind> want = {Kind::Quat, Kind::Euler};
     if (s.library == "glm" || s.library == "eigen") want.insert(Kind::Matrix);
