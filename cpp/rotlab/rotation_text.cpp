@@ -1177,6 +1177,11 @@ Got Reader::statement(Range r) {
   if (toks_[i].kind == K::Name) {
     if (isPunct(i + 1, "=")) return assignment(tokText(i), Range{i + 2, r.end});
     if (isPunct(i + 1, "<<")) return commaInitializer(i, Range{i + 2, r.end});
+    // Python's annotated assignment, r: Rotation = ...
+    if (isPunct(i + 1, ":"))
+      for (size_t j = i + 2; j < r.end && toks_[j].kind == K::Name; ++j)
+        if (isPunct(j + 1, "="))
+          return assignment(tokText(i), Range{j + 2, r.end});
     const size_t name = skipTemplate(i + 1, r.end);
     if (name < r.end && toks_[name].kind == K::Name && tokText(i) != "new") {
       const Got g = declaration(Range{i, r.end}, name);

@@ -618,6 +618,11 @@ TEST(RotationTextCode, TheLastStatementThatMakesARotationWins) {
   EXPECT_EQ(r.kind, Kind::Quat);
 }
 
+TEST(RotationTextCode, PythonTypeAnnotationsAreAssignments) {
+  EXPECT_EQ(read("rotation: Rotation = R.identity()\nrotation.as_quat()").quat,
+            Quat(1, 0, 0, 0));
+}
+
 TEST(RotationTextCode, CommentsOfEveryLanguageAreSkipped) {
   const RotationText r = read(
       "// three.js \u56db\u5143\u6570 (x, y, z, w)\n"
