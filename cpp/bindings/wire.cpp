@@ -5,12 +5,11 @@
 #include <cstdlib>
 
 #include "api/batch.hpp"
-#include "api/check.hpp"
-#include "rotlab/quaternion.hpp"
 
 namespace wire {
 
 double io[kIoSize];
+std::vector<char> textArena(256);
 std::vector<double> list;
 
 const std::string_view kSequences[24] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX",
@@ -59,7 +58,7 @@ int fail(const rotlab::Message& error) {
   double* p = io;
   *p++ = static_cast<double>(error.code);
   *p++ = error.count();
-  for (int i = 0; i < error.count(); ++i) *p++ = error.number(i);
+  for (int i = 0; i < error.count(); ++i) *p++ = error.number(i) + 0.0;  // no -0 in params either
   *p++ = static_cast<double>(failureTexts.size());
   for (const auto& t : failureTexts) {
     *p++ = static_cast<double>(reinterpret_cast<std::uintptr_t>(t.data()));
@@ -75,10 +74,10 @@ extern "C" {
 // Where io starts (a byte address).
 EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_io() { return reinterpret_cast<std::uintptr_t>(wire::io); }
 
-// Room for n bytes of text arguments, at the address returned (moved when it
-// grows, so js/wire.cjs asks before each call that writes text).
+// Room for n bytes of text arguments, at the address returned: it moves
+// when it grows (keeping what is written), so the arguments give offsets.
 EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_textArena(double n) {
-  static std::vector<char> arena(256);
+  auto& arena = wire::textArena;
   if (n > static_cast<double>(arena.size())) {
     if (!(n <= 1 << 30)) return 0;
     arena.resize(static_cast<std::size_t>(n));
@@ -88,12 +87,3 @@ EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_textArena(double n) {
 
 }  // extern "C"
 
-extern "C" EMSCRIPTEN_KEEPALIVE int rl_experimentMultiply() {
-  wire::Reader in;
-  const auto a = in.quat();
-  const auto b = in.quat();
-  if (!rotlab::api::finite4(a.w, a.x, a.y, a.z) || !rotlab::api::finite4(b.w, b.x, b.y, b.z)) return 1;
-  wire::Writer w;
-  w.put(rotlab::multiply(a, b));
-  return 0;
-}
