@@ -40,6 +40,7 @@ add_library(rotlab_core STATIC
   cpp/rotlab/axis_angle.cpp
   cpp/rotlab/interpolation.cpp
   cpp/rotlab/parse.cpp
+  cpp/rotlab/rotation_text.cpp
   cpp/rotlab/analysis.cpp
   cpp/rotlab/lie.cpp
   cpp/rotlab/lecture.cpp
@@ -102,5 +103,10 @@ if(ROTLAB_FUZZ)
   target_link_libraries(parse_fuzzer PRIVATE rotlab_core)
   target_compile_options(parse_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  # parseRotation (cpp/rotlab/rotation_text.hpp), with its own invariants
+  add_executable(rotation_text_fuzzer cpp/fuzz/rotation_text_fuzzer.cpp)
+  target_link_libraries(rotation_text_fuzzer PRIVATE rotlab_core)
+  target_compile_options(rotation_text_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(rotation_text_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_compile_options(rotlab_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
 endif()
