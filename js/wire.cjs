@@ -219,6 +219,17 @@ function makeWire(core) {
       }
       return out;
     },
+    // parseRotation's result: analyze's input object (wire::put of a
+    // RotationInput: tag, 9 numbers, sequence).
+    rotationInput(at) {
+      const kind = INPUT_KINDS[f[at]];
+      const n = Array.from(f.subarray(at + 1, at + 10));
+      if (kind === 'matrix') return { matrix: [n.slice(0, 3), n.slice(3, 6), n.slice(6, 9)] };
+      if (kind === 'quat') return { quat: { w: n[0], x: n[1], y: n[2], z: n[3] } };
+      if (kind === 'euler') return { euler: { seq: SEQ_NAMES[f[at + 10]], angles: n.slice(0, 3) } };
+      if (kind === 'axisAngle') return { axisAngle: { axis: n.slice(0, 3), angle: n[3] } };
+      return { rotvec: n.slice(0, 3) };
+    },
     list(address, n, stride, read) {
       const out = new Array(n);
       for (let i = 0, p = address / 8; i < n; i++, p += stride) out[i] = read(w, f, p);

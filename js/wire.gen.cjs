@@ -471,6 +471,16 @@ function bindFunctions(w, x, B) {
     const $v = w.view();
     return $v[B];
   },
+  parseRotation(text, options = undefined) {
+    w.begin();
+    const options$ = w.options("parseRotation", "options", options);
+    w.text(B + 0, "parseRotation", "text", text);
+    w.choice(B + 2, UNITS_INDEX, "parseRotation", "options.unit", (options$.unit === undefined ? "deg" : options$.unit));
+    w.choice(B + 5, ORDERS_INDEX, "parseRotation", "options.order", (options$.order === undefined ? "wxyz" : options$.order));
+    if (x._rl_parseRotation() !== 0) throw w.failure("parseRotation");
+    const $v = w.view();
+    return w.rotationInput(B);
+  },
   analyze(input, options = undefined) {
     w.begin();
     const options$ = w.options("analyze", "options", options);

@@ -210,6 +210,8 @@ export interface WireFunctions {
   parseMatrix(text: string, options?: { unit?: AngleUnit }): Mat3;
   /** unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians. */
   parseAngle(text: string, unit: AngleUnit): number;
+  /** The link notation (ZYX:72,45,60, quat:w,x,y,z, rotvec:, axis:x,y,z:angle, matrix:) or pasted scipy, three.js, GLM, Eigen, numpy or MATLAB code, as the input of analyze (angles in radians); unit is the unit of the link notation's angles, order its quaternion's; code follows its own language's. */
+  parseRotation(text: string, options?: { unit?: AngleUnit; order?: 'wxyz' | 'xyzw' }): AnalysisInput;
   /** options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2). */
   analyze(input: AnalysisInput, options?: { seq?: Seq; digits?: number }): WireAnalysis;
 }

@@ -211,7 +211,7 @@ function structs() {
 
 // Numbers a result kind takes in io (warnings: only where they start).
 function resultSlots(kind) {
-  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0, curve: 2 };
+  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0, curve: 2, rotationInput: 11 };
   if (kind in fixed) return fixed[kind];
   const s = schema.structs[kind];
   if (!s) throw new Error(`unknown result kind ${kind}`);
@@ -286,6 +286,8 @@ function jsRead(kind, at, r = 'r') {
       return `SEQUENCES[${r}[${at}]]`;
     case 'warnings':
       return `w.warnings(${at})`;
+    case 'rotationInput':
+      return `w.rotationInput(${at})`;
     case 'curve':
       return `w.list(${r}[${at}], ${r}[${at} + 1], ${resultSlots('curveSample')}, read_curveSample)`;
     default:
@@ -400,6 +402,7 @@ const pascal = (s) => s[0].toUpperCase() + s.slice(1);
 const tsStructName = (s) => `Wire${pascal(s)}`;
 function tsResult(kind) {
   if (kind === 'warnings') return 'Message[]';
+  if (kind === 'rotationInput') return 'AnalysisInput';
   if (kind === 'curve') return `${tsStructName('curveSample')}[]`;
   return TS_ARG[kind] || tsStructName(kind);
 }

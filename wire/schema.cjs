@@ -26,7 +26,8 @@
 // kind is an object is an options object ({} when left out) whose fields
 // are [kind, default] (no default: optional, the core gets its own default).
 //
-// Result kinds: num, bool, vec3, quat, mat3, a struct of `structs` (C++
+// Result kinds: num, bool, vec3, quat, mat3, rotationInput (what analyze
+// takes, as parseRotation returns it), a struct of `structs` (C++
 // members of the same names unless `cpp` says how to write one), `warnings`
 // (a list of messages, see wire/codes), `curve` (a list of `curveSample`).
 // A field kind ending in '?' is left out of the object when the core says
@@ -174,6 +175,11 @@ module.exports = {
     parseMatrix: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'mat3' },
     parseAngle: { doc: 'unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians.', args: [['text', 'text'], ['unit', 'unit']], result: 'num' },
 
+    parseRotation: {
+      doc: "The link notation (ZYX:72,45,60, quat:w,x,y,z, rotvec:, axis:x,y,z:angle, matrix:) or pasted scipy, three.js, GLM, Eigen, numpy or MATLAB code, as the input of analyze (angles in radians); unit is the unit of the link notation's angles, order its quaternion's; code follows its own language's.",
+      args: [['text', 'text'], ['options', { unit: ['unit', 'deg'], order: ['order', 'wxyz'] }]],
+      result: 'rotationInput',
+    },
     analyze: { doc: 'options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2).',
       args: [['input', 'input'], ['options', { seq: ['seq', 'XYZ'], digits: ['num'] }]],
       result: 'analysis',

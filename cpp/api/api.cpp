@@ -6,6 +6,7 @@
 #include "rotlab/lie.hpp"
 #include "rotlab/parse.hpp"
 #include "rotlab/quaternion.hpp"
+#include "rotlab/rotation_text.hpp"
 #include "rotlab/vector.hpp"
 
 namespace rotlab::api {
@@ -221,6 +222,15 @@ Result<double> parseAngle(std::string_view text, std::string_view unit) {
   const auto u = c.unit(unit, "unit");
   if (!c.ok()) return c.failure<double>();
   return named("parseAngle", "text", rl::parseAngle(text, *u));
+}
+
+Result<RotationInput> parseRotation(std::string_view text, std::string_view unit, std::string_view order) {
+  Check c("parseRotation");
+  const auto u = c.unit(unit, "options.unit");
+  if (c.ok() && order != "wxyz" && order != "xyzw") c.fail(msg::unknownOrder("parseRotation", "options.order", order));
+  if (!c.ok()) return c.failure<RotationInput>();
+  const QuatOrder o = order == "wxyz" ? QuatOrder::Wxyz : QuatOrder::Xyzw;
+  return named("parseRotation", "text", rl::parseRotation(text, *u, o));
 }
 
 Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::string_view report,

@@ -58,6 +58,12 @@ Result<Vec3> parseVector(std::string_view text, std::string_view unit = "rad");
 Result<Mat3> parseMatrix(std::string_view text, std::string_view unit = "rad");
 Result<double> parseAngle(std::string_view text, std::string_view unit);
 
+// Rotation text (contract v1.2): the link notation or pasted code, as the
+// input of analyze. unit 'deg' or 'rad' (angles in the text), order 'wxyz'
+// or 'xyzw' (a quaternion in the link notation).
+Result<RotationInput> parseRotation(std::string_view text, std::string_view unit = "deg",
+                                    std::string_view order = "wxyz");
+
 // input.kind says which form was given; the other fields of RotationInput are
 // ignored. seq is the input's Euler sequence (Euler input only), report the
 // sequence of the Euler angles to report.

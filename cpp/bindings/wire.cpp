@@ -49,6 +49,25 @@ void put(Writer& w, const std::vector<rotlab::Message>& messages) {
   }
 }
 
+void put(Writer& w, const rotlab::RotationInput& in) {
+  using Kind = rotlab::RotationInput::Kind;
+  w.put(static_cast<double>(static_cast<int>(in.kind)));
+  double numbers[9] = {};
+  switch (in.kind) {
+    case Kind::Matrix:
+      for (int i = 0; i < 9; ++i) numbers[i] = rotlab::at(in.matrix, i / 3, i % 3);
+      break;
+    case Kind::Quat:
+      numbers[0] = in.quat.w, numbers[1] = in.quat.x, numbers[2] = in.quat.y, numbers[3] = in.quat.z;
+      break;
+    default:
+      numbers[0] = in.vec.x, numbers[1] = in.vec.y, numbers[2] = in.vec.z, numbers[3] = in.angle;
+      break;
+  }
+  for (double x : numbers) w.put(x);
+  w.put(in.seq);
+}
+
 namespace {
 std::vector<std::string> failureTexts;
 }

@@ -309,6 +309,13 @@ EMSCRIPTEN_KEEPALIVE int rl_parseAngle() {
   const auto a1 = in.choice(wire::kUnits);
   return wire::finish(rotlab::api::parseAngle(a0, a1));
 }
+EMSCRIPTEN_KEEPALIVE int rl_parseRotation() {
+  wire::Reader in;
+  const auto a0 = in.text();
+  const auto a1 = in.choice(wire::kUnits);
+  const auto a2 = in.choice(wire::kOrders);
+  return wire::finish(rotlab::api::parseRotation(a0, a1, a2));
+}
 EMSCRIPTEN_KEEPALIVE int rl_analyze() {
   wire::Reader in;
   const auto a0 = in.input();

@@ -137,6 +137,9 @@ void put(Writer& w, const T& value) {
 }
 // A count, then each message: code, how many numbers, the numbers.
 void put(Writer& w, const std::vector<rotlab::Message>& messages);
+// parseRotation's result, in the layout of analyze's input (Reader::input):
+// the tag, 9 numbers, the Euler sequence's number.
+void put(Writer& w, const rotlab::RotationInput& in);
 // A list of any length (interpolationCurve): written elsewhere, io gets
 // where it starts and how many items it has.
 template <typename T>

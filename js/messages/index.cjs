@@ -11,6 +11,7 @@ const SUBJECTS = {
   playground: require('./playground.cjs'),
   text: require('./text.cjs'),
   batch: require('./batch.cjs'),
+  'rotation-text': require('./rotation-text.cjs'),
 };
 
 const LANGUAGES = ['en', 'zh'];

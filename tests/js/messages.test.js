@@ -553,9 +553,6 @@ describe('(b) every message the core produced renders in each language', () => {
 
 // Codes of wire/codes that no call above can produce yet, with the reason.
 const NOT_PRODUCED = {
-  // parseRotation (contract v1.2) is the only function with an `order`
-  // option, and it is not on rl yet.
-  UNKNOWN_ORDER: 'no function takes an order until parseRotation lands',
 };
 
 describe('(c) the core produces every code of wire/codes', () => {
