@@ -40,6 +40,19 @@ function wrongType(fn, argument, expected, v) {
   return rotlabError('WRONG_TYPE', { function: fn, argument, expected, received: what, length });
 }
 
+const allNumbers = (r) => typeof r[0] === 'number' && typeof r[1] === 'number' && typeof r[2] === 'number';
+
+// Which row or entry of a matrix is not what it should be.
+function badMatrix(fn, argument, m) {
+  for (let i = 0; i < 3; i++) {
+    const row = m[i];
+    if (!isList(row, 3)) throw wrongType(fn, `${argument}[${i}]`, 'row', row);
+    for (let j = 0; j < 3; j++)
+      if (typeof row[j] !== 'number') throw wrongType(fn, `${argument}[${i}][${j}]`, 'number', row[j]);
+  }
+  throw new Error('unreachable');
+}
+
 const isList = (v, n) =>
   (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
 
@@ -165,11 +178,19 @@ function makeWire(core) {
     },
     mat3(at, fn, argument, m) {
       if (!isList(m, 3)) throw wrongType(fn, argument, 'matrix', m);
-      for (let i = 0; i < 3; i++) {
-        const row = m[i];
-        if (!isList(row, 3)) throw wrongType(fn, `${argument}[${i}]`, 'row', row);
-        w.vec3(at + 3 * i, fn, `${argument}[${i}]`, row);
-      }
+      const r0 = m[0], r1 = m[1], r2 = m[2];
+      // The rows' names are made only for a message, not on every call.
+      if (!isList(r0, 3) || !isList(r1, 3) || !isList(r2, 3) || !allNumbers(r0) || !allNumbers(r1) || !allNumbers(r2))
+        return badMatrix(fn, argument, m);
+      f[at] = r0[0];
+      f[at + 1] = r0[1];
+      f[at + 2] = r0[2];
+      f[at + 3] = r1[0];
+      f[at + 4] = r1[1];
+      f[at + 5] = r1[2];
+      f[at + 6] = r2[0];
+      f[at + 7] = r2[1];
+      f[at + 8] = r2[2];
     },
     // A name of a list: its wire number, or -1 and the string for the core
     // to say what is wrong with it.

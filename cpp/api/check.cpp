@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "rotlab/kernels.hpp"
 #include "rotlab/quaternion.hpp"
 #include "rotlab/vector.hpp"
 
@@ -58,6 +59,15 @@ Check& Check::direction(const Vec3& v, const char* name) {
 Check& Check::rotation(const Mat3& m, const char* name) {
   finite(m, name);
   if (!ok()) return *this;
+  // Clearly a rotation: ‖mᵀm − I‖² a little below the tolerance squared (so
+  // that the square root checkMatrix takes cannot round across it) and
+  // det > 0, by the same kernels as checkMatrix. Only what is near the
+  // border or fails pays for the whole check.
+  double e[9], g[6];
+  kernel::toRowMajor(m, e);
+  kernel::gram(e, g);
+  constexpr double kClearly = kRotationTolerance * kRotationTolerance * (1 - 1e-9);
+  if (kernel::squaredDistanceFromIdentity(g) <= kClearly && kernel::det(e) > 0) return *this;
   const MatrixCheck c = checkMatrix(m);
   if (!(c.orthogonalityError <= kRotationTolerance) || !(c.determinant > 0))
     fail(msg::notARotation(function_, name, c.orthogonalityError, kRotationTolerance, c.determinant));
