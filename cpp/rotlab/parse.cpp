@@ -1,9 +1,13 @@
 #include "parse.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+
+#include "doubledouble.hpp"
 
 namespace rotlab {
 
@@ -76,14 +80,14 @@ size_t lineBreakAt(std::string_view s, size_t i) {
   return s[i] == '\n' ? 1 : 0;
 }
 
+char lower(char c) {
+  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    const auto lower = [](char c) {
-      return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-    };
+  for (size_t i = 0; i < a.size(); ++i)
     if (lower(a[i]) != lower(b[i])) return false;
-  }
   return true;
 }
 
@@ -135,14 +139,27 @@ struct Token {
 class Lexer {
  public:
   explicit Lexer(std::string_view text) : text_(text) {}
-  Token next();
+  // Reads the next token into t (in place: the parser's hot loop).
+  void next(Token& t);
+  Token next() {
+    Token t;
+    next(t);
+    return t;
+  }
 
  private:
   char byteAt(size_t ahead) const {
     const size_t i = offset_ + ahead;
     return i < text_.size() ? text_[i] : '\0';
   }
-  size_t spaceLength() const;
+  // White space at the offset: its length in bytes, or 0. ASCII inline.
+  size_t spaceLength() const {
+    if (offset_ >= text_.size()) return 0;
+    const unsigned char b = static_cast<unsigned char>(text_[offset_]);
+    if (b < 0x80) return b == ' ' || b == '\t' || b == '\v' || b == '\f';
+    return unicodeSpaceLength();
+  }
+  size_t unicodeSpaceLength() const;
   void scanNumber();
   Tok scanSymbol();
 
@@ -151,15 +168,13 @@ class Lexer {
   bool afterSpace_ = false;
 };
 
-size_t Lexer::spaceLength() const {
-  if (offset_ >= text_.size()) return 0;
+size_t Lexer::unicodeSpaceLength() const {
   char32_t cp;
   const size_t length = decodeUtf8(text_, offset_, cp);
   return isSpace(cp) ? length : 0;
 }
 
-Token Lexer::next() {
-  Token t;
+void Lexer::next(Token& t) {
   t.spaceBefore = afterSpace_;
   afterSpace_ = false;
   while (const size_t n = spaceLength()) {
@@ -167,7 +182,12 @@ Token Lexer::next() {
     t.spaceBefore = true;
   }
   t.offset = offset_;
-  if (offset_ >= text_.size()) return t;
+  if (offset_ >= text_.size()) {
+    t.kind = Tok::End;
+    t.text = {};
+    t.spaceAfter = false;
+    return;
+  }
   if (lineBreakAt(text_, offset_) > 0) {
     // One token for the whole run, so blank lines between rows are no rows.
     for (;;) {
@@ -190,9 +210,8 @@ Token Lexer::next() {
   } else {
     t.kind = scanSymbol();
   }
-  t.text = text_.substr(t.offset, offset_ - t.offset);
+  t.text = std::string_view(text_.data() + t.offset, offset_ - t.offset);
   t.spaceAfter = spaceLength() > 0 || lineBreakAt(text_, offset_) > 0;
-  return t;
 }
 
 void Lexer::scanNumber() {
@@ -209,8 +228,8 @@ void Lexer::scanNumber() {
 }
 
 Tok Lexer::scanSymbol() {
-  char32_t cp;
-  offset_ += decodeUtf8(text_, offset_, cp);
+  char32_t cp = static_cast<unsigned char>(text_[offset_]);
+  offset_ += cp < 0x80 ? 1 : decodeUtf8(text_, offset_, cp);
   switch (cp) {
     case '+':
       return Tok::Plus;
@@ -274,6 +293,23 @@ LineColumn locate(std::string_view text, size_t offset) {
   return p;
 }
 
+// Positions name the line only when more than one line has content, so a
+// trailing newline does not turn "column 3" into "line 1, column 3".
+bool hasSeveralLines(std::string_view text) {
+  Lexer scan(text);
+  size_t lines = 0;
+  bool lineHasContent = false;
+  for (Token t = scan.next(); t.kind != Tok::End; t = scan.next()) {
+    if (t.kind == Tok::Newline) {
+      lineHasContent = false;
+    } else if (!lineHasContent) {
+      lineHasContent = true;
+      if (++lines > 1) return true;
+    }
+  }
+  return false;
+}
+
 // ---------------------------------------------------------------- names
 
 const std::string_view kPiSign = "\xCF\x80";            // π
@@ -298,7 +334,7 @@ bool isNonFiniteName(std::string_view name) {
 enum class Fn { Sqrt, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Abs };
 
 struct Function {
-  const char* name;
+  std::string_view name;
   Fn fn;
   size_t arity;
 };
@@ -315,69 +351,230 @@ const Function* findFunction(std::string_view name) {
   return nullptr;
 }
 
-// ---------------------------------------------------------------- messages
+// ---------------------------------------------------------------- numbers
 
-// Text from the input is quoted only when it is short and cannot read as NaN
-// or Infinity; "" means "do not quote it".
-std::string quoteText(std::string_view text) {
-  constexpr size_t kLongest = 24;  // names and numbers are ASCII
-  std::string shown(text.substr(0, kLongest));
-  if (text.size() > kLongest) shown += "...";
-  if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf"))
-    return "";
-  return "'" + shown + "'";
-}
-
-// Only whole, visible characters are quoted, so a message is always valid
-// UTF-8 and reads the right way round.
-std::string describeCharacter(std::string_view text) {
-  char32_t cp;
-  decodeUtf8(text, 0, cp);
-  if (cp == kNotUtf8)
-    return "a byte that is not UTF-8 text (0x" +
-           hex(static_cast<unsigned char>(text[0]), 2) + ")";
-  if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0))
-    return "a control character (U+" + hex(cp, 4) + ")";
-  // Combining marks, direction overrides and the like would garble the text
-  // around them.
-  const bool invisible = (cp >= 0x300 && cp <= 0x36F) ||
-                         (cp >= 0x2000 && cp <= 0x206F) ||
-                         (cp >= 0xFE00 && cp <= 0xFE0F) || cp >= 0xE000;
-  if (invisible) return "the character U+" + hex(cp, 4);
-  return "'" + std::string(text) + "'";
-}
-
-std::string formatValue(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
+// A lexeme of digits, '.', e and a sign (nothing else reaches here, so no
+// hex, "inf" or "nan"). Up to 15 significant digits and a power of ten up to
+// 22 are read exactly by Clinger's fast path (both are exact doubles, so one
+// rounded multiplication or division is the correctly rounded value; Clinger,
+// "How to Read Floating Point Numbers Accurately", PLDI 1990): what people
+// type, without strtod's copy and its big-number code (musl's, in wasm, is
+// slow). Anything else goes to strtod, from a copy on the stack when short;
+// wasm's C locale has '.' as its decimal point.
+bool fastDecimal(std::string_view s, double& out) {
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  uint64_t mantissa = 0;
+  int digits = 0, scale = 0;
+  size_t i = 0;
+  bool fraction = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '.') {
+      fraction = true;
+      continue;
+    }
+    if (!isDigit(c)) break;
+    if (fraction) --scale;
+    if (mantissa == 0 && c == '0') continue;
+    if (++digits > 15) return false;
+    mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
+  }
+  if (i < s.size()) {  // e, an optional sign and at least one digit
+    ++i;
+    const bool negative = s[i] == '-';
+    if (s[i] == '+' || s[i] == '-') ++i;
+    int exponent = 0;
+    for (; i < s.size(); ++i) {
+      if (exponent > 1000) return false;
+      exponent = exponent * 10 + (s[i] - '0');
+    }
+    scale += negative ? -exponent : exponent;
+  }
+  if (mantissa == 0) {
+    out = 0;
+    return true;
+  }
+  if (scale < -22 || scale > 22) return false;
+  const double m = static_cast<double>(mantissa);
+  out = scale < 0 ? m / kPowers[-scale] : m * kPowers[scale];
+  return true;
 }
 
 // Out of line, so that the copy stays out of the recursive rules' frames.
-// The lexeme is digits, '.', e and a sign only, so strtod reads no hex, "inf"
-// or "nan"; wasm's C locale has '.' as its decimal point.
 [[gnu::noinline]] double toDouble(std::string_view lexeme) {
+  double value;
+  if (fastDecimal(lexeme, value)) return value;
+  char buffer[64];
+  if (lexeme.size() < sizeof buffer) {
+    std::memcpy(buffer, lexeme.data(), lexeme.size());
+    buffer[lexeme.size()] = '\0';
+    return std::strtod(buffer, nullptr);
+  }
   return std::strtod(std::string(lexeme).c_str(), nullptr);
 }
+
+// ---------------------------------------------------------------- degrees
+
+// pi/180 as a double-double (hi + lo to about 106 bits).
+constexpr dd::DD kRadiansPerDegree = {0x1.1df46a2529d39p-6,
+                                      0x1.5c1d8becdd291p-62};
+
+struct SinCos {
+  double sin, cos;
+};
+
+// sin and cos of an angle in degrees, as a calculator in degree mode gives
+// them: the angle is reduced exactly (fmod, then by a multiple of 90°, exact
+// by Sterbenz's lemma as |x - 90q| <= 45 <= |90q|/2 for q != 0) to
+// x in [-45°, 45°]. There 0°, ±30° and ±45° are the correctly rounded
+// 0, 1, ±1/2, sqrt(3)/2 and sqrt(1/2) (the sine of the double nearest π/6
+// is 0.49999999999999994), so multiples of 30° and 45° give what the
+// lecture's tables say, tan 45° is exactly 1 and cos 90° exactly 0. Other
+// angles: x·π/180 in double-double, applied to first order
+// (sin(h + l) = sin h + l cos h), within about an ulp.
+SinCos sinCosOctant(double x) {
+  const double size = std::fabs(x);
+  if (size == 30) return {std::copysign(0.5, x), std::sqrt(3.0) / 2};
+  if (size == 45) return {std::copysign(std::sqrt(0.5), x), std::sqrt(0.5)};
+  const dd::DD t = dd::mul(kRadiansPerDegree, x);
+  const double s = std::sin(t.hi), c = std::cos(t.hi);
+  return {s + c * t.lo, c - s * t.lo};
+}
+
+SinCos sinCosDegrees(double degrees) {
+  const double r = std::fmod(degrees, 360.0);
+  const double q = std::round(r / 90);
+  const double x = r - 90 * q;
+  const SinCos octant = sinCosOctant(x);
+  // + 0.0 turns the -0 of sin(-0) or -sin(0) into 0.
+  const double s = octant.sin + 0.0, c = octant.cos;
+  switch ((static_cast<int>(q) % 4 + 4) % 4) {
+    case 0:
+      return {s, c};
+    case 1:
+      return {c, -s + 0.0};
+    case 2:
+      return {-s + 0.0, -c + 0.0};
+    default:
+      return {-c + 0.0, s};
+  }
+}
+
+// Divide first: 90 / 180 is exactly 0.5, so 90° is exactly the double pi/2
+// (and 45°, 180° are exact too).
+double degreesToRadians(double degrees) { return degrees / 180 * kPi; }
+
+// ---------------------------------------------------------------- values
+
+// A value is a plain number or an angle (contract v1.2). An angle is kept in
+// the unit it came in: degrees stay degrees until they meet radians, so that
+// (45+45)deg is exactly pi/2 and cos(90deg) exactly 0.
+enum class Kind : unsigned char { Plain, Deg, Rad };
+
+struct Value {
+  double v = 0;
+  Kind kind = Kind::Plain;
+  // Made an angle by a suffix on the number or group just before it (kept
+  // through a sign and a juxtaposed coefficient: -2deg, 2pi rad). Only such
+  // an angle may be a divisor of a plain number: pi/2 rad is (pi/2) rad.
+  bool suffix = false;
+
+  bool isAngle() const { return kind != Kind::Plain; }
+  double radians() const { return kind == Kind::Deg ? degreesToRadians(v) : v; }
+};
+
+// ---------------------------------------------------------------- failures
+
+// What went wrong, recorded as data while parsing; the sentence is written
+// only when the Result is returned (so a reading that fails and is followed
+// by one that succeeds costs no string).
+enum class Problem : unsigned char {
+  Empty,
+  Unexpected,     // expected, found
+  Unclosed,       // expected, other = the opener, found
+  ClosesNothing,  // found
+  NumberTooLarge,
+  ResultTooLarge,
+  NonFiniteName,
+  DivisionByZero,
+  ZeroToNegativePower,
+  NegativeToFractionalPower,
+  TooDeep,
+  UnknownName,  // found
+  Arity,        // function, count
+  SqrtOfNegative,
+  OutsideUnitRange,  // function, value
+  UnitFirst,         // found
+  SecondUnit,        // found
+  UnitOnAngle,       // found
+  AngleExponent,
+  AnglePower,
+  AngleProduct,
+  DivideByAngle,
+  AngleArgument,  // function
+  EntryCount,     // count, row (0 in a vector), other: 1 if too many
+  RowCount,       // count, other: 1 if too many
+  SemicolonInVector,
+};
+
+enum class Expected : unsigned char {
+  End,
+  OperatorOrEnd,
+  Operand,
+  OpenParenAfterFunction,
+  Separator,
+  OpenBracket,
+  CloseParen,
+  CloseBracket,
+};
+
+enum class Reading : unsigned char { Number, Vector, Matrix };
+
+struct Failure {
+  Problem problem = Problem::Empty;
+  Expected expected = Expected::End;
+  size_t offset = 0;  // where; also how far the reading got
+  size_t other = 0;
+  Token found;
+  const Function* function = nullptr;
+  double value = 0;
+  size_t count = 0, row = 0;
+};
+
+std::string message(const Failure& f, std::string_view text, Reading reading);
 
 // ---------------------------------------------------------------- parser
 
 // Recursive descent over one text. Failure is by value: each rule returns
-// false after a fail...() has recorded the message, and callers pass it up.
+// false after a fail...() has recorded what went wrong, and callers pass it
+// up.
 //
 //   expression := term (('+' | '-') term)*
 //   term       := unary (('*' | '/') unary)*
-//   unary      := ('+' | '-') unary | power
+//   unary      := ('+' | '-') unary | juxtaposed
+//   juxtaposed := power power?    the second only after a number (raised to
+//                                 a power or not) directly against a name
+//                                 or '(', and not inside an exponent
 //   power      := postfix ('^' unary)?
 //   postfix    := primary unit?
-//   primary    := number (power if directly against a name or '(')?
-//               | constant | function '(' expression (',' expression)* ')'
+//   primary    := number | constant | function '(' expression (',' ...)* ')'
 //               | '(' expression ')'
 class Parser {
  public:
   // newlinesEndRows: a line break outside parentheses and row brackets ends a
-  // matrix row; otherwise line breaks are white space.
-  Parser(std::string_view text, bool newlinesEndRows);
+  // matrix row; otherwise line breaks are white space. plainIsAngle: the
+  // result, or each entry, is an angle, and a plain one is in `unit`
+  // (parseAngle).
+  Parser(std::string_view text, bool newlinesEndRows, AngleUnit unit,
+         bool plainIsAngle = false)
+      : lexer_(text),
+        unit_(unit),
+        newlinesEndRows_(newlinesEndRows),
+        plainIsAngle_(plainIsAngle) {
+    advance();
+  }
 
   bool number(double& out);
   // enclosed: the row is in brackets (or parentheses) of its own.
@@ -385,100 +582,82 @@ class Parser {
   // enclosed: the rows are inside one outer pair of brackets.
   bool matrix(Mat3& out, bool enclosed);
 
-  bool sawUnit() const { return sawUnit_; }
-  // parseAngle in degrees: a sum that mixes terms with a unit and terms
-  // without one reads the plain terms in degrees ("45 + 45deg" is 90
-  // degrees), as a person means it.
-  void plainTermsInDegrees() { plainDegrees_ = true; }
-  const std::string& error() const { return error_; }
-  size_t errorOffset() const { return errorOffset_; }
+  const Failure& failure() const { return failure_; }
 
  private:
-  const Token& peek();
-  void advance() { tok_ = lexer_.next(); }
+  // Inline: the rules ask for the next token far more often than they
+  // move on.
+  const Token& peek() {
+    if (tok_.kind == Tok::Newline) skipSoftNewlines();
+    return tok_;
+  }
+  void skipSoftNewlines();
+  void advance() { lexer_.next(tok_); }
+  bool empty();
   void skipNewlines();
   void openGroup();
   bool close(Tok kind, size_t opener, bool group);
-  bool expectEnd(const char* expected = "the end of the text");
+  bool expectEnd(Expected expected = Expected::End);
   bool wrapper(size_t& open);
 
-  bool expression(double& out, bool rowEntry);
-  bool term(double& out);
-  bool unary(double& out);
-  bool power(double& out);
-  bool raise(double& base, double exponent, size_t op);
-  bool postfix(double& out);
-  bool primary(double& out);
-  bool numberLiteral(double& out);
-  bool name(double& out);
-  bool call(const Function& f, double& out);
-  bool evaluate(const Function& f, const double* args, size_t at, double& out);
+  bool expression(Value& out, bool rowEntry);
+  bool term(Value& out);
+  bool unary(Value& out, bool juxtapose);
+  bool juxtaposed(Value& out, bool juxtapose);
+  bool power(Value& out);
+  bool postfix(Value& out);
+  bool primary(Value& out);
+  bool numberLiteral(Value& out);
+  bool name(Value& out);
+  bool call(const Function& f, Value& out);
+  bool evaluate(const Function& f, const Value* args, size_t at, Value& out);
+  bool trigonometry(Fn fn, const Value& angle, size_t at, Value& out);
+
+  Value asAngle(const Value& x) const;
+  bool add(Value& sum, const Value& rhs, bool plus, size_t at);
+  bool multiply(Value& product, const Value& rhs, size_t at);
+  bool divide(Value& quotient, const Value& rhs, size_t at);
+  bool raise(Value& base, const Value& exponent, size_t op, size_t exponentAt);
+  double result(const Value& x) const;
   bool finite(double v, size_t at) {
-    return std::isfinite(v) ||
-           failAt(at, "the result", " is too large (not a finite number)");
+    return std::isfinite(v) || fail(Problem::ResultTooLarge, at);
   }
 
   bool row(Vec3& out, size_t& count, size_t& extra);
   bool rows(Mat3& out, size_t& count, size_t& extra);
 
-  // Messages are built out of line, so that the recursive rules keep no
-  // strings in their frames: 200 levels then fit in a 64 KiB wasm stack
-  // (optimised build; measured with emscripten 3.1.6).
-  std::string where(size_t offset) const;
-  std::string describe(const Token& t) const;
-  bool fail(size_t offset, std::string message);
-  [[gnu::noinline]] bool failAt(size_t offset, const char* before,
-                                const char* after);
-  [[gnu::noinline]] bool failFound(const Token& t, const char* expected,
-                                   const char* more = "");
-  [[gnu::noinline]] bool failToken(const Token& t, const char* before,
-                                   const char* after);
-  [[gnu::noinline]] bool failClose(const Token& t, Tok kind, size_t opener);
-  [[gnu::noinline]] bool failName(const Token& t);
-  [[gnu::noinline]] bool failArity(const Function& f, size_t at, size_t count);
-  [[gnu::noinline]] bool failDomain(const Function& f, size_t at, double value);
+  // Out of line and string-free, so that the recursive rules' frames stay
+  // small: 200 levels then fit in a 64 KiB wasm stack.
+  [[gnu::noinline]] bool fail(Problem problem, size_t offset);
+  [[gnu::noinline]] bool failFound(Problem problem, const Token& t,
+                                   Expected expected = Expected::End);
+  [[gnu::noinline]] bool failFunction(Problem problem, const Function& f,
+                                      size_t at, double value);
   bool failEntries(size_t count, size_t rowNumber, size_t end, size_t extra);
   bool failRows(size_t count, size_t end, size_t extra);
 
-  std::string_view text_;
   Lexer lexer_;
   Token tok_;
+  AngleUnit unit_;
   bool newlinesEndRows_;
-  bool multiline_ = false;
-  bool empty_ = true;
-  bool sawUnit_ = false;
-  bool plainDegrees_ = false;
-  int unitsSeen_ = 0;
+  bool plainIsAngle_;
   int depth_ = 0;       // recursion, bounded by kMaxDepth
   int groupDepth_ = 0;  // open parentheses and row brackets
-  std::string error_;
-  size_t errorOffset_ = 0;
+  Failure failure_;
 };
 
-Parser::Parser(std::string_view text, bool newlinesEndRows)
-    : text_(text), lexer_(text), newlinesEndRows_(newlinesEndRows) {
-  // Positions name the line only when more than one line has content, so a
-  // trailing newline does not turn "column 3" into "line 1, column 3".
-  Lexer scan(text);
-  size_t lines = 0;
-  bool lineHasContent = false;
-  for (Token t = scan.next(); t.kind != Tok::End; t = scan.next()) {
-    if (t.kind == Tok::Newline) {
-      lineHasContent = false;
-    } else if (!lineHasContent) {
-      lineHasContent = true;
-      ++lines;
-    }
-  }
-  empty_ = lines == 0;
-  multiline_ = lines > 1;
-  advance();
-}
-
-const Token& Parser::peek() {
+// Line breaks are white space except where they end matrix rows.
+void Parser::skipSoftNewlines() {
   while (tok_.kind == Tok::Newline && !(newlinesEndRows_ && groupDepth_ == 0))
     advance();
-  return tok_;
+}
+
+// Only white space and line breaks (called before anything is read).
+bool Parser::empty() {
+  Lexer ahead = lexer_;
+  Token t = tok_;
+  while (t.kind == Tok::Newline) t = ahead.next();
+  return t.kind == Tok::End;
 }
 
 void Parser::skipNewlines() {
@@ -494,19 +673,25 @@ void Parser::openGroup() {
 
 // opener: where the bracket or parenthesis that this closes was opened.
 bool Parser::close(Tok kind, size_t opener, bool group) {
-  if (peek().kind != kind) return failClose(tok_, kind, opener);
+  if (peek().kind != kind) {
+    failFound(
+        Problem::Unclosed, tok_,
+        kind == Tok::RParen ? Expected::CloseParen : Expected::CloseBracket);
+    failure_.other = opener;
+    return false;
+  }
   if (group) --groupDepth_;
   advance();
   return true;
 }
 
-bool Parser::expectEnd(const char* expected) {
+bool Parser::expectEnd(Expected expected) {
   skipNewlines();
   const Token& t = peek();
   if (t.kind == Tok::End) return true;
   if (t.kind == Tok::RParen || t.kind == Tok::RBracket)
-    return failToken(t, "found ", ", which closes nothing that was opened");
-  return failFound(t, expected);
+    return failFound(Problem::ClosesNothing, t);
+  return failFound(Problem::Unexpected, t, expected);
 }
 
 // numpy and sympy output pasted as it is: np.array(...), numpy.array(...),
@@ -538,232 +723,206 @@ bool Parser::wrapper(size_t& open) {
   return true;
 }
 
-// ---------------------------------------------------------------- messages
-
-std::string Parser::where(size_t offset) const {
-  const LineColumn p = locate(text_, offset);
-  if (multiline_)
-    return "at line " + std::to_string(p.line) + ", column " +
-           std::to_string(p.column);
-  return "at column " + std::to_string(p.column);
-}
-
-std::string Parser::describe(const Token& t) const {
-  switch (t.kind) {
-    case Tok::End:
-      return "the end of the text";
-    case Tok::Newline:
-      return "the end of line " + std::to_string(locate(text_, t.offset).line);
-    case Tok::Name:
-    case Tok::Number: {
-      const std::string quoted = quoteText(t.text);
-      return quoted.empty() ? "a name" : quoted;
-    }
-    case Tok::Bad:
-      return describeCharacter(t.text);
-    default:
-      return "'" + std::string(t.text) + "'";
-  }
-}
-
-bool Parser::fail(size_t offset, std::string message) {
-  error_ = std::move(message);
-  errorOffset_ = offset;
+bool Parser::fail(Problem problem, size_t offset) {
+  failure_ = Failure{};
+  failure_.problem = problem;
+  failure_.offset = offset;
   return false;
 }
 
-bool Parser::failAt(size_t offset, const char* before, const char* after) {
-  return fail(offset, before + (" " + where(offset)) + after);
+bool Parser::failFound(Problem problem, const Token& t, Expected expected) {
+  fail(problem, t.offset);
+  failure_.found = t;
+  failure_.expected = expected;
+  return false;
 }
 
-bool Parser::failFound(const Token& t, const char* expected, const char* more) {
-  return fail(t.offset, std::string("expected ") + expected + more + " " +
-                            where(t.offset) + ", found " + describe(t));
-}
-
-bool Parser::failToken(const Token& t, const char* before, const char* after) {
-  return fail(t.offset, before + describe(t) + " " + where(t.offset) + after);
-}
-
-bool Parser::failClose(const Token& t, Tok kind, size_t opener) {
-  const bool paren = kind == Tok::RParen;
-  return fail(t.offset, std::string("expected ") + (paren ? "')' " : "']' ") +
-                            where(t.offset) + " to close the " +
-                            (paren ? "'(' " : "'[' ") + where(opener) +
-                            ", found " + describe(t));
-}
-
-bool Parser::failName(const Token& t) {
-  if (isNonFiniteName(t.text))
-    return failAt(t.offset, "not a finite number",
-                  ": only finite values can be used");
-  const std::string quoted = quoteText(t.text);
-  return fail(t.offset,
-              "unknown name " + (quoted.empty() ? "" : quoted + " ") +
-                  where(t.offset) +
-                  "; the known names are pi, e, deg, rad, sqrt, sin, cos, "
-                  "tan, asin, acos, atan, atan2 and abs");
-}
-
-bool Parser::failArity(const Function& f, size_t at, size_t count) {
-  return fail(at, f.name + (" " + where(at)) + " takes " +
-                      (f.arity == 1 ? "1 value" : "2 values (y, x)") +
-                      ", found " + std::to_string(count));
-}
-
-bool Parser::failDomain(const Function& f, size_t at, double value) {
-  const std::string found = " (found " + formatValue(value) + ")";
-  if (f.fn == Fn::Sqrt)
-    return fail(at, "sqrt of a negative number " + where(at) + found);
-  return fail(at, f.name + std::string(" needs a value between -1 and 1 ") +
-                      where(at) + found);
+bool Parser::failFunction(Problem problem, const Function& f, size_t at,
+                          double value) {
+  fail(problem, at);
+  failure_.function = &f;
+  failure_.value = value;
+  failure_.count = static_cast<size_t>(value);
+  return false;
 }
 
 // count > 3: extra is where entry 4 starts; otherwise end is where the row
 // ended.
 bool Parser::failEntries(size_t count, size_t rowNumber, size_t end,
                          size_t extra) {
-  std::string m = "expected 3 entries";
-  if (rowNumber > 0) m += " in row " + std::to_string(rowNumber);
-  m += ", found " + std::to_string(count) + " (";
-  if (count > 3) {
-    m += "entry 4 starts " + where(extra);
-    if (rowNumber > 0) m += "; separate rows with ';' or a new line";
-  } else {
-    m += std::string(rowNumber > 0 ? "the row" : "the vector") + " ends " +
-         where(end);
-  }
-  return fail(count > 3 ? extra : end, m + ")");
+  fail(Problem::EntryCount, count > 3 ? extra : end);
+  failure_.count = count;
+  failure_.row = rowNumber;
+  return false;
 }
 
 bool Parser::failRows(size_t count, size_t end, size_t extra) {
-  const std::string detail = count > 3 ? "row 4 starts " + where(extra)
-                                       : "the matrix ends " + where(end);
-  return fail(
-      count > 3 ? extra : end,
-      "expected 3 rows, found " + std::to_string(count) + " (" + detail + ")");
+  fail(Problem::RowCount, count > 3 ? extra : end);
+  failure_.count = count;
+  return false;
 }
 
 // ---------------------------------------------------------------- scalars
 
-bool Parser::number(double& out) {
-  if (empty_) return fail(0, "expected a number, but the text is empty");
-  if (!expression(out, false)) return false;
-  return expectEnd("an operator or the end of the text");
+double Parser::result(const Value& x) const {
+  if (x.isAngle()) return x.radians();
+  return plainIsAngle_ && unit_ == AngleUnit::Deg ? degreesToRadians(x.v) : x.v;
 }
 
-bool Parser::expression(double& out, bool rowEntry) {
-  // Terms with a unit and plain terms are summed apart, so that a mixed sum
-  // can read its plain terms in degrees (plainTermsInDegrees).
-  double withUnit = 0, plain = 0;
-  bool mixed[2] = {false, false};  // some term with a unit / some plain term
-  auto add = [&](double v, int unitsBefore, bool plus) {
-    const bool hasUnit = unitsSeen_ > unitsBefore;
-    double& sum = hasUnit ? withUnit : plain;
-    sum = plus ? sum + v : sum - v;
-    mixed[hasUnit ? 0 : 1] = true;
-  };
-  int before = unitsSeen_;
+bool Parser::number(double& out) {
+  if (empty()) return fail(Problem::Empty, 0);
+  Value v;
+  if (!expression(v, false)) return false;
+  out = result(v);
+  return expectEnd(Expected::OperatorOrEnd);
+}
+
+// A plain number where an angle is needed is an angle in the unit.
+Value Parser::asAngle(const Value& x) const {
+  if (x.isAngle()) return x;
+  return {x.v, unit_ == AngleUnit::Deg ? Kind::Deg : Kind::Rad, false};
+}
+
+bool Parser::add(Value& sum, const Value& rhs, bool plus, size_t at) {
+  if (sum.isAngle() || rhs.isAngle()) {
+    const Value a = asAngle(sum), b = asAngle(rhs);
+    const bool degrees = a.kind == Kind::Deg && b.kind == Kind::Deg;
+    const double x = degrees ? a.v : a.radians(),
+                 y = degrees ? b.v : b.radians();
+    sum = {plus ? x + y : x - y, degrees ? Kind::Deg : Kind::Rad, false};
+  } else {
+    sum = {plus ? sum.v + rhs.v : sum.v - rhs.v, Kind::Plain, false};
+  }
+  return finite(sum.v, at);
+}
+
+bool Parser::expression(Value& out, bool rowEntry) {
   if (!term(out)) return false;
-  add(out, before, true);
   for (;;) {
     const Token& op = peek();
-    if (op.kind != Tok::Plus && op.kind != Tok::Minus) break;
+    if (op.kind != Tok::Plus && op.kind != Tok::Minus) return true;
     // In a row "0 -1 0" is three entries: a sign after white space and
     // directly against its operand starts the next entry.
-    if (rowEntry && op.spaceBefore && !op.spaceAfter) break;
+    if (rowEntry && op.spaceBefore && !op.spaceAfter) return true;
     const bool plus = op.kind == Tok::Plus;
     const size_t at = op.offset;
     advance();
-    double rhs;
-    before = unitsSeen_;
-    if (!term(rhs)) return false;
-    add(rhs, before, plus);
-    if (!finite(withUnit + plain, at)) return false;
+    Value rhs;
+    if (!term(rhs) || !add(out, rhs, plus, at)) return false;
   }
-  if (plainDegrees_ && mixed[0] && mixed[1]) plain = plain / 180 * kPi;
-  out = mixed[0] && mixed[1] ? withUnit + plain : (mixed[0] ? withUnit : plain);
-  return true;
 }
 
-bool Parser::term(double& out) {
-  if (!unary(out)) return false;
+bool Parser::multiply(Value& product, const Value& rhs, size_t at) {
+  if (product.isAngle() && rhs.isAngle())
+    return fail(Problem::AngleProduct, at);
+  const Kind kind = product.isAngle() ? product.kind : rhs.kind;
+  product = {product.v * rhs.v, kind, false};
+  return finite(product.v, at);
+}
+
+bool Parser::divide(Value& quotient, const Value& rhs, size_t at) {
+  if (rhs.v == 0) return fail(Problem::DivisionByZero, at);
+  const Value& a = quotient;
+  if (!rhs.isAngle()) {
+    quotient = {a.v / rhs.v, a.kind, false};
+  } else if (a.isAngle()) {  // a ratio of angles is the same in every unit
+    const bool degrees = a.kind == Kind::Deg && rhs.kind == Kind::Deg;
+    quotient = {degrees ? a.v / rhs.v : a.radians() / rhs.radians(),
+                Kind::Plain, false};
+  } else if (rhs.suffix) {  // pi/2 rad is (pi/2) rad
+    quotient = {a.v / rhs.v, rhs.kind, false};
+  } else {
+    return fail(Problem::DivideByAngle, at);
+  }
+  return finite(quotient.v, at);
+}
+
+bool Parser::term(Value& out) {
+  if (!unary(out, true)) return false;
   for (;;) {
     const Tok kind = peek().kind;
     if (kind != Tok::Star && kind != Tok::Slash) return true;
     const size_t at = tok_.offset;
     advance();
-    double rhs;
-    if (!unary(rhs)) return false;
-    if (kind == Tok::Star) {
-      out *= rhs;
-    } else if (rhs == 0) {
-      return failAt(at, "division by zero", "");
-    } else {
-      out /= rhs;
-    }
-    if (!finite(out, at)) return false;
+    Value rhs;
+    if (!unary(rhs, true)) return false;
+    if (!(kind == Tok::Star ? multiply(out, rhs, at) : divide(out, rhs, at)))
+      return false;
   }
 }
 
-bool Parser::unary(double& out) {
+bool Parser::unary(Value& out, bool juxtapose) {
   const Tok kind = peek().kind;
-  static_assert(kMaxDepth == 200, "the message names the limit");
-  if (depth_ >= kMaxDepth)
-    return failAt(tok_.offset, "too many nested parentheses, signs or powers",
-                  " (at most 200)");
+  if (depth_ >= kMaxDepth) return fail(Problem::TooDeep, tok_.offset);
   struct Level {
     int& depth;
     explicit Level(int& d) : depth(++d) {}
     ~Level() { --depth; }
   } level(depth_);
-  if (kind != Tok::Plus && kind != Tok::Minus) return power(out);
+  if (kind != Tok::Plus && kind != Tok::Minus)
+    return juxtaposed(out, juxtapose);
   advance();
-  if (!unary(out)) return false;
-  if (kind == Tok::Minus) out = -out;
+  if (!unary(out, juxtapose)) return false;
+  if (kind == Tok::Minus) out.v = -out.v;
   return true;
 }
 
-bool Parser::power(double& out) {
+// A coefficient written against its factor binds tighter than * and /, and
+// looser than ^ (see parse.hpp): 1/2pi is 1/(2pi), 3^2(2) is 3²·2.
+bool Parser::juxtaposed(Value& out, bool juxtapose) {
+  const bool coefficient = juxtapose && peek().kind == Tok::Number;
+  if (!power(out)) return false;
+  if (!coefficient || out.isAngle()) return true;
+  const Token& next = peek();
+  const bool factor =
+      !next.spaceBefore &&
+      (next.kind == Tok::LParen || (next.kind == Tok::Name && !isUnit(next)));
+  if (!factor) return true;
+  const size_t at = next.offset;
+  Value rhs;
+  if (!power(rhs) || !multiply(out, rhs, at)) return false;
+  out.suffix = rhs.suffix;  // 1/2pi rad is (1/(2pi)) rad
+  return true;
+}
+
+bool Parser::raise(Value& base, const Value& exponent, size_t op,
+                   size_t exponentAt) {
+  if (exponent.isAngle()) return fail(Problem::AngleExponent, exponentAt);
+  const double b = base.v, e = exponent.v;
+  if (b == 0 && e < 0) return fail(Problem::ZeroToNegativePower, op);
+  if (b < 0 && e != std::floor(e))
+    return fail(Problem::NegativeToFractionalPower, op);
+  base = {std::pow(b, e), Kind::Plain, false};
+  return finite(base.v, op);
+}
+
+bool Parser::power(Value& out) {
   if (!postfix(out)) return false;
   if (peek().kind != Tok::Caret) return true;
-  const size_t at = tok_.offset;
+  const size_t op = tok_.offset;
+  if (out.isAngle()) return fail(Problem::AnglePower, op);
   advance();
-  double exponent;
-  if (!unary(exponent)) return false;  // right-associative; 2^-1 allowed
-  return raise(out, exponent, at);
+  const size_t exponentAt = peek().offset;
+  Value exponent;
+  // Right-associative, 2^-1 allowed; no juxtaposition inside an exponent.
+  if (!unary(exponent, false)) return false;
+  return raise(out, exponent, op, exponentAt);
 }
 
-bool Parser::raise(double& base, double exponent, size_t op) {
-  if (base == 0 && exponent < 0)
-    return failAt(op, "0 raised to a negative power", " is a division by zero");
-  if (base < 0 && exponent != std::floor(exponent))
-    return failAt(op, "a negative number raised to a fractional power",
-                  " has no real value");
-  base = std::pow(base, exponent);
-  return finite(base, op);
-}
-
-bool Parser::postfix(double& out) {
+bool Parser::postfix(Value& out) {
   if (!primary(out)) return false;
   if (!isUnit(peek())) return true;
-  const bool degrees = isDegrees(tok_);
+  if (out.isAngle()) return failFound(Problem::UnitOnAngle, tok_);
+  out.kind = isDegrees(tok_) ? Kind::Deg : Kind::Rad;
+  out.suffix = true;
   advance();
-  sawUnit_ = true;
-  ++unitsSeen_;
-  // Divide first: 90 / 180 is exactly 0.5, so 90deg is exactly the double
-  // pi/2 (and 45deg, 180deg are exact too).
-  if (degrees) out = out / 180 * kPi;
-  if (isUnit(peek()))
-    return failToken(tok_, "found a second unit ",
-                     ": one unit may follow a value");
+  if (isUnit(peek())) return failFound(Problem::SecondUnit, tok_);
   return true;
 }
 
-bool Parser::primary(double& out) {
+bool Parser::primary(Value& out) {
   const Token& t = peek();
-  if (isUnit(t))
-    return failToken(t, "the unit ", " must follow a number or a ')'");
+  if (isUnit(t)) return failFound(Problem::UnitFirst, t);
   switch (t.kind) {
     case Tok::Number:
       return numberLiteral(out);
@@ -773,58 +932,52 @@ bool Parser::primary(double& out) {
       const size_t open = t.offset;
       openGroup();
       if (!expression(out, false)) return false;
+      out.suffix = false;  // 1/(30deg) divides by an angle
       return close(Tok::RParen, open, true);
     }
     default:
-      return failFound(t, "a number, a name or '('");
+      return failFound(Problem::Unexpected, t, Expected::Operand);
   }
 }
 
-bool Parser::numberLiteral(double& out) {
+bool Parser::numberLiteral(Value& out) {
   const size_t at = peek().offset;
-  out = toDouble(tok_.text);
+  out = {toDouble(tok_.text), Kind::Plain, false};
   advance();
-  if (!std::isfinite(out))
-    return failAt(at, "the number", " is too large (not a finite number)");
-  // A coefficient written against its factor binds like one number, as on
-  // paper: 2pi^2 is 2(pi^2) and 1/2pi is 1/(2pi).
-  const Token& next = peek();
-  const bool coefficient =
-      !next.spaceBefore &&
-      (next.kind == Tok::LParen || (next.kind == Tok::Name && !isUnit(next)));
-  if (!coefficient) return true;
-  double factor;
-  if (!power(factor)) return false;
-  out *= factor;
-  return finite(out, at);
+  return std::isfinite(out.v) || fail(Problem::NumberTooLarge, at);
 }
 
-bool Parser::name(double& out) {
+bool Parser::name(Value& out) {
   const Token& t = peek();
   if (equalsIgnoreCase(t.text, "pi") || t.text == kPiSign) {
     advance();
-    out = kPi;
+    out = {kPi, Kind::Plain, false};
     return true;
   }
   if (equalsIgnoreCase(t.text, "e")) {
     advance();
-    out = kE;
+    out = {kE, Kind::Plain, false};
     return true;
   }
   if (const Function* f = findFunction(t.text)) return call(*f, out);
-  return failName(t);
+  if (isNonFiniteName(t.text)) return fail(Problem::NonFiniteName, t.offset);
+  return failFound(Problem::UnknownName, t);
 }
 
-bool Parser::call(const Function& f, double& out) {
+bool Parser::call(const Function& f, Value& out) {
   const size_t at = peek().offset;
   advance();
-  if (peek().kind != Tok::LParen) return failFound(tok_, "'(' after ", f.name);
+  if (peek().kind != Tok::LParen) {
+    failFound(Problem::Unexpected, tok_, Expected::OpenParenAfterFunction);
+    failure_.function = &f;
+    return false;
+  }
   const size_t open = tok_.offset;
   openGroup();
-  double args[2] = {0, 0};
+  Value args[2];
   size_t count = 0;
   for (;;) {
-    double v;
+    Value v;
     if (!expression(v, false)) return false;
     if (count < 2) args[count] = v;
     ++count;
@@ -832,43 +985,65 @@ bool Parser::call(const Function& f, double& out) {
     advance();
   }
   if (!close(Tok::RParen, open, true)) return false;
-  if (count != f.arity) return failArity(f, at, count);
+  if (count != f.arity)
+    return failFunction(Problem::Arity, f, at, static_cast<double>(count));
   return evaluate(f, args, at, out);
 }
 
-bool Parser::evaluate(const Function& f, const double* args, size_t at,
-                      double& out) {
-  const double a = args[0];
+// sin, cos, tan of an angle, a plain one in the unit (contract v1.2).
+bool Parser::trigonometry(Fn fn, const Value& angle, size_t at, Value& out) {
+  const Value a = asAngle(angle);
+  double v;
+  if (a.kind == Kind::Deg) {
+    const SinCos sc = sinCosDegrees(a.v);
+    v = fn == Fn::Sin ? sc.sin : fn == Fn::Cos ? sc.cos : sc.sin / sc.cos;
+  } else {
+    v = fn == Fn::Sin   ? std::sin(a.v)
+        : fn == Fn::Cos ? std::cos(a.v)
+                        : std::tan(a.v);
+  }
+  out = {v, Kind::Plain, false};
+  return finite(v, at);
+}
+
+bool Parser::evaluate(const Function& f, const Value* args, size_t at,
+                      Value& out) {
+  const Value& a = args[0];
+  const bool angleArgument =
+      f.fn == Fn::Atan2 ? a.isAngle() || args[1].isAngle() : a.isAngle();
   switch (f.fn) {
-    case Fn::Sqrt:
-      if (a < 0) return failDomain(f, at, a);
-      out = std::sqrt(a);
-      break;
-    case Fn::Asin:
-    case Fn::Acos:
-      if (a < -1 || a > 1) return failDomain(f, at, a);
-      out = f.fn == Fn::Asin ? std::asin(a) : std::acos(a);
-      break;
     case Fn::Sin:
-      out = std::sin(a);
-      break;
     case Fn::Cos:
-      out = std::cos(a);
-      break;
     case Fn::Tan:
-      out = std::tan(a);
-      break;
-    case Fn::Atan:
-      out = std::atan(a);
-      break;
-    case Fn::Atan2:
-      out = std::atan2(a, args[1]);
-      break;
+      return trigonometry(f.fn, a, at, out);
     case Fn::Abs:
-      out = std::fabs(a);
+      out = {std::fabs(a.v), a.kind, false};
+      return true;
+    default:
       break;
   }
-  return finite(out, at);
+  // The rest take plain numbers: an angle's root, sine ratio or tangent
+  // would depend on its unit.
+  if (angleArgument) return failFunction(Problem::AngleArgument, f, at, 0);
+  const double x = a.v;
+  switch (f.fn) {
+    case Fn::Sqrt:
+      if (x < 0) return failFunction(Problem::SqrtOfNegative, f, at, x);
+      out = {std::sqrt(x), Kind::Plain, false};
+      return true;
+    case Fn::Asin:
+    case Fn::Acos:
+      if (x < -1 || x > 1)
+        return failFunction(Problem::OutsideUnitRange, f, at, x);
+      out = {f.fn == Fn::Asin ? std::asin(x) : std::acos(x), Kind::Rad, false};
+      return true;
+    case Fn::Atan:
+      out = {std::atan(x), Kind::Rad, false};
+      return true;
+    default:  // atan2
+      out = {std::atan2(x, args[1].v), Kind::Rad, false};
+      return true;
+  }
 }
 
 // ---------------------------------------------------------------- rows
@@ -890,37 +1065,31 @@ bool Parser::row(Vec3& out, size_t& count, size_t& extra) {
         break;
       default:
         if (count > 0 && !tok_.spaceBefore)
-          return failFound(tok_, "an operator, ',' or a space");
+          return failFound(Problem::Unexpected, tok_, Expected::Separator);
     }
     if (count == 3) extra = peek().offset;
-    double v;
+    Value v;
     if (!expression(v, true)) return false;
-    if (count < 3) out[static_cast<int>(count)] = v;
+    if (count < 3) out[static_cast<int>(count)] = result(v);
     ++count;
   }
 }
 
 bool Parser::vector(Vec3& out, bool enclosed) {
-  if (empty_)
-    return fail(0,
-                "expected a vector of 3 numbers such as 1, 0, 0, but the text "
-                "is empty");
+  if (empty()) return fail(Problem::Empty, 0);
   size_t wrap = 0;
   const bool wrapped = wrapper(wrap);
   const Tok opener = peek().kind;
   const size_t open = tok_.offset;
   if (wrapped || enclosed) {
     if (opener != Tok::LBracket && (wrapped || opener != Tok::LParen))
-      return failFound(tok_, "'['");
+      return failFound(Problem::Unexpected, tok_, Expected::OpenBracket);
     openGroup();
   }
   size_t count, extra = 0;
   if (!row(out, count, extra)) return false;
   const size_t end = peek().offset;
-  if (tok_.kind == Tok::Semicolon)
-    return failAt(end, "found ';'",
-                  ", but a vector is one row: separate its 3 entries with "
-                  "commas or spaces");
+  if (tok_.kind == Tok::Semicolon) return fail(Problem::SemicolonInVector, end);
   if (wrapped || enclosed) {
     const Tok closer = opener == Tok::LParen ? Tok::RParen : Tok::RBracket;
     if (!close(closer, open, true)) return false;
@@ -966,17 +1135,15 @@ bool Parser::rows(Mat3& out, size_t& count, size_t& extra) {
 }
 
 bool Parser::matrix(Mat3& out, bool enclosed) {
-  if (empty_)
-    return fail(0,
-                "expected a matrix of 3 rows of 3 numbers such as "
-                "1 0 0; 0 1 0; 0 0 1, but the text is empty");
+  if (empty()) return fail(Problem::Empty, 0);
   skipNewlines();
   size_t wrap = 0;
   const bool wrapped = wrapper(wrap);
   skipNewlines();
   const size_t open = peek().offset;
   if (wrapped || enclosed) {
-    if (tok_.kind != Tok::LBracket) return failFound(tok_, "'['");
+    if (tok_.kind != Tok::LBracket)
+      return failFound(Problem::Unexpected, tok_, Expected::OpenBracket);
     // Not a group: inside the outer bracket a line break still ends a row,
     // as in MATLAB's [1 0 0
     //                 0 1 0 ...].
@@ -993,6 +1160,251 @@ bool Parser::matrix(Mat3& out, bool enclosed) {
   return true;
 }
 
+// ---------------------------------------------------------------- messages
+
+// Text from the input is quoted only when it is short and cannot read as NaN
+// or Infinity; "" means "do not quote it".
+std::string quoteText(std::string_view text) {
+  constexpr size_t kLongest = 24;  // names and numbers are ASCII
+  std::string shown(text.substr(0, kLongest));
+  if (text.size() > kLongest) shown += "...";
+  if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf"))
+    return "";
+  return "'" + shown + "'";
+}
+
+// Only whole, visible characters are quoted, so a message is always valid
+// UTF-8 and reads the right way round.
+std::string describeCharacter(std::string_view text) {
+  char32_t cp;
+  decodeUtf8(text, 0, cp);
+  if (cp == kNotUtf8)
+    return "a byte that is not UTF-8 text (0x" +
+           hex(static_cast<unsigned char>(text[0]), 2) + ")";
+  if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0))
+    return "a control character (U+" + hex(cp, 4) + ")";
+  // Combining marks, direction overrides and the like would garble the text
+  // around them.
+  const bool invisible = (cp >= 0x300 && cp <= 0x36F) ||
+                         (cp >= 0x2000 && cp <= 0x206F) ||
+                         (cp >= 0xFE00 && cp <= 0xFE0F) || cp >= 0xE000;
+  if (invisible) return "the character U+" + hex(cp, 4);
+  return "'" + std::string(text) + "'";
+}
+
+std::string formatValue(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+class Sentences {
+ public:
+  Sentences(std::string_view text)
+      : text_(text), multiline_(hasSeveralLines(text)) {}
+
+  std::string where(size_t offset) const {
+    const LineColumn p = locate(text_, offset);
+    if (multiline_)
+      return "at line " + std::to_string(p.line) + ", column " +
+             std::to_string(p.column);
+    return "at column " + std::to_string(p.column);
+  }
+
+  std::string describe(const Token& t) const {
+    switch (t.kind) {
+      case Tok::End:
+        return "the end of the text";
+      case Tok::Newline:
+        return "the end of line " +
+               std::to_string(locate(text_, t.offset).line);
+      case Tok::Name:
+      case Tok::Number: {
+        const std::string quoted = quoteText(t.text);
+        return quoted.empty() ? "a name" : quoted;
+      }
+      case Tok::Bad:
+        return describeCharacter(t.text);
+      default:
+        return "'" + std::string(t.text) + "'";
+    }
+  }
+
+ private:
+  std::string_view text_;
+  bool multiline_;
+};
+
+const char* expectedText(Expected e) {
+  switch (e) {
+    case Expected::End:
+      return "the end of the text";
+    case Expected::OperatorOrEnd:
+      return "an operator or the end of the text";
+    case Expected::Operand:
+      return "a number, a name or '('";
+    case Expected::OpenParenAfterFunction:
+      return "'(' after ";
+    case Expected::Separator:
+      return "an operator, ',' or a space";
+    case Expected::OpenBracket:
+      return "'['";
+    case Expected::CloseParen:
+      return "')'";
+    default:
+      return "']'";
+  }
+}
+
+std::string emptyMessage(Reading reading) {
+  switch (reading) {
+    case Reading::Number:
+      return "expected a number, but the text is empty";
+    case Reading::Vector:
+      return "expected a vector of 3 numbers such as 1, 0, 0, but the text "
+             "is empty";
+    default:
+      return "expected a matrix of 3 rows of 3 numbers such as "
+             "1 0 0; 0 1 0; 0 0 1, but the text is empty";
+  }
+}
+
+std::string countMessage(const Failure& f, const Sentences& s) {
+  const std::string at = s.where(f.offset);
+  const std::string count = std::to_string(f.count);
+  if (f.problem == Problem::RowCount)
+    return "expected 3 rows, found " + count + " (" +
+           (f.count > 3 ? "row 4 starts " : "the matrix ends ") + at + ")";
+  std::string m = "expected 3 entries";
+  if (f.row > 0) m += " in row " + std::to_string(f.row);
+  m += ", found " + count + " (";
+  if (f.count > 3) {
+    m += "entry 4 starts " + at;
+    if (f.row > 0) m += "; separate rows with ';' or a new line";
+  } else {
+    m += std::string(f.row > 0 ? "the row" : "the vector") + " ends " + at;
+  }
+  return m + ")";
+}
+
+std::string foundMessage(const Failure& f, const Sentences& s) {
+  const std::string at = s.where(f.offset);
+  const std::string found = s.describe(f.found);
+  switch (f.problem) {
+    case Problem::Unexpected: {
+      std::string m = std::string("expected ") + expectedText(f.expected);
+      if (f.expected == Expected::OpenParenAfterFunction) m += f.function->name;
+      return m + " " + at + ", found " + found;
+    }
+    case Problem::Unclosed: {
+      const bool paren = f.expected == Expected::CloseParen;
+      return std::string("expected ") + expectedText(f.expected) + " " + at +
+             " to close the " + (paren ? "'(' " : "'[' ") + s.where(f.other) +
+             ", found " + found;
+    }
+    case Problem::ClosesNothing:
+      return "found " + found + " " + at +
+             ", which closes nothing that was opened";
+    case Problem::UnitFirst:
+      return "the unit " + found + " " + at + " must follow a number or a ')'";
+    case Problem::SecondUnit:
+      return "found a second unit " + found + " " + at +
+             ": one unit may follow a value";
+    case Problem::UnitOnAngle:
+      return "the unit " + found + " " + at +
+             " follows a value that is already an angle: a unit may only "
+             "follow a plain number";
+    default: {  // UnknownName
+      const std::string quoted = quoteText(f.found.text);
+      return "unknown name " + (quoted.empty() ? "" : quoted + " ") + at +
+             "; the known names are pi, e, deg, rad, sqrt, sin, cos, tan, "
+             "asin, acos, atan, atan2 and abs";
+    }
+  }
+}
+
+std::string functionMessage(const Failure& f, const Sentences& s) {
+  const std::string at = s.where(f.offset);
+  const std::string name(f.function->name);
+  switch (f.problem) {
+    case Problem::Arity:
+      return name + " " + at + " takes " +
+             (f.function->arity == 1 ? "1 value" : "2 values (y, x)") +
+             ", found " + std::to_string(f.count);
+    case Problem::SqrtOfNegative:
+      return "sqrt of a negative number " + at + " (found " +
+             formatValue(f.value) + ")";
+    case Problem::OutsideUnitRange:
+      return name + " needs a value between -1 and 1 " + at + " (found " +
+             formatValue(f.value) + ")";
+    default:  // AngleArgument
+      return name + " " + at +
+             " takes a plain number, not an angle: its value would depend on "
+             "the angle's unit";
+  }
+}
+
+std::string message(const Failure& f, std::string_view text, Reading reading) {
+  const Sentences s(text);
+  const auto at = [&] { return s.where(f.offset); };
+  switch (f.problem) {
+    case Problem::Empty:
+      return emptyMessage(reading);
+    case Problem::EntryCount:
+    case Problem::RowCount:
+      return countMessage(f, s);
+    case Problem::Unexpected:
+    case Problem::Unclosed:
+    case Problem::ClosesNothing:
+    case Problem::UnitFirst:
+    case Problem::SecondUnit:
+    case Problem::UnitOnAngle:
+    case Problem::UnknownName:
+      return foundMessage(f, s);
+    case Problem::Arity:
+    case Problem::SqrtOfNegative:
+    case Problem::OutsideUnitRange:
+    case Problem::AngleArgument:
+      return functionMessage(f, s);
+    case Problem::NumberTooLarge:
+      return "the number " + at() + " is too large (not a finite number)";
+    case Problem::ResultTooLarge:
+      return "the result " + at() + " is too large (not a finite number)";
+    case Problem::NonFiniteName:
+      return "not a finite number " + at() + ": only finite values can be used";
+    case Problem::DivisionByZero:
+      return "division by zero " + at();
+    case Problem::ZeroToNegativePower:
+      return "0 raised to a negative power " + at() + " is a division by zero";
+    case Problem::NegativeToFractionalPower:
+      return "a negative number raised to a fractional power " + at() +
+             " has no real value";
+    case Problem::TooDeep:
+      static_assert(kMaxDepth == 200, "the message names the limit");
+      return "too many nested parentheses, signs or powers " + at() +
+             " (at most 200)";
+    case Problem::AngleExponent:
+      return "the exponent " + at() +
+             " is an angle: an exponent must be a plain number";
+    case Problem::AnglePower:
+      return "an angle raised to a power " + at() +
+             ": the result would depend on the angle's unit; raise a plain "
+             "number instead";
+    case Problem::AngleProduct:
+      return "an angle times an angle " + at() +
+             ": the product would depend on the angles' unit; write one of "
+             "them as a plain number";
+    case Problem::DivideByAngle:
+      return "a plain number divided by an angle " + at() +
+             ": the result would depend on the angle's unit; to divide an "
+             "angle, put the unit after the quotient, as in (1/2)deg";
+    default:  // SemicolonInVector
+      return "found ';' " + at() +
+             ", but a vector is one row: separate its 3 entries with commas "
+             "or spaces";
+  }
+}
+
 // ---------------------------------------------------------------- readings
 
 Tok firstToken(std::string_view text) {
@@ -1002,6 +1414,11 @@ Tok firstToken(std::string_view text) {
   return t.kind;
 }
 
+template <typename T>
+Result<T> failed(const Parser& p, std::string_view text, Reading reading) {
+  return Result<T>::fail(message(p.failure(), text, reading));
+}
+
 // Text that opens with a bracket can be read two ways: "(1 2 3)" is an
 // enclosed row, "(1+2) 3 4" a row whose first entry has parentheses;
 // "[[1,0,0],...]" and "[1 0 0; ...]" have outer brackets, "[1,0,0]\n[0,1,0]..."
@@ -1009,56 +1426,70 @@ Tok firstToken(std::string_view text) {
 // further has the more useful message.
 template <typename T, typename Read>
 Result<T> eitherReading(std::string_view text, bool newlinesEndRows,
+                        AngleUnit unit, bool plainIsAngle, Reading reading,
                         Read read) {
-  Parser a(text, newlinesEndRows);
+  Parser a(text, newlinesEndRows, unit, plainIsAngle);
   T value{};
   if (read(a, value, true)) return Result<T>::of(value);
-  Parser b(text, newlinesEndRows);
+  Parser b(text, newlinesEndRows, unit, plainIsAngle);
   if (read(b, value, false)) return Result<T>::of(value);
-  return Result<T>::fail(b.errorOffset() > a.errorOffset() ? b.error()
-                                                           : a.error());
+  const bool further = b.failure().offset > a.failure().offset;
+  return failed<T>(further ? b : a, text, reading);
 }
 
-}  // namespace
-
-Result<double> parseNumber(std::string_view text) {
-  Parser parser(text, false);
-  double value = 0;
-  if (!parser.number(value)) return Result<double>::fail(parser.error());
-  return Result<double>::of(value);
-}
-
-Result<double> parseAngle(std::string_view text, AngleUnit unit) {
-  Parser parser(text, false);
-  if (unit == AngleUnit::Deg) parser.plainTermsInDegrees();
-  double value = 0;
-  if (!parser.number(value)) return Result<double>::fail(parser.error());
-  if (unit == AngleUnit::Deg && !parser.sawUnit()) value = value / 180 * kPi;
-  return Result<double>::of(value);
-}
-
-Result<Vec3> parseVector(std::string_view text) {
+Result<Vec3> readVector(std::string_view text, AngleUnit unit,
+                        bool plainIsAngle) {
   const auto read = [](Parser& p, Vec3& v, bool enclosed) {
     return p.vector(v, enclosed);
   };
   const Tok first = firstToken(text);
-  if (first == Tok::LParen) return eitherReading<Vec3>(text, false, read);
-  Parser parser(text, false);
+  if (first == Tok::LParen)
+    return eitherReading<Vec3>(text, false, unit, plainIsAngle, Reading::Vector,
+                               read);
+  Parser parser(text, false, unit, plainIsAngle);
   Vec3 value{};
   if (!parser.vector(value, first == Tok::LBracket))
-    return Result<Vec3>::fail(parser.error());
+    return failed<Vec3>(parser, text, Reading::Vector);
   return Result<Vec3>::of(value);
 }
 
-Result<Mat3> parseMatrix(std::string_view text) {
+Result<double> readNumber(std::string_view text, AngleUnit unit,
+                          bool plainIsAngle) {
+  Parser parser(text, false, unit, plainIsAngle);
+  double value = 0;
+  if (!parser.number(value))
+    return failed<double>(parser, text, Reading::Number);
+  return Result<double>::of(value);
+}
+
+}  // namespace
+
+Result<double> parseNumber(std::string_view text, AngleUnit unit) {
+  return readNumber(text, unit, false);
+}
+
+Result<double> parseAngle(std::string_view text, AngleUnit unit) {
+  return readNumber(text, unit, true);
+}
+
+Result<Vec3> parseVector(std::string_view text, AngleUnit unit) {
+  return readVector(text, unit, false);
+}
+
+Result<Vec3> parseAngleVector(std::string_view text, AngleUnit unit) {
+  return readVector(text, unit, true);
+}
+
+Result<Mat3> parseMatrix(std::string_view text, AngleUnit unit) {
   const auto read = [](Parser& p, Mat3& m, bool enclosed) {
     return p.matrix(m, enclosed);
   };
   if (firstToken(text) == Tok::LBracket)
-    return eitherReading<Mat3>(text, true, read);
-  Parser parser(text, true);
+    return eitherReading<Mat3>(text, true, unit, false, Reading::Matrix, read);
+  Parser parser(text, true, unit);
   Mat3 value{};
-  if (!parser.matrix(value, false)) return Result<Mat3>::fail(parser.error());
+  if (!parser.matrix(value, false))
+    return failed<Mat3>(parser, text, Reading::Matrix);
   return Result<Mat3>::of(value);
 }
 

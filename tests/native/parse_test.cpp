@@ -1,4 +1,5 @@
-// Text input (contract v1, "Text input"): what a person types into the page.
+// Text input (contract v1.2, "Text input" and "Units inside expressions"):
+// what a person types into the page.
 #include "rotlab/parse.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <random>
 #include <string>
 #include <vector>
+
 #include "utf8.hpp"
 
 namespace rotlab {
@@ -66,7 +68,6 @@ bool mentionsNonFinite(const std::string& message) {
     lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return contains(lower, "nan") || contains(lower, "inf");
 }
-
 
 void expectMatrix(const Mat3& m, const double (&rows)[3][3],
                   const std::string& text) {
@@ -158,6 +159,19 @@ TEST(ParseNumber, ANumberAgainstANameOrParenthesisMultiplies) {
   EXPECT_DOUBLE_EQ(number("-2pi"), -2 * kPi);
 }
 
+// As on Casio's calculators: ^ first, then the juxtaposed product, then * /.
+TEST(ParseNumber, JuxtapositionBindsLooserThanAPower) {
+  EXPECT_EQ(number("3^2(2)"), 18);  // 3²·2, not 3^(2·2) = 81
+  EXPECT_DOUBLE_EQ(number("2^3pi"), 8 * kPi);
+  EXPECT_DOUBLE_EQ(number("2^-1pi"), kPi / 2);
+  EXPECT_EQ(number("2(3)^2"), 18);
+  EXPECT_EQ(number("2^3^2(1)"), 512);
+  EXPECT_EQ(number("3^(2)(2)"), 18);
+  EXPECT_DOUBLE_EQ(number("1/2pi"), 1 / (2 * kPi));  // still tighter than /
+  EXPECT_FALSE(parseNumber("3^2 (2)").ok());  // a space ends it, as in 2 pi
+  EXPECT_FALSE(parseNumber("(2)(2)").ok());   // only after a number
+}
+
 TEST(ParseNumber, DegreeSuffixGivesExactRadians) {
   EXPECT_EQ(number("90deg"), kPi / 2);
   EXPECT_EQ(number("90\u00B0"), kPi / 2);
@@ -168,7 +182,6 @@ TEST(ParseNumber, DegreeSuffixGivesExactRadians) {
   EXPECT_EQ(number("45deg"), kPi / 4);
   EXPECT_EQ(number("-90deg"), -kPi / 2);
   EXPECT_EQ(number("90DEG"), kPi / 2);
-  EXPECT_DOUBLE_EQ(number("asin(1)deg"), kPi / 2 / 180 * kPi);
 }
 
 TEST(ParseNumber, RadSuffixLeavesTheValue) {
@@ -224,6 +237,176 @@ TEST(ParseAngle, ReportsErrorsLikeParseNumber) {
   EXPECT_TRUE(contains(r.error, "column 5")) << r.error;
   EXPECT_FALSE(parseAngle("", AngleUnit::Rad).ok());
   EXPECT_FALSE(parseAngle("1e400", AngleUnit::Deg).ok());
+}
+
+// ------------------------------------------------------------ units (v1.2)
+
+double numberIn(std::string_view text, AngleUnit unit) {
+  const Result<double> r = parseNumber(text, unit);
+  EXPECT_TRUE(r.ok()) << "'" << text << "': " << r.error;
+  return r.value;
+}
+
+double angleIn(std::string_view text, AngleUnit unit) {
+  const Result<double> r = parseAngle(text, unit);
+  EXPECT_TRUE(r.ok()) << "'" << text << "': " << r.error;
+  return r.value;
+}
+
+std::string errorIn(std::string_view text, AngleUnit unit) {
+  return errorOf(parseNumber(text, unit), text);
+}
+
+constexpr AngleUnit kDeg = AngleUnit::Deg, kRad = AngleUnit::Rad;
+
+TEST(ParseUnits, InDegreeModeTrigonometryReadsAPlainArgumentInDegrees) {
+  // The lecture's matrix typed on a calculator in degree mode.
+  EXPECT_EQ(numberIn("cos(60)", kDeg), 0.5);
+  EXPECT_DOUBLE_EQ(numberIn("cos(30)", kDeg), std::sqrt(3.0) / 2);
+  EXPECT_EQ(numberIn("tan(45)", kDeg), 1);
+  // In radian mode, and in v1's parseNumber, a plain argument is radians.
+  EXPECT_EQ(numberIn("cos(30)", kRad), std::cos(30.0));
+  EXPECT_EQ(number("cos(30)"), std::cos(30.0));
+  // A suffixed argument is in its own unit in either mode.
+  EXPECT_DOUBLE_EQ(numberIn("cos(pi/6 rad)", kDeg), std::sqrt(3.0) / 2);
+  EXPECT_EQ(numberIn("sin(30deg)", kRad), 0.5);
+}
+
+TEST(ParseUnits, DegreeArgumentsAreExactAtTheAnglesOfTheLecture) {
+  // Reduced exactly and converted in double-double: no 6.1e-17 for cos 90°.
+  for (AngleUnit unit : {kDeg, kRad}) {
+    EXPECT_EQ(numberIn("sin(30deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("cos(90deg)", unit), 0);
+    EXPECT_EQ(numberIn("cos(60deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("sin(150deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("sin(-30deg)", unit), -0.5);
+    EXPECT_EQ(numberIn("cos(180deg)", unit), -1);
+    EXPECT_EQ(numberIn("sin(180deg)", unit), 0);
+    EXPECT_EQ(numberIn("sin(720deg)", unit), 0);
+    EXPECT_EQ(numberIn("cos(270deg)", unit), 0);
+    EXPECT_EQ(numberIn("sin(45deg)", unit), std::sqrt(2.0) / 2);
+    EXPECT_EQ(numberIn("tan(45deg)", unit), 1);
+    EXPECT_EQ(numberIn("tan(135deg)", unit), -1);
+  }
+  EXPECT_FALSE(parseNumber("tan(90)", kDeg).ok());  // exactly infinite
+  // Reduced exactly: 1e6° is 280°; sin(1e6·π/180) in radians is 3e-13 off.
+  EXPECT_EQ(numberIn("sin(1e6)", kDeg), numberIn("-cos(10)", kDeg));
+}
+
+TEST(ParseUnits, InverseTrigonometryGivesAnAngle) {
+  EXPECT_EQ(angleIn("asin(1)", kDeg), kPi / 2);  // not asin(1) degrees
+  EXPECT_EQ(numberIn("asin(1)", kDeg), kPi / 2);
+  EXPECT_EQ(angleIn("atan2(1, 1)", kDeg), kPi / 4);
+  EXPECT_EQ(angleIn("acos(0) + 90", kDeg), kPi);  // angle + plain in unit
+  EXPECT_EQ(numberIn("asin(1)/2", kDeg), kPi / 4);
+}
+
+TEST(ParseUnits, AnAngleAndAPlainNumberAddInTheUnit) {
+  EXPECT_EQ(angleIn("45 + 45deg", kDeg), kPi / 2);
+  EXPECT_EQ(numberIn("45 + 45deg", kDeg), kPi / 2);
+  EXPECT_DOUBLE_EQ(angleIn("1rad + 90", kDeg), 1 + kPi / 2);
+  EXPECT_DOUBLE_EQ(angleIn("2*45deg - 45", kDeg), kPi / 4);
+  EXPECT_DOUBLE_EQ(angleIn("90deg + 0.5", kDeg), kPi / 2 + 0.5 / 180 * kPi);
+  // In radian mode the plain term is radians.
+  EXPECT_DOUBLE_EQ(angleIn("45 + 45deg", kRad), 45 + kPi / 4);
+  EXPECT_DOUBLE_EQ(number("45 + 45deg"), 45 + kPi / 4);
+  // Only sums reach across: a product's plain factor stays plain.
+  EXPECT_EQ(numberIn("2*45deg", kRad), kPi / 2);
+}
+
+TEST(ParseUnits, ProductsAndQuotientsOfAnglesFollowTheirUnits) {
+  EXPECT_EQ(numberIn("90deg/45deg", kRad), 2);  // angle ÷ angle is plain
+  EXPECT_EQ(numberIn("90deg/(pi/4 rad)", kRad), 2);
+  EXPECT_EQ(angleIn("90deg/45deg", kDeg), 2.0 / 180 * kPi);  // plain: 2°
+  EXPECT_EQ(numberIn("90deg*2", kRad), kPi);
+  EXPECT_EQ(numberIn("90deg/2", kRad), kPi / 4);
+  EXPECT_EQ(numberIn("abs(-30deg)", kRad), kPi / 6);
+  EXPECT_EQ(numberIn("-(90deg)", kRad), -kPi / 2);
+}
+
+TEST(ParseUnits, ASuffixOnADivisorMakesAnAngleOfTheQuotient) {
+  for (AngleUnit unit : {kDeg, kRad}) {
+    EXPECT_EQ(angleIn("pi/2 rad", unit), kPi / 2);  // the contract's example
+    EXPECT_EQ(numberIn("pi/2 rad", unit), kPi / 2);
+    EXPECT_EQ(numberIn("180/2deg", unit), kPi / 2);
+    EXPECT_EQ(numberIn("1/2deg", unit), 0.5 / 180 * kPi);
+    EXPECT_EQ(numberIn("3\u03C0/4 rad", unit), 3 * kPi / 4);
+    EXPECT_EQ(numberIn("1/2pi rad", unit), 1 / (2 * kPi));
+    EXPECT_EQ(numberIn("1/-2deg", unit), -0.5 / 180 * kPi);
+  }
+}
+
+// The contract: a plain result is read in parseAngle's unit, and pi is a
+// plain number, so in a degree field pi/2 is 1.5708°, as on a calculator in
+// degree mode; a quarter turn is pi/2 rad.
+TEST(ParseUnits, PlainPiOverTwoInADegreeFieldIsPiOverTwoDegrees) {
+  EXPECT_EQ(angleIn("pi/2", kDeg), kPi / 2 / 180 * kPi);
+  EXPECT_EQ(angleIn("pi/2", kRad), kPi / 2);
+  EXPECT_EQ(numberIn("pi/2", kDeg), kPi / 2);  // plain, as it is
+}
+
+TEST(ParseUnits, TheUnitNeverReachesIntoAnExponent) {
+  // The fuzz finding: 3^32(32+0deg) is 3^32 times an angle, in every reading.
+  for (AngleUnit unit : {kDeg, kRad}) {
+    const double n = numberIn("3^32(32+0deg)", unit);
+    EXPECT_EQ(angleIn("3^32(32+0deg)", unit), n);
+    EXPECT_DOUBLE_EQ(n,
+                     std::pow(3.0, 32) * (unit == kDeg ? 32 * kPi / 180 : 32));
+    EXPECT_EQ(numberIn("2^sin(30)", unit),
+              std::pow(2.0, numberIn("sin(30)", unit)));
+  }
+  EXPECT_EQ(numberIn("2^sin(30)", kDeg), std::sqrt(2.0));
+}
+
+TEST(ParseUnits, ErrorsNameTheColumnAndWhatIsWrong) {
+  const auto expectError = [](const char* text, const char* part) {
+    for (AngleUnit unit : {kDeg, kRad}) {
+      const std::string m = errorIn(text, unit);
+      EXPECT_TRUE(contains(m, part)) << text << ": " << m;
+      EXPECT_EQ(parseAngle(text, unit).error, m);
+    }
+  };
+  expectError("asin(1)deg",
+              "the unit 'deg' at column 8 follows a value that is already an "
+              "angle");
+  expectError("(30deg)rad", "the unit 'rad' at column 8 follows a value that");
+  expectError("90deg deg", "second unit 'deg' at column 7");
+  expectError("2^(30deg)",
+              "the exponent at column 3 is an angle: an exponent must be a "
+              "plain number");
+  expectError("2^3deg", "the exponent at column 3 is an angle");
+  expectError("(30deg)^2", "an angle raised to a power at column 8");
+  expectError("30deg*30deg", "an angle times an angle at column 6");
+  expectError("asin(1)*acos(0)", "an angle times an angle at column 8");
+  expectError("1/(30deg)", "a plain number divided by an angle at column 2");
+  expectError("2/asin(1)", "a plain number divided by an angle at column 2");
+  expectError("sqrt(4deg)",
+              "sqrt at column 1 takes a plain number, not an angle");
+  expectError("1 + asin(30deg)", "asin at column 5 takes a plain number");
+  expectError("atan2(1deg, 1)", "atan2 at column 1 takes a plain number");
+}
+
+TEST(ParseUnits, VectorsAndMatricesReadTheirEntriesInTheUnit) {
+  const Result<Mat3> m =
+      parseMatrix("1 0 0; 0 cos(30) -sin(30); 0 sin(30) cos(30)", kDeg);
+  ASSERT_TRUE(m.ok()) << m.error;
+  const double c = std::sqrt(3.0) / 2;
+  const double expected[3][3] = {{1, 0, 0}, {0, c, -0.5}, {0, 0.5, c}};
+  expectMatrix(m.value, expected, "rotation by 30 degrees about x");
+  const Result<Vec3> v = parseVector("cos(60), 90deg, 90", kDeg);
+  ASSERT_TRUE(v.ok()) << v.error;
+  EXPECT_EQ(v.value, Vec3(0.5, kPi / 2, 90));  // plain entries as they are
+  EXPECT_EQ(vector("cos(60), 90deg, 90").x, std::cos(60.0));
+}
+
+TEST(ParseUnits, AngleVectorsReadPlainEntriesInTheUnit) {
+  const Result<Vec3> v = parseAngleVector("0, 45+45deg, 90", kDeg);
+  ASSERT_TRUE(v.ok()) << v.error;
+  EXPECT_EQ(v.value, Vec3(0, kPi / 2, kPi / 2));
+  const Result<Vec3> r = parseAngleVector("[pi/2 rad, 1, asin(1)]", kRad);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.value, Vec3(kPi / 2, 1, kPi / 2));
+  EXPECT_FALSE(parseAngleVector("1 2", kDeg).ok());
 }
 
 // ------------------------------------------------------------ vectors
@@ -682,20 +865,3 @@ TEST(ParseHostile, RandomExpressionsGiveFiniteValuesOrMessages) {
 
 }  // namespace
 }  // namespace rotlab
-
-// A sum that mixes a suffixed term and a plain one reads the plain one in
-// the field's unit, as a person typing into a degree field means it.
-TEST(ParseAngle, MixedSumsReadPlainTermsInTheUnit) {
-  using rotlab::AngleUnit;
-  const double pi = rotlab::kPi;
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Deg).value, pi / 2);
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("1rad + 90", AngleUnit::Deg).value, 1 + pi / 2);
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("2*45deg - 45", AngleUnit::Deg).value, pi / 4);
-  EXPECT_EQ(rotlab::parseAngle("pi/2 rad", AngleUnit::Deg).value, pi / 2);
-  EXPECT_EQ(rotlab::parseAngle("90", AngleUnit::Deg).value, pi / 2);
-  // In radians, and in parseNumber, plain terms stay as they are.
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Rad).value, 45 + pi / 4);
-  EXPECT_DOUBLE_EQ(rotlab::parseNumber("45 + 45deg").value, 45 + pi / 4);
-  // Rows are unchanged: "0 -1 0" is still three entries.
-  EXPECT_EQ(rotlab::parseVector("0 -1 0").value, rotlab::Vec3(0, -1, 0));
-}
