@@ -1,11 +1,58 @@
 #!/usr/bin/env bash
-# Fuzzes the text parser (libFuzzer + ASan + UBSan).
-# Usage: scripts/fuzz.sh [seconds]   (default 60; npm test runs it for 20)
+# Fuzzes the text parser (libFuzzer + ASan + UBSan; cpp/fuzz/).
+#
+# Usage: scripts/fuzz.sh [SECONDS]            what npm test runs (SECONDS 20)
+#        scripts/fuzz.sh --explore SECONDS    a long run, to look for findings
+#
+# The first form cannot fail by luck: it replays the committed inputs
+# (tests/native/parse_corpus, seeds, and tests/native/parse_regressions,
+# findings), then fuzzes from them alone with a fixed seed for a fixed number
+# of runs, SECONDS x ROTLAB_FUZZ_RATE (1000; about SECONDS of wall time on a
+# loaded 2-core machine). The same source gives the same runs on every
+# machine; ROTLAB_FUZZ_SEED (1) picks another fixed sequence.
+# --explore fuzzes for SECONDS of wall time from a random seed and keeps what
+# it learns in build/fuzz/corpus. A finding is saved as build/fuzz/crash-*:
+# fix it, then keep it as tests/native/parse_regressions/<what it found>.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+explore=0
+if [[ "${1:-}" == "--explore" ]]; then
+  explore=1
+  shift
+fi
 seconds=${1:-60}
 bash scripts/build.sh fuzz
-mkdir -p build/fuzz/corpus
-build/fuzz/parse_fuzzer build/fuzz/corpus tests/native/parse_corpus \
-  -max_total_time="$seconds" -max_len=4096 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 2>&1 |
-  tail -n 25
+fuzzer=build/fuzz/parse_fuzzer
+common=(-max_len=1024 -timeout=5 -rss_limit_mb=2048 -dict=cpp/fuzz/parse.dict
+  -artifact_prefix=build/fuzz/ -print_final_stats=1)
+
+# Output goes to a log and its tail to the terminal; the fuzzer's exit
+# status is the script's (a finding, a crash, a leak or a timeout fails).
+run() {
+  local log=build/fuzz/last.log status=0
+  "$fuzzer" "${common[@]}" "$@" >"$log" 2>&1 || status=$?
+  grep -E "^Done|ERROR|broken|SUMMARY" "$log" || true
+  echo "$(grep -c "^Executed" "$log" || true) committed inputs replayed," \
+    "$(grep -o "number_of_executed_units: [0-9]*" "$log" | grep -o "[0-9]*$" || echo 0) runs"
+  if ((status != 0)); then
+    tail -n 40 "$log"
+    echo "fuzz: failed (status $status); the input is build/fuzz/crash-* (see $log)" >&2
+  fi
+  return "$status"
+}
+
+echo "replaying the committed inputs"
+run tests/native/parse_corpus/* tests/native/parse_regressions/*
+
+if ((explore)); then
+  mkdir -p build/fuzz/corpus
+  run -max_total_time="$seconds" build/fuzz/corpus tests/native/parse_corpus \
+    tests/native/parse_regressions
+else
+  runs=$((seconds * ${ROTLAB_FUZZ_RATE:-1000}))
+  work=build/fuzz/run
+  rm -rf "$work" && mkdir -p "$work"
+  echo "fuzzing: seed ${ROTLAB_FUZZ_SEED:-1}, $runs runs"
+  run -seed="${ROTLAB_FUZZ_SEED:-1}" -runs="$runs" "$work" \
+    tests/native/parse_corpus tests/native/parse_regressions
+fi

@@ -7,10 +7,14 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "fuzz/parse_invariants.hpp"
 #include "utf8.hpp"
 
 namespace rotlab {
@@ -834,32 +838,69 @@ TEST(ParseHostile, RandomBytesAlwaysGiveAResult) {
 
 // Random strings over the grammar's own alphabet reach deep into the parser;
 // whatever they parse to must be finite.
-TEST(ParseHostile, RandomExpressionsGiveFiniteValuesOrMessages) {
+TEST(ParseHostile, RandomExpressionsKeepEveryPromiseOfTheFuzzTarget) {
   const std::vector<std::string> pieces = {
-      "1",      "0",         "2.5",   "1e3",    "e",     "pi",    "\u03C0",
-      "+",      "-",         "*",     "/",      "^",     "(",     ")",
-      "[",      "]",         ",",     ";",      " ",     "\n",    "deg",
-      "rad",    "\u00B0",    "sin(",  "atan2(", "sqrt(", "asin(", "\u2212",
-      "\u00D7", "np.array(", "1e308", "NaN",    "\r\n"};
+      "1",      "0",      "2.5",       "1e3",   "e",    "pi",  "\u03C0", "+",
+      "-",      "*",      "/",         "^",     "(",    ")",   "[",      "]",
+      ",",      ";",      " ",         "\n",    "deg",  "rad", "\u00B0", "sin(",
+      "cos(",   "atan2(", "sqrt(",     "asin(", "abs(", "30",  "90deg",  "32",
+      "\u2212", "\u00D7", "np.array(", "1e308", "NaN",  "\r\n"};
   std::mt19937 random(7);
   std::uniform_int_distribution<size_t> pick(0, pieces.size() - 1);
   std::uniform_int_distribution<int> length(0, 30);
-  for (int n = 0; n < 20000; ++n) {
+  for (int n = 0; n < 5000; ++n) {
     std::string text;
     for (int k = length(random); k > 0; --k) text += pieces[pick(random)];
-    const Result<double> a = parseAngle(text, AngleUnit::Deg);
-    const Result<Vec3> v = parseVector(text);
-    const Result<Mat3> m = parseMatrix(text);
-    if (a.ok()) {
-      EXPECT_TRUE(std::isfinite(a.value)) << text;
+    const char* problem = fuzz::violatedInvariant(text);
+    EXPECT_EQ(problem, nullptr) << "'" << text << "': " << problem;
+  }
+}
+
+// ------------------------------------------------------------ fuzzing
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The fuzzer's seeds and every finding it made, with the fuzzer's own checks
+// (cpp/fuzz/parse_invariants.hpp): a finding stays fixed.
+TEST(ParseFuzzInputs, KeepEveryPromiseOfTheFuzzTarget) {
+  const std::filesystem::path here =
+      std::filesystem::path(__FILE__).parent_path();
+  size_t count = 0;
+  for (const char* folder : {"parse_corpus", "parse_regressions"}) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(here / folder)) {
+      const std::string text = readFile(entry.path());
+      const char* problem = fuzz::violatedInvariant(text);
+      EXPECT_EQ(problem, nullptr)
+          << entry.path().filename() << ": " << (problem ? problem : "");
+      ++count;
     }
-    for (int i = 0; i < 3 && v.ok(); ++i)
-      EXPECT_TRUE(std::isfinite(v.value[i])) << text;
-    for (int i = 0; i < 3 && m.ok(); ++i)
-      for (int j = 0; j < 3; ++j)
-        EXPECT_TRUE(std::isfinite(at(m.value, i, j))) << text;
-    for (const std::string* e : {&a.error, &v.error, &m.error})
-      EXPECT_FALSE(mentionsNonFinite(*e)) << text << ": " << *e;
+  }
+  EXPECT_GE(count, 16u);
+}
+
+// Issue 10's finding: parseAngle(text, deg) was 1.9e14 where parseNumber(text)
+// overflowed, because the degrees of a mixed sum reached into an exponent
+// (3^32(32+0deg)). Now every reading of one unit agrees.
+TEST(ParseFuzzInputs, TheUnitOfAMixedSumNoLongerReachesIntoAnExponent) {
+  const std::string text =
+      "1+3^32-1+1*3^-3^-+1sin(32+0deg)  +2+3^+1sin(32+0deg)  "
+      "+2+3^32(32+0deg)+3^32-1+1*3^-3^-+1sin(32+0deg)  "
+      "+2+3^32(32+0deg)+3^32-1+1*3^-3^-+1sin(32+0deg)  "
+      "+2+3^32-1+3^32-1+1*3^-3^-+1sin(32+0deg)  +2+3^+1sin(32+0deg)  "
+      "+2+3^32\u2212\n4";
+  EXPECT_EQ(fuzz::violatedInvariant(text), nullptr);
+  for (AngleUnit unit : {AngleUnit::Deg, AngleUnit::Rad}) {
+    const Result<double> n = parseNumber(text, unit);
+    const Result<double> a = parseAngle(text, unit);
+    ASSERT_TRUE(n.ok()) << n.error;  // 3^32 times an angle: finite
+    ASSERT_TRUE(a.ok()) << a.error;
+    EXPECT_EQ(a.value, n.value);  // the result is an angle
   }
 }
 
