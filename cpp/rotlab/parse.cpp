@@ -133,7 +133,9 @@ struct Token {
   std::string_view text;
   size_t offset = 0;
   bool spaceBefore = false;  // white space or a line break just before it
-  bool spaceAfter = false;   // white space or a line break just after it
+  // White space or a line break just after it; worked out for + and - only
+  // (a sign against its operand after a space starts a row's entry).
+  bool spaceAfter = false;
 };
 
 class Lexer {
@@ -177,10 +179,12 @@ size_t Lexer::unicodeSpaceLength() const {
 void Lexer::next(Token& t) {
   t.spaceBefore = afterSpace_;
   afterSpace_ = false;
-  while (const size_t n = spaceLength()) {
-    offset_ += n;
-    t.spaceBefore = true;
-  }
+  const size_t start = offset_;
+  while (offset_ < text_.size() &&
+         (text_[offset_] == ' ' || text_[offset_] == '\t'))
+    ++offset_;
+  while (const size_t n = spaceLength()) offset_ += n;
+  if (offset_ != start) t.spaceBefore = true;
   t.offset = offset_;
   if (offset_ >= text_.size()) {
     t.kind = Tok::End;
@@ -211,7 +215,8 @@ void Lexer::next(Token& t) {
     t.kind = scanSymbol();
   }
   t.text = std::string_view(text_.data() + t.offset, offset_ - t.offset);
-  t.spaceAfter = spaceLength() > 0 || lineBreakAt(text_, offset_) > 0;
+  t.spaceAfter = (t.kind == Tok::Plus || t.kind == Tok::Minus) &&
+                 (spaceLength() > 0 || lineBreakAt(text_, offset_) > 0);
 }
 
 void Lexer::scanNumber() {
@@ -315,9 +320,10 @@ bool hasSeveralLines(std::string_view text) {
 const std::string_view kPiSign = "\xCF\x80";            // π
 const std::string_view kInfinitySign = "\xE2\x88\x9E";  // ∞
 
-bool isUnit(const Token& t) {
+// Asked after every operand, so the common "no" is decided inline.
+inline bool isUnit(const Token& t) {
   return t.kind == Tok::Degree ||
-         (t.kind == Tok::Name &&
+         (t.kind == Tok::Name && t.text.size() == 3 &&
           (equalsIgnoreCase(t.text, "deg") || equalsIgnoreCase(t.text, "rad")));
 }
 
@@ -362,9 +368,9 @@ const Function* findFunction(std::string_view name) {
 // slow). Anything else goes to strtod, from a copy on the stack when short;
 // wasm's C locale has '.' as its decimal point.
 bool fastDecimal(std::string_view s, double& out) {
-  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  static constexpr double kPowers[] = {
+      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   uint64_t mantissa = 0;
   int digits = 0, scale = 0;
   size_t i = 0;
