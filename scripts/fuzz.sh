@@ -22,6 +22,9 @@ if [[ "${1:-}" == "--explore" ]]; then
 fi
 seconds=${1:-60}
 bash scripts/build.sh fuzz
+# UBSan's checks are recoverable in this build: without halt_on_error it only
+# prints, and the run passes (how a float-to-size_t cast went unnoticed).
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 fuzzer=build/fuzz/parse_fuzzer
 common=(-max_len=1024 -timeout=5 -rss_limit_mb=2048 -dict=cpp/fuzz/parse.dict
   -artifact_prefix=build/fuzz/ -print_final_stats=1)

@@ -6,8 +6,9 @@
 // - parseNumber, parseAngle, parseVector, parseAngleVector and parseMatrix
 //   give a Result (no crash, UB, leak or hang: the sanitizers and libFuzzer's
 //   -timeout see to those); an accepted value is finite;
-// - an error is well-formed: valid UTF-8, never the words NaN or Infinity,
-//   and every line and column it names lies within the text;
+// - an error is well-formed: a PARSE_ code with function and argument,
+//   every text param valid UTF-8 and none but those two saying NaN or
+//   Infinity, and its line and column (and an opener's) within the text;
 // - parseNumber and parseAngle accept the same texts with the same errors
 //   (they differ only in how a plain result is read), and so do parseVector
 //   and parseAngleVector;
@@ -88,33 +89,50 @@ inline Extent extentOf(std::string_view text) {
   return e;
 }
 
-// Every "line N" and "column N" in a message lies within the text: columns
-// up to one past the longest line (the end of the text has a column).
-inline bool positionsWithin(const std::string& message, std::string_view text) {
+// A place (line, column from 1) lies within the text: columns up to one past
+// the longest line (the end of the text has a column).
+inline bool within(const Extent& e, double line, double column) {
+  return line >= 1 && line <= static_cast<double>(e.lines) && column >= 1 &&
+         column <= static_cast<double>(e.longest + 1);
+}
+
+// Every PARSE_ code but PARSE_EMPTY starts its numbers with line, column and
+// multiline (wire/codes/text.cjs); PARSE_UNCLOSED has the opener's line and
+// column after its expected token.
+inline const char* checkPlaces(const Message& m, std::string_view text) {
+  if (m.code == Code::PARSE_EMPTY)
+    return m.count() == 1 ? nullptr : "PARSE_EMPTY with a place";
+  if (m.count() < 3) return "a PARSE_ error without line, column and multiline";
   const Extent e = extentOf(text);
-  for (const char* word : {"line ", "column "}) {
-    const size_t limit = word[0] == 'l' ? e.lines : e.longest + 1;
-    for (size_t at = message.find(word); at != std::string::npos;
-         at = message.find(word, at + 1)) {
-      size_t i = at + std::strlen(word), n = 0;
-      if (i >= message.size() || message[i] < '0' || message[i] > '9') continue;
-      for (; i < message.size() && message[i] >= '0' && message[i] <= '9'; ++i)
-        n = n * 10 + static_cast<size_t>(message[i] - '0');
-      if (n < 1 || n > limit) return false;
-    }
-  }
+  if (!within(e, m.number(0), m.number(1)))
+    return "an error whose line or column is outside the text";
+  if (m.number(2) != 0 && m.number(2) != 1) return "multiline is not a bool";
+  if (m.code == Code::PARSE_UNCLOSED && !within(e, m.number(4), m.number(5)))
+    return "an opener whose line or column is outside the text";
+  return nullptr;
+}
+
+inline bool sameMessage(const Message& a, const Message& b) {
+  if (a.code != b.code || a.count() != b.count() || a.texts() != b.texts())
+    return false;
+  for (int i = 0; i < a.count(); ++i)
+    if (a.number(i) != b.number(i)) return false;
   return true;
 }
 
 template <typename T>
 const char* checkResult(const Result<T>& r, std::string_view text) {
   if (r.ok()) return nullptr;
-  if (r.error.empty()) return "an error without a message";
-  if (!isValidUtf8(r.error)) return "a message that is not UTF-8";
-  if (mentionsNonFinite(r.error)) return "a message that says NaN or Infinity";
-  if (!positionsWithin(r.error, text))
-    return "a message with a line or column outside the text";
-  return nullptr;
+  if (std::string_view(codeName(r.error.code)).substr(0, 6) != "PARSE_")
+    return "an error whose code is not the parser's";
+  const auto& texts = r.error.texts();
+  if (texts.size() < 2) return "an error without function and argument";
+  for (size_t i = 0; i < texts.size(); ++i) {
+    if (!isValidUtf8(texts[i])) return "a text param that is not UTF-8";
+    if (i >= 2 && mentionsNonFinite(texts[i]))
+      return "a text param that says NaN or Infinity";
+  }
+  return checkPlaces(r.error, text);
 }
 
 inline bool finite(double v) { return std::isfinite(v); }
@@ -137,9 +155,7 @@ inline bool staysInside(std::string_view text) {
   return true;
 }
 
-inline bool tooDeep(const std::string& message) {
-  return message.find("too many nested") != std::string::npos;
-}
+inline bool tooDeep(const Message& m) { return m.code == Code::PARSE_TOO_DEEP; }
 
 // "0,0,(T)" and "0 0 0;0 0 0;0 0 (T)" against parseNumber(T).
 inline const char* checkOneGrammar(std::string_view text, AngleUnit unit,
@@ -180,9 +196,9 @@ inline const char* violatedInvariant(std::string_view text) {
                                 checkAccepted(v, text), checkAccepted(av, text),
                                 checkAccepted(m, text)})
       if (problem) return problem;
-    if (a.ok() != n.ok() || a.error != n.error)
+    if (a.ok() != n.ok() || !sameMessage(a.error, n.error))
       return "parseAngle and parseNumber disagree on one unit";
-    if (av.ok() != v.ok() || av.error != v.error)
+    if (av.ok() != v.ok() || !sameMessage(av.error, v.error))
       return "parseAngleVector and parseVector disagree on one unit";
     if (const char* problem = checkOneGrammar(text, unit, n)) return problem;
     // HOOK(parseRotation): when cpp/rotlab/rotation_text.hpp is on main,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "doubledouble.hpp"
+#include "messages.gen.hpp"
 
 namespace rotlab {
 
@@ -549,7 +550,7 @@ struct Failure {
   size_t count = 0, row = 0;
 };
 
-std::string message(const Failure& f, std::string_view text, Reading reading);
+Message message(const Failure& f, std::string_view text, Reading reading);
 
 // ---------------------------------------------------------------- parser
 
@@ -637,8 +638,11 @@ class Parser {
   [[gnu::noinline]] bool fail(Problem problem, size_t offset);
   [[gnu::noinline]] bool failFound(Problem problem, const Token& t,
                                    Expected expected = Expected::End);
+  // value: the argument a domain error names; count: how many arguments
+  // an arity error found.
   [[gnu::noinline]] bool failFunction(Problem problem, const Function& f,
-                                      size_t at, double value);
+                                      size_t at, double value = 0,
+                                      size_t count = 0);
   bool failEntries(size_t count, size_t rowNumber, size_t end, size_t extra);
   bool failRows(size_t count, size_t end, size_t extra);
 
@@ -744,11 +748,11 @@ bool Parser::failFound(Problem problem, const Token& t, Expected expected) {
 }
 
 bool Parser::failFunction(Problem problem, const Function& f, size_t at,
-                          double value) {
+                          double value, size_t count) {
   fail(problem, at);
   failure_.function = &f;
   failure_.value = value;
-  failure_.count = static_cast<size_t>(value);
+  failure_.count = count;
   return false;
 }
 
@@ -991,8 +995,7 @@ bool Parser::call(const Function& f, Value& out) {
     advance();
   }
   if (!close(Tok::RParen, open, true)) return false;
-  if (count != f.arity)
-    return failFunction(Problem::Arity, f, at, static_cast<double>(count));
+  if (count != f.arity) return failFunction(Problem::Arity, f, at, 0, count);
   return evaluate(f, args, at, out);
 }
 
@@ -1030,7 +1033,7 @@ bool Parser::evaluate(const Function& f, const Value* args, size_t at,
   }
   // The rest take plain numbers: an angle's root, sine ratio or tangent
   // would depend on its unit.
-  if (angleArgument) return failFunction(Problem::AngleArgument, f, at, 0);
+  if (angleArgument) return failFunction(Problem::AngleArgument, f, at);
   const double x = a.v;
   switch (f.fn) {
     case Fn::Sqrt:
@@ -1168,197 +1171,183 @@ bool Parser::matrix(Mat3& out, bool enclosed) {
 
 // ---------------------------------------------------------------- messages
 
-// Text from the input is quoted only when it is short and cannot read as NaN
-// or Infinity; "" means "do not quote it".
-std::string quoteText(std::string_view text) {
-  constexpr size_t kLongest = 24;  // names and numbers are ASCII
-  std::string shown(text.substr(0, kLongest));
-  if (text.size() > kLongest) shown += "...";
-  if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf"))
-    return "";
-  return "'" + shown + "'";
-}
+// A failure as a Message (wire/codes/text.cjs): its code and params, the
+// sentences being written from them in js/messages/text.cjs. function and
+// argument are left empty for the api layer to fill in.
 
-// Only whole, visible characters are quoted, so a message is always valid
-// UTF-8 and reads the right way round.
-std::string describeCharacter(std::string_view text) {
+struct Found {
+  int kind;
+  std::string text;
+};
+
+// What is shown of a character that has no place in the grammar: only
+// whole, visible characters are shown as they are, so every text param is
+// valid UTF-8 and the sentence around it reads the right way round.
+Found describeCharacter(std::string_view text) {
   char32_t cp;
   decodeUtf8(text, 0, cp);
   if (cp == kNotUtf8)
-    return "a byte that is not UTF-8 text (0x" +
-           hex(static_cast<unsigned char>(text[0]), 2) + ")";
+    return {token_found::kByte, hex(static_cast<unsigned char>(text[0]), 2)};
   if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0))
-    return "a control character (U+" + hex(cp, 4) + ")";
+    return {token_found::kControl, hex(cp, 4)};
   // Combining marks, direction overrides and the like would garble the text
   // around them.
   const bool invisible = (cp >= 0x300 && cp <= 0x36F) ||
                          (cp >= 0x2000 && cp <= 0x206F) ||
                          (cp >= 0xFE00 && cp <= 0xFE0F) || cp >= 0xE000;
-  if (invisible) return "the character U+" + hex(cp, 4);
-  return "'" + std::string(text) + "'";
+  if (invisible) return {token_found::kInvisible, hex(cp, 4)};
+  return {token_found::kText, std::string(text)};
 }
 
-std::string formatValue(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
-class Sentences {
- public:
-  Sentences(std::string_view text)
-      : text_(text), multiline_(hasSeveralLines(text)) {}
-
-  std::string where(size_t offset) const {
-    const LineColumn p = locate(text_, offset);
-    if (multiline_)
-      return "at line " + std::to_string(p.line) + ", column " +
-             std::to_string(p.column);
-    return "at column " + std::to_string(p.column);
-  }
-
-  std::string describe(const Token& t) const {
-    switch (t.kind) {
-      case Tok::End:
-        return "the end of the text";
-      case Tok::Newline:
-        return "the end of line " +
-               std::to_string(locate(text_, t.offset).line);
-      case Tok::Name:
-      case Tok::Number: {
-        const std::string quoted = quoteText(t.text);
-        return quoted.empty() ? "a name" : quoted;
-      }
-      case Tok::Bad:
-        return describeCharacter(t.text);
-      default:
-        return "'" + std::string(t.text) + "'";
+// Names and numbers are ASCII: the first 41 characters are what a sentence
+// shows (js/messages/format.cjs's `quoted` cuts at 40 and adds "..."). A
+// name that would read as NaN or Infinity (nan, inf, information) is not
+// shown, so that no message says either.
+Found describe(const Token& t) {
+  switch (t.kind) {
+    case Tok::End:
+      return {token_found::kEnd, ""};
+    case Tok::Newline:
+      return {token_found::kLineEnd, ""};
+    case Tok::Name:
+    case Tok::Number: {
+      const std::string_view shown = t.text.substr(0, 41);
+      if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf"))
+        return {token_found::kHiddenName, ""};
+      return {token_found::kText, std::string(shown)};
     }
+    case Tok::Bad:
+      return describeCharacter(t.text);
+    default:
+      return {token_found::kText, std::string(t.text)};
   }
+}
 
- private:
-  std::string_view text_;
-  bool multiline_;
+struct Where {
+  double line, column;
+  bool multiline;
 };
 
-const char* expectedText(Expected e) {
+int expectedToken(Expected e) {
   switch (e) {
     case Expected::End:
-      return "the end of the text";
+      return token_expected::kEnd;
     case Expected::OperatorOrEnd:
-      return "an operator or the end of the text";
+      return token_expected::kOperatorOrEnd;
     case Expected::Operand:
-      return "a number, a name or '('";
-    case Expected::OpenParenAfterFunction:
-      return "'(' after ";
+      return token_expected::kOperand;
     case Expected::Separator:
-      return "an operator, ',' or a space";
-    case Expected::OpenBracket:
-      return "'['";
-    case Expected::CloseParen:
-      return "')'";
+      return token_expected::kSeparator;
     default:
-      return "']'";
+      return token_expected::kOpenBracket;
   }
 }
 
-std::string emptyMessage(Reading reading) {
-  switch (reading) {
-    case Reading::Number:
-      return "expected a number, but the text is empty";
-    case Reading::Vector:
-      return "expected a vector of 3 numbers such as 1, 0, 0, but the text "
-             "is empty";
-    default:
-      return "expected a matrix of 3 rows of 3 numbers such as "
-             "1 0 0; 0 1 0; 0 0 1, but the text is empty";
-  }
-}
-
-std::string countMessage(const Failure& f, const Sentences& s) {
-  const std::string at = s.where(f.offset);
-  const std::string count = std::to_string(f.count);
-  if (f.problem == Problem::RowCount)
-    return "expected 3 rows, found " + count + " (" +
-           (f.count > 3 ? "row 4 starts " : "the matrix ends ") + at + ")";
-  std::string m = "expected 3 entries";
-  if (f.row > 0) m += " in row " + std::to_string(f.row);
-  m += ", found " + count + " (";
-  if (f.count > 3) {
-    m += "entry 4 starts " + at;
-    if (f.row > 0) m += "; separate rows with ';' or a new line";
-  } else {
-    m += std::string(f.row > 0 ? "the row" : "the vector") + " ends " + at;
-  }
-  return m + ")";
-}
-
-std::string foundMessage(const Failure& f, const Sentences& s) {
-  const std::string at = s.where(f.offset);
-  const std::string found = s.describe(f.found);
+// The failures that name what was found there.
+Message foundMessage(const Failure& f, const Where& w, std::string_view text) {
+  const Found found = describe(f.found);
+  const auto [l, c, m] = w;
   switch (f.problem) {
-    case Problem::Unexpected: {
-      std::string m = std::string("expected ") + expectedText(f.expected);
-      if (f.expected == Expected::OpenParenAfterFunction) m += f.function->name;
-      return m + " " + at + ", found " + found;
-    }
+    case Problem::Unexpected:
+      if (f.expected == Expected::OpenParenAfterFunction)
+        return msg::parseCallWithoutParen("", "", l, c, m, f.function->name,
+                                          found.kind, found.text);
+      return msg::parseUnexpected("", "", l, c, m, expectedToken(f.expected),
+                                  found.kind, found.text);
     case Problem::Unclosed: {
-      const bool paren = f.expected == Expected::CloseParen;
-      return std::string("expected ") + expectedText(f.expected) + " " + at +
-             " to close the " + (paren ? "'(' " : "'[' ") + s.where(f.other) +
-             ", found " + found;
+      const LineColumn open = locate(text, f.other);
+      const int closer = f.expected == Expected::CloseParen
+                             ? token_closer::kCloseParen
+                             : token_closer::kCloseBracket;
+      return msg::parseUnclosed(
+          "", "", l, c, m, closer, static_cast<double>(open.line),
+          static_cast<double>(open.column), found.kind, found.text);
     }
     case Problem::ClosesNothing:
-      return "found " + found + " " + at +
-             ", which closes nothing that was opened";
+      return msg::parseClosesNothing("", "", l, c, m, found.text);
     case Problem::UnitFirst:
-      return "the unit " + found + " " + at + " must follow a number or a ')'";
+      return msg::parseUnitFirst("", "", l, c, m, found.text);
     case Problem::SecondUnit:
-      return "found a second unit " + found + " " + at +
-             ": one unit may follow a value";
+      return msg::parseSecondUnit("", "", l, c, m, found.text);
     case Problem::UnitOnAngle:
-      return "the unit " + found + " " + at +
-             " follows a value that is already an angle: a unit may only "
-             "follow a plain number";
-    default: {  // UnknownName
-      const std::string quoted = quoteText(f.found.text);
-      return "unknown name " + (quoted.empty() ? "" : quoted + " ") + at +
-             "; the known names are pi, e, deg, rad, sqrt, sin, cos, tan, "
-             "asin, acos, atan, atan2 and abs";
-    }
+      return msg::parseUnitOnAngle("", "", l, c, m, found.text);
+    default:  // UnknownName
+      return msg::parseUnknownName("", "", l, c, m, found.text);
   }
 }
 
-std::string functionMessage(const Failure& f, const Sentences& s) {
-  const std::string at = s.where(f.offset);
-  const std::string name(f.function->name);
+// The failures of a function's arguments and of a row's or matrix's counts.
+Message countedMessage(const Failure& f, const Where& w) {
+  const auto [l, c, m] = w;
+  const auto count = static_cast<double>(f.count);
   switch (f.problem) {
     case Problem::Arity:
-      return name + " " + at + " takes " +
-             (f.function->arity == 1 ? "1 value" : "2 values (y, x)") +
-             ", found " + std::to_string(f.count);
+      return msg::parseArity("", "", l, c, m, f.function->name,
+                             static_cast<double>(f.function->arity), count);
     case Problem::SqrtOfNegative:
-      return "sqrt of a negative number " + at + " (found " +
-             formatValue(f.value) + ")";
+      return msg::parseSqrtOfNegative("", "", l, c, m, f.value);
     case Problem::OutsideUnitRange:
-      return name + " needs a value between -1 and 1 " + at + " (found " +
-             formatValue(f.value) + ")";
-    default:  // AngleArgument
-      return name + " " + at +
-             " takes a plain number, not an angle: its value would depend on "
-             "the angle's unit";
+      return msg::parseOutsideUnitRange("", "", l, c, m, f.function->name,
+                                        f.value);
+    case Problem::AngleArgument:
+      return msg::parseAngleArgument("", "", l, c, m, f.function->name);
+    case Problem::EntryCount:
+      return msg::parseEntryCount("", "", l, c, m, count,
+                                  static_cast<double>(f.row));
+    default:  // RowCount
+      return msg::parseRowCount("", "", l, c, m, count);
   }
 }
 
-std::string message(const Failure& f, std::string_view text, Reading reading) {
-  const Sentences s(text);
-  const auto at = [&] { return s.where(f.offset); };
+// The failures that the code and the place say all about.
+Message placedMessage(const Failure& f, const Where& w) {
+  const auto [l, c, m] = w;
   switch (f.problem) {
-    case Problem::Empty:
-      return emptyMessage(reading);
-    case Problem::EntryCount:
-    case Problem::RowCount:
-      return countMessage(f, s);
+    case Problem::NumberTooLarge:
+      return msg::parseNumberTooLarge("", "", l, c, m);
+    case Problem::ResultTooLarge:
+      return msg::parseResultTooLarge("", "", l, c, m);
+    case Problem::NonFiniteName:
+      return msg::parseNotFiniteName("", "", l, c, m);
+    case Problem::DivisionByZero:
+      return msg::parseDivisionByZero("", "", l, c, m);
+    case Problem::ZeroToNegativePower:
+      return msg::parseZeroToNegativePower("", "", l, c, m);
+    case Problem::NegativeToFractionalPower:
+      return msg::parseNegativeToFractionalPower("", "", l, c, m);
+    case Problem::TooDeep:
+      return msg::parseTooDeep("", "", l, c, m, kMaxDepth);
+    case Problem::AngleExponent:
+      return msg::parseAngleExponent("", "", l, c, m);
+    case Problem::AnglePower:
+      return msg::parseAnglePower("", "", l, c, m);
+    case Problem::AngleProduct:
+      return msg::parseAngleProduct("", "", l, c, m);
+    case Problem::DivideByAngle:
+      return msg::parseDivideByAngle("", "", l, c, m);
+    default:  // SemicolonInVector
+      return msg::parseSemicolonInVector("", "", l, c, m);
+  }
+}
+
+int readingToken(Reading reading) {
+  switch (reading) {
+    case Reading::Number:
+      return token_reading::kNumber;
+    case Reading::Vector:
+      return token_reading::kVector;
+    default:
+      return token_reading::kMatrix;
+  }
+}
+
+Message message(const Failure& f, std::string_view text, Reading reading) {
+  if (f.problem == Problem::Empty)
+    return msg::parseEmpty("", "", readingToken(reading));
+  const LineColumn p = locate(text, f.offset);
+  const Where w{static_cast<double>(p.line), static_cast<double>(p.column),
+                hasSeveralLines(text)};
+  switch (f.problem) {
     case Problem::Unexpected:
     case Problem::Unclosed:
     case Problem::ClosesNothing:
@@ -1366,48 +1355,16 @@ std::string message(const Failure& f, std::string_view text, Reading reading) {
     case Problem::SecondUnit:
     case Problem::UnitOnAngle:
     case Problem::UnknownName:
-      return foundMessage(f, s);
+      return foundMessage(f, w, text);
     case Problem::Arity:
     case Problem::SqrtOfNegative:
     case Problem::OutsideUnitRange:
     case Problem::AngleArgument:
-      return functionMessage(f, s);
-    case Problem::NumberTooLarge:
-      return "the number " + at() + " is too large (not a finite number)";
-    case Problem::ResultTooLarge:
-      return "the result " + at() + " is too large (not a finite number)";
-    case Problem::NonFiniteName:
-      return "not a finite number " + at() + ": only finite values can be used";
-    case Problem::DivisionByZero:
-      return "division by zero " + at();
-    case Problem::ZeroToNegativePower:
-      return "0 raised to a negative power " + at() + " is a division by zero";
-    case Problem::NegativeToFractionalPower:
-      return "a negative number raised to a fractional power " + at() +
-             " has no real value";
-    case Problem::TooDeep:
-      static_assert(kMaxDepth == 200, "the message names the limit");
-      return "too many nested parentheses, signs or powers " + at() +
-             " (at most 200)";
-    case Problem::AngleExponent:
-      return "the exponent " + at() +
-             " is an angle: an exponent must be a plain number";
-    case Problem::AnglePower:
-      return "an angle raised to a power " + at() +
-             ": the result would depend on the angle's unit; raise a plain "
-             "number instead";
-    case Problem::AngleProduct:
-      return "an angle times an angle " + at() +
-             ": the product would depend on the angles' unit; write one of "
-             "them as a plain number";
-    case Problem::DivideByAngle:
-      return "a plain number divided by an angle " + at() +
-             ": the result would depend on the angle's unit; to divide an "
-             "angle, put the unit after the quotient, as in (1/2)deg";
-    default:  // SemicolonInVector
-      return "found ';' " + at() +
-             ", but a vector is one row: separate its 3 entries with commas "
-             "or spaces";
+    case Problem::EntryCount:
+    case Problem::RowCount:
+      return countedMessage(f, w);
+    default:
+      return placedMessage(f, w);
   }
 }
 

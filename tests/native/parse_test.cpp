@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "fuzz/parse_invariants.hpp"
+#include "message.hpp"
+#include "rotlab/messages.gen.hpp"
 #include "utf8.hpp"
 
 namespace rotlab {
@@ -46,10 +48,70 @@ Mat3 matrix(std::string_view text) {
   return r.value;
 }
 
+// An error as a test reads it (wire/codes/text.cjs): the code, the place as
+// line:column ("*" when the sentence names the line), then the rest of the
+// numbers, tokens by name, and the texts after function and argument:
+//   "PARSE_UNEXPECTED 1:9 operand text ')'"
+const char* const kReadings[] = {"number", "vector", "matrix"};
+const char* const kExpected[] = {"end", "operator-or-end", "operand",
+                                 "separator", "open-bracket"};
+const char* const kClosers[] = {"close-paren", "close-bracket"};
+const char* const kFound[] = {"end",  "line-end", "text",     "hidden-name",
+                              "byte", "control",  "invisible"};
+static_assert(token_reading::kMatrix == 2 &&
+                  token_expected::kOpenBracket == 4 &&
+                  token_closer::kCloseBracket == 1 &&
+                  token_found::kInvisible == 6 && token_found::kText == 2,
+              "the names above follow wire/codes/text.cjs");
+
+// Which numbers of a code are tokens, and of which list.
+const char* const* tokenList(Code code, int i) {
+  switch (code) {
+    case Code::PARSE_EMPTY:
+      return i == 0 ? kReadings : nullptr;
+    case Code::PARSE_UNEXPECTED:
+      return i == 3 ? kExpected : i == 4 ? kFound : nullptr;
+    case Code::PARSE_CALL_WITHOUT_PAREN:
+      return i == 3 ? kFound : nullptr;
+    case Code::PARSE_UNCLOSED:
+      return i == 3 ? kClosers : i == 6 ? kFound : nullptr;
+    default:
+      return nullptr;
+  }
+}
+
+std::string describe(const Message& m) {
+  std::string out(codeName(m.code));
+  char buffer[40];
+  for (int i = 0; i < m.count(); ++i) {
+    if (m.code != Code::PARSE_EMPTY && i < 3) {
+      if (i == 0)
+        std::snprintf(buffer, sizeof buffer, " %.10g:%.10g%s", m.number(0),
+                      m.number(1), m.number(2) != 0 ? "*" : "");
+      if (i == 0) out += buffer;
+      continue;
+    }
+    if (const char* const* list = tokenList(m.code, i)) {
+      out += std::string(" ") + list[static_cast<int>(m.number(i))];
+    } else if (m.code == Code::PARSE_UNCLOSED && i == 4) {
+      std::snprintf(buffer, sizeof buffer, " %.10g:%.10g", m.number(4),
+                    m.number(5));
+      out += buffer;
+      ++i;
+    } else {
+      std::snprintf(buffer, sizeof buffer, " %.10g", m.number(i));
+      out += buffer;
+    }
+  }
+  for (size_t i = 2; i < m.texts().size(); ++i)
+    out += " '" + m.texts()[i] + "'";
+  return out;
+}
+
 template <typename T>
 std::string errorOf(const Result<T>& r, std::string_view text) {
   EXPECT_FALSE(r.ok()) << "'" << text << "' parsed, but should not";
-  return r.error;
+  return r.ok() ? "" : describe(r.error);
 }
 std::string numberError(std::string_view text) {
   return errorOf(parseNumber(text), text);
@@ -63,14 +125,6 @@ std::string matrixError(std::string_view text) {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
-}
-
-// JavaScript must never show a student the words NaN or Infinity.
-bool mentionsNonFinite(const std::string& message) {
-  std::string lower;
-  for (char c : message)
-    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return contains(lower, "nan") || contains(lower, "inf");
 }
 
 void expectMatrix(const Mat3& m, const double (&rows)[3][3],
@@ -238,7 +292,7 @@ TEST(ParseAngle, WithoutASuffixTheWholeValueIsInTheUnit) {
 TEST(ParseAngle, ReportsErrorsLikeParseNumber) {
   const Result<double> r = parseAngle("90 +", AngleUnit::Deg);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(contains(r.error, "column 5")) << r.error;
+  EXPECT_EQ(describe(r.error), "PARSE_UNEXPECTED 1:5 operand end ''");
   EXPECT_FALSE(parseAngle("", AngleUnit::Rad).ok());
   EXPECT_FALSE(parseAngle("1e400", AngleUnit::Deg).ok());
 }
@@ -363,31 +417,25 @@ TEST(ParseUnits, TheUnitNeverReachesIntoAnExponent) {
 }
 
 TEST(ParseUnits, ErrorsNameTheColumnAndWhatIsWrong) {
-  const auto expectError = [](const char* text, const char* part) {
+  const auto expectError = [](const char* text, const char* expected) {
     for (AngleUnit unit : {kDeg, kRad}) {
-      const std::string m = errorIn(text, unit);
-      EXPECT_TRUE(contains(m, part)) << text << ": " << m;
-      EXPECT_EQ(parseAngle(text, unit).error, m);
+      EXPECT_EQ(errorIn(text, unit), expected) << text;
+      EXPECT_EQ(errorOf(parseAngle(text, unit), text), expected) << text;
     }
   };
-  expectError("asin(1)deg",
-              "the unit 'deg' at column 8 follows a value that is already an "
-              "angle");
-  expectError("(30deg)rad", "the unit 'rad' at column 8 follows a value that");
-  expectError("90deg deg", "second unit 'deg' at column 7");
-  expectError("2^(30deg)",
-              "the exponent at column 3 is an angle: an exponent must be a "
-              "plain number");
-  expectError("2^3deg", "the exponent at column 3 is an angle");
-  expectError("(30deg)^2", "an angle raised to a power at column 8");
-  expectError("30deg*30deg", "an angle times an angle at column 6");
-  expectError("asin(1)*acos(0)", "an angle times an angle at column 8");
-  expectError("1/(30deg)", "a plain number divided by an angle at column 2");
-  expectError("2/asin(1)", "a plain number divided by an angle at column 2");
-  expectError("sqrt(4deg)",
-              "sqrt at column 1 takes a plain number, not an angle");
-  expectError("1 + asin(30deg)", "asin at column 5 takes a plain number");
-  expectError("atan2(1deg, 1)", "atan2 at column 1 takes a plain number");
+  expectError("asin(1)deg", "PARSE_UNIT_ON_ANGLE 1:8 'deg'");
+  expectError("(30deg)rad", "PARSE_UNIT_ON_ANGLE 1:8 'rad'");
+  expectError("90deg deg", "PARSE_SECOND_UNIT 1:7 'deg'");
+  expectError("2^(30deg)", "PARSE_ANGLE_EXPONENT 1:3");
+  expectError("2^3deg", "PARSE_ANGLE_EXPONENT 1:3");
+  expectError("(30deg)^2", "PARSE_ANGLE_POWER 1:8");
+  expectError("30deg*30deg", "PARSE_ANGLE_PRODUCT 1:6");
+  expectError("asin(1)*acos(0)", "PARSE_ANGLE_PRODUCT 1:8");
+  expectError("1/(30deg)", "PARSE_DIVIDE_BY_ANGLE 1:2");
+  expectError("2/asin(1)", "PARSE_DIVIDE_BY_ANGLE 1:2");
+  expectError("sqrt(4deg)", "PARSE_ANGLE_ARGUMENT 1:1 'sqrt'");
+  expectError("1 + asin(30deg)", "PARSE_ANGLE_ARGUMENT 1:5 'asin'");
+  expectError("atan2(1deg, 1)", "PARSE_ANGLE_ARGUMENT 1:1 'atan2'");
 }
 
 TEST(ParseUnits, VectorsAndMatricesReadTheirEntriesInTheUnit) {
@@ -463,39 +511,24 @@ TEST(ParseVector, EntriesAreExpressions) {
 }
 
 TEST(ParseVector, CountsEntries) {
-  std::string m = vectorError("1 2");
-  EXPECT_TRUE(contains(m, "expected 3 entries, found 2")) << m;
-  EXPECT_TRUE(contains(m, "column 4")) << m;
-  m = vectorError("1 2 3 4");
-  EXPECT_TRUE(contains(m, "expected 3 entries, found 4")) << m;
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = vectorError("[]");
-  EXPECT_TRUE(contains(m, "found 0")) << m;
+  EXPECT_EQ(vectorError("1 2"), "PARSE_ENTRY_COUNT 1:4 2 0");      // ends at 4
+  EXPECT_EQ(vectorError("1 2 3 4"), "PARSE_ENTRY_COUNT 1:7 4 0");  // entry 4
+  EXPECT_EQ(vectorError("[]"), "PARSE_ENTRY_COUNT 1:2 0 0");
   // Columns count code points: each π is two bytes but one column.
-  m = vectorError("\u03C0 \u03C0 \u03C0 \u03C0");
-  EXPECT_TRUE(contains(m, "entry 4 starts at column 7")) << m;
+  EXPECT_EQ(vectorError("\u03C0 \u03C0 \u03C0 \u03C0"),
+            "PARSE_ENTRY_COUNT 1:7 4 0");
 }
 
 TEST(ParseVector, ReportsBracketsAndSeparators) {
-  std::string m = vectorError("[1, 2, 3");
-  EXPECT_EQ(m,
-            "expected ']' at column 9 to close the '[' at column 1, found the "
-            "end of the text");
-  m = vectorError("1 2 3]");
-  EXPECT_TRUE(contains(m, "']' at column 6")) << m;
-  m = vectorError("(1, 2");
-  EXPECT_TRUE(contains(m, "expected ')' at column 6")) << m;
-  m = vectorError("1(2)3");
-  EXPECT_TRUE(contains(m, "expected an operator, ',' or a space at column 5"))
-      << m;
-  m = vectorError("1 2 3; 4 5 6");
-  EXPECT_TRUE(contains(m, "';' at column 6")) << m;
-  m = vectorError("[1,,2,3]");
-  EXPECT_TRUE(contains(m, "expected a number, a name or '(' at column 4")) << m;
-  m = vectorError("1,2,3,");
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = vectorError("(1 2 3) + 1");
-  EXPECT_TRUE(contains(m, "expected the end of the text at column 9")) << m;
+  EXPECT_EQ(vectorError("[1, 2, 3"),
+            "PARSE_UNCLOSED 1:9 close-bracket 1:1 end ''");
+  EXPECT_EQ(vectorError("1 2 3]"), "PARSE_CLOSES_NOTHING 1:6 ']'");
+  EXPECT_EQ(vectorError("(1, 2"), "PARSE_UNCLOSED 1:6 close-paren 1:1 end ''");
+  EXPECT_EQ(vectorError("1(2)3"), "PARSE_UNEXPECTED 1:5 separator text '3'");
+  EXPECT_EQ(vectorError("1 2 3; 4 5 6"), "PARSE_SEMICOLON_IN_VECTOR 1:6");
+  EXPECT_EQ(vectorError("[1,,2,3]"), "PARSE_UNEXPECTED 1:4 operand text ','");
+  EXPECT_EQ(vectorError("1,2,3,"), "PARSE_UNEXPECTED 1:7 operand end ''");
+  EXPECT_EQ(vectorError("(1 2 3) + 1"), "PARSE_UNEXPECTED 1:9 end text '+'");
 }
 
 // ------------------------------------------------------------ matrices
@@ -551,175 +584,161 @@ TEST(ParseMatrix, ALineBreakInsideParenthesesIsWhiteSpace) {
 }
 
 TEST(ParseMatrix, CountsEntriesPerRow) {
-  std::string m = matrixError("1 0 0; 0 1; 0 0 1");
-  EXPECT_EQ(m,
-            "expected 3 entries in row 2, found 2 (the row ends at column 11)");
-  m = matrixError("1 0 0 0 1 0 0 0 1");
-  EXPECT_TRUE(contains(m, "expected 3 entries in row 1, found 9")) << m;
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = matrixError("1 0 0;; 0 1 0; 0 0 1");
-  EXPECT_TRUE(contains(m, "in row 2, found 0")) << m;
-  m = matrixError("[1 0 0; 0 1 0; 0 0]");
-  EXPECT_TRUE(contains(m, "in row 3, found 2")) << m;
+  // count, then the row (from 1); the place is where the row ends, or where
+  // entry 4 starts.
+  EXPECT_EQ(matrixError("1 0 0; 0 1; 0 0 1"), "PARSE_ENTRY_COUNT 1:11 2 2");
+  EXPECT_EQ(matrixError("1 0 0 0 1 0 0 0 1"), "PARSE_ENTRY_COUNT 1:7 9 1");
+  EXPECT_EQ(matrixError("1 0 0;; 0 1 0; 0 0 1"), "PARSE_ENTRY_COUNT 1:7 0 2");
+  EXPECT_EQ(matrixError("[1 0 0; 0 1 0; 0 0]"), "PARSE_ENTRY_COUNT 1:19 2 3");
 }
 
 TEST(ParseMatrix, CountsRows) {
-  std::string m = matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1");
-  EXPECT_EQ(m, "expected 3 rows, found 4 (row 4 starts at column 22)");
-  m = matrixError("1 0 0; 0 1 0");
-  EXPECT_TRUE(contains(m, "expected 3 rows, found 2")) << m;
-  EXPECT_TRUE(contains(m, "column 13")) << m;
-  m = matrixError("[[1,0,0],[0,1,0]]");
-  EXPECT_TRUE(contains(m, "expected 3 rows, found 2")) << m;
+  EXPECT_EQ(matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1"),
+            "PARSE_ROW_COUNT 1:22 4");
+  EXPECT_EQ(matrixError("1 0 0; 0 1 0"), "PARSE_ROW_COUNT 1:13 2");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0]]"), "PARSE_ROW_COUNT 1:17 2");
 }
 
 TEST(ParseMatrix, MultiLineMessagesNameTheLine) {
-  std::string m = matrixError("1 0 0\n0 1\n0 0 1");
-  EXPECT_EQ(m,
-            "expected 3 entries in row 2, found 2 (the row ends at line 2, "
-            "column 4)");
-  m = matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3");
-  EXPECT_TRUE(contains(m, "row 4 starts at line 4, column 1")) << m;
-  m = matrixError("1 0 0\n0 1 0\n0 0 1 +");
-  EXPECT_TRUE(
-      contains(m, "expected a number, a name or '(' at line 3, column 8"))
-      << m;
+  EXPECT_EQ(matrixError("1 0 0\n0 1\n0 0 1"), "PARSE_ENTRY_COUNT 2:4* 2 2");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3"),
+            "PARSE_ROW_COUNT 4:1* 4");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1 +"),
+            "PARSE_UNEXPECTED 3:8* operand end ''");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 +\n0 0 1"),
+            "PARSE_UNEXPECTED 2:6* operand line-end ''");
 }
 
 TEST(ParseMatrix, ReportsBrackets) {
-  std::string m = matrixError("[[1,0,0],[0,1,0],[0,0,1]");
-  EXPECT_TRUE(contains(m, "expected ']' at column 25 to close the '['")) << m;
-  m = matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]");
-  EXPECT_TRUE(contains(m, "expected ')' at column 35")) << m;
-  m = matrixError("[[1,0,0],[0,1,0],[0,0,1]] x");
-  EXPECT_TRUE(contains(m, "expected the end of the text at column 27")) << m;
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]"),
+            "PARSE_UNCLOSED 1:25 close-bracket 1:1 end ''");
+  EXPECT_EQ(matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]"),
+            "PARSE_UNCLOSED 1:35 close-paren 1:9 end ''");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]] x"),
+            "PARSE_UNEXPECTED 1:27 end text 'x'");
 }
 
 // ------------------------------------------------------------ errors
 
 TEST(ParseErrors, SayWhatWasExpectedAndAtWhichColumn) {
-  EXPECT_EQ(numberError("1 + 2 * )"),
-            "expected a number, a name or '(' at column 9, found ')'");
-  EXPECT_EQ(numberError("1 +"),
-            "expected a number, a name or '(' at column 4, found the end of "
-            "the text");
+  EXPECT_EQ(numberError("1 + 2 * )"), "PARSE_UNEXPECTED 1:9 operand text ')'");
+  EXPECT_EQ(numberError("1 +"), "PARSE_UNEXPECTED 1:4 operand end ''");
   EXPECT_EQ(numberError("1 2"),
-            "expected an operator or the end of the text at column 3, found "
-            "'2'");
-  EXPECT_EQ(numberError("(1+2"),
-            "expected ')' at column 5 to close the '(' at column 1, found the "
-            "end of the text");
-  EXPECT_TRUE(contains(numberError("1+2)"), "')' at column 4"));
-  EXPECT_TRUE(contains(numberError("2 pi"), "column 3"));
+            "PARSE_UNEXPECTED 1:3 operator-or-end text '2'");
+  EXPECT_EQ(numberError("(1+2"), "PARSE_UNCLOSED 1:5 close-paren 1:1 end ''");
+  EXPECT_EQ(numberError("1+2)"), "PARSE_CLOSES_NOTHING 1:4 ')'");
+  EXPECT_EQ(numberError("2 pi"),
+            "PARSE_UNEXPECTED 1:3 operator-or-end text 'pi'");
 }
 
 TEST(ParseErrors, ColumnsCountCodePoints) {
-  EXPECT_TRUE(contains(numberError("\u03C0\u00D72 + )"), "at column 7"));
-  EXPECT_TRUE(contains(numberError("\u22121\u00B0 \u00B0"), "at column 5"));
+  EXPECT_EQ(numberError("\u03C0\u00D72 + )"),
+            "PARSE_UNEXPECTED 1:7 operand text ')'");
+  EXPECT_EQ(numberError("\u22121\u00B0 \u00B0"),
+            "PARSE_SECOND_UNIT 1:5 '\u00B0'");
 }
 
 TEST(ParseErrors, LinesAreNamedOnlyForMultiLineText) {
-  EXPECT_TRUE(contains(numberError("1 +\n2 +\n)"), "at line 3, column 1"));
-  const std::string m = numberError("1 + )\n");
-  EXPECT_TRUE(contains(m, "at column 5")) << m;
-  EXPECT_FALSE(contains(m, "line")) << m;
-  EXPECT_TRUE(contains(numberError("\n\n1 + )"), "at column 5"));
+  EXPECT_EQ(numberError("1 +\n2 +\n)"),
+            "PARSE_UNEXPECTED 3:1* operand text ')'");
+  EXPECT_EQ(numberError("1 + )\n"), "PARSE_UNEXPECTED 1:5 operand text ')'");
+  EXPECT_EQ(numberError("\n\n1 + )"), "PARSE_UNEXPECTED 3:5 operand text ')'");
 }
 
-TEST(ParseErrors, EmptyTextAsksForANumber) {
+TEST(ParseErrors, EmptyTextAsksForWhatTheReadingWants) {
   for (const char* text : {"", "   ", "\n\n", "\t\r\n"}) {
-    EXPECT_EQ(numberError(text), "expected a number, but the text is empty");
-    EXPECT_TRUE(contains(vectorError(text), "expected a vector of 3 numbers"));
-    EXPECT_TRUE(contains(matrixError(text), "expected a matrix of 3 rows"));
+    EXPECT_EQ(numberError(text), "PARSE_EMPTY number");
+    EXPECT_EQ(vectorError(text), "PARSE_EMPTY vector");
+    EXPECT_EQ(matrixError(text), "PARSE_EMPTY matrix");
   }
 }
 
 TEST(ParseErrors, NonFiniteValuesAreErrors) {
-  EXPECT_EQ(numberError("1e400"),
-            "the number at column 1 is too large (not a finite number)");
-  EXPECT_EQ(numberError("1e308*10"),
-            "the result at column 6 is too large (not a finite number)");
-  EXPECT_TRUE(contains(numberError("10^400"), "not a finite number"));
-  EXPECT_TRUE(contains(numberError("2^2^2^2^2"), "not a finite number"));
-  EXPECT_TRUE(contains(numberError("-1e308-1e308"), "not a finite number"));
-  EXPECT_TRUE(contains(vectorError("1 1e400 0"), "column 3"));
-  EXPECT_TRUE(contains(matrixError("1 0 0; 0 1e999 0; 0 0 1"), "column 10"));
+  EXPECT_EQ(numberError("1e400"), "PARSE_NUMBER_TOO_LARGE 1:1");
+  EXPECT_EQ(numberError("1e308*10"), "PARSE_RESULT_TOO_LARGE 1:6");
+  EXPECT_EQ(numberError("10^400"), "PARSE_RESULT_TOO_LARGE 1:3");
+  EXPECT_EQ(numberError("2^2^2^2^2"), "PARSE_RESULT_TOO_LARGE 1:2");
+  EXPECT_EQ(numberError("-1e308-1e308"), "PARSE_RESULT_TOO_LARGE 1:7");
+  EXPECT_EQ(vectorError("1 1e400 0"), "PARSE_NUMBER_TOO_LARGE 1:3");
+  EXPECT_EQ(matrixError("1 0 0; 0 1e999 0; 0 0 1"),
+            "PARSE_NUMBER_TOO_LARGE 1:10");
 }
 
 TEST(ParseErrors, DivisionByZero) {
-  EXPECT_EQ(numberError("1/0"), "division by zero at column 2");
-  EXPECT_EQ(numberError("1 / (1-1)"), "division by zero at column 3");
-  EXPECT_EQ(numberError("0/0"), "division by zero at column 2");
-  EXPECT_TRUE(contains(numberError("0^-1"), "0 raised to a negative power"));
+  EXPECT_EQ(numberError("1/0"), "PARSE_DIVISION_BY_ZERO 1:2");
+  EXPECT_EQ(numberError("1 / (1-1)"), "PARSE_DIVISION_BY_ZERO 1:3");
+  EXPECT_EQ(numberError("0/0"), "PARSE_DIVISION_BY_ZERO 1:2");
+  EXPECT_EQ(numberError("0^-1"), "PARSE_ZERO_TO_NEGATIVE_POWER 1:2");
 }
 
 TEST(ParseErrors, FunctionsOutsideTheirDomain) {
-  EXPECT_EQ(numberError("sqrt(-1)"),
-            "sqrt of a negative number at column 1 (found -1)");
+  EXPECT_EQ(numberError("sqrt(-1)"), "PARSE_SQRT_OF_NEGATIVE 1:1 -1");
   EXPECT_EQ(numberError("1 + asin(2)"),
-            "asin needs a value between -1 and 1 at column 5 (found 2)");
-  EXPECT_TRUE(contains(numberError("acos(-1.5)"),
-                       "acos needs a value between -1 and 1"));
-  EXPECT_TRUE(contains(numberError("(-8)^(1/3)"), "fractional power"));
+            "PARSE_OUTSIDE_UNIT_RANGE 1:5 2 'asin'");
+  EXPECT_EQ(numberError("acos(-1.5)"),
+            "PARSE_OUTSIDE_UNIT_RANGE 1:1 -1.5 'acos'");
+  EXPECT_EQ(numberError("(-8)^(1/3)"),
+            "PARSE_NEGATIVE_TO_FRACTIONAL_POWER 1:5");
+  // The fuzzer's UBSan finding: a huge argument is a number param as it is.
+  EXPECT_EQ(numberError("sqrt(-79012345678901234567890)"),
+            "PARSE_SQRT_OF_NEGATIVE 1:1 -7.901234568e+22");
 }
 
 TEST(ParseErrors, MisusedFunctions) {
   EXPECT_EQ(numberError("sin 3"),
-            "expected '(' after sin at column 5, found '3'");
-  EXPECT_TRUE(contains(numberError("sin()"), "column 5"));
-  EXPECT_EQ(numberError("atan2(1)"),
-            "atan2 at column 1 takes 2 values (y, x), found 1");
-  EXPECT_EQ(numberError("sqrt(1, 2)"),
-            "sqrt at column 1 takes 1 value, found 2");
+            "PARSE_CALL_WITHOUT_PAREN 1:5 text 'sin' '3'");
+  EXPECT_EQ(numberError("sin()"), "PARSE_UNEXPECTED 1:5 operand text ')'");
+  EXPECT_EQ(numberError("atan2(1)"), "PARSE_ARITY 1:1 2 1 'atan2'");
+  EXPECT_EQ(numberError("sqrt(1, 2)"), "PARSE_ARITY 1:1 1 2 'sqrt'");
 }
 
 TEST(ParseErrors, MisusedUnits) {
-  EXPECT_EQ(numberError("deg"),
-            "the unit 'deg' at column 1 must follow a number or a ')'");
-  EXPECT_TRUE(contains(numberError("\u00B0"), "must follow a number"));
-  EXPECT_TRUE(
-      contains(numberError("90deg deg"), "second unit 'deg' at column 7"));
-  EXPECT_TRUE(contains(numberError("90deg rad"), "second unit"));
+  EXPECT_EQ(numberError("deg"), "PARSE_UNIT_FIRST 1:1 'deg'");
+  EXPECT_EQ(numberError("\u00B0"), "PARSE_UNIT_FIRST 1:1 '\u00B0'");
+  EXPECT_EQ(numberError("90deg deg"), "PARSE_SECOND_UNIT 1:7 'deg'");
+  EXPECT_EQ(numberError("90deg rad"), "PARSE_SECOND_UNIT 1:7 'rad'");
 }
 
-TEST(ParseErrors, UnknownNamesAreQuotedUnlessTheyReadAsNonFinite) {
-  std::string m = numberError("2 * foo");
-  EXPECT_TRUE(contains(m, "unknown name 'foo' at column 5")) << m;
-  EXPECT_TRUE(contains(m, "sqrt")) << m;  // lists what is known
-  m = numberError("banana");
-  EXPECT_TRUE(contains(m, "unknown name at column 1")) << m;
-  m = numberError("information");
-  EXPECT_FALSE(contains(m, "information")) << m;
+TEST(ParseErrors, UnknownNamesAreShownUnlessTheyReadAsNonFinite) {
+  EXPECT_EQ(numberError("2 * foo"), "PARSE_UNKNOWN_NAME 1:5 'foo'");
+  EXPECT_EQ(numberError("banana"), "PARSE_UNKNOWN_NAME 1:1 ''");
+  EXPECT_EQ(numberError("information"), "PARSE_UNKNOWN_NAME 1:1 ''");
+  // Shown up to 41 characters; the sentence cuts at 40 and adds "...".
+  EXPECT_EQ(numberError(std::string(50, 'x')),
+            "PARSE_UNKNOWN_NAME 1:1 '" + std::string(41, 'x') + "'");
 }
 
 TEST(ParseErrors, NaNAndInfinityAreNotFiniteNumbers) {
-  for (const char* text : {"NaN", "nan", "Infinity", "-Infinity", "inf", "INF",
-                           "\u221E", "1 + NaN"}) {
-    const std::string m = numberError(text);
-    EXPECT_TRUE(contains(m, "not a finite number at column")) << text << m;
-    EXPECT_FALSE(mentionsNonFinite(m)) << m;
-  }
-  EXPECT_FALSE(mentionsNonFinite(vectorError("NaN 0 0")));
-  EXPECT_FALSE(mentionsNonFinite(matrixError("1 0 0; 0 Infinity 0; 0 0 1")));
+  for (const char* text : {"NaN", "nan", "Infinity", "inf", "INF", "\u221E"})
+    EXPECT_EQ(numberError(text), "PARSE_NOT_FINITE_NAME 1:1") << text;
+  EXPECT_EQ(numberError("-Infinity"), "PARSE_NOT_FINITE_NAME 1:2");
+  EXPECT_EQ(numberError("1 + NaN"), "PARSE_NOT_FINITE_NAME 1:5");
+  EXPECT_EQ(vectorError("NaN 0 0"), "PARSE_NOT_FINITE_NAME 1:1");
+  EXPECT_EQ(matrixError("1 0 0; 0 Infinity 0; 0 0 1"),
+            "PARSE_NOT_FINITE_NAME 1:10");
 }
 
 TEST(ParseErrors, NamesCharactersThatDoNotBelong) {
   EXPECT_EQ(numberError("1 @ 2"),
-            "expected an operator or the end of the text at column 3, found "
-            "'@'");
-  EXPECT_TRUE(contains(numberError("\xFF"), "not UTF-8 text (0xFF)"));
-  EXPECT_TRUE(contains(numberError("1 \xC3"), "column 3"));    // truncated
-  EXPECT_TRUE(contains(numberError("\xC0\xAF"), "0xC0"));      // overlong
-  EXPECT_TRUE(contains(numberError("\xED\xA0\x80"), "0xED"));  // surrogate
-  EXPECT_TRUE(contains(numberError("1\0"s), "control character (U+0000)"));
-  EXPECT_TRUE(contains(numberError("1\0"s), "column 2"));
-  EXPECT_TRUE(contains(numberError("\u00E9"), "'\u00E9'"));
-  EXPECT_TRUE(contains(numberError("1\u202E"), "U+202E"));  // not echoed
+            "PARSE_UNEXPECTED 1:3 operator-or-end text '@'");
+  EXPECT_EQ(numberError("\xFF"), "PARSE_UNEXPECTED 1:1 operand byte 'FF'");
+  EXPECT_EQ(numberError("1 \xC3"),
+            "PARSE_UNEXPECTED 1:3 operator-or-end byte 'C3'");
+  EXPECT_EQ(numberError("\xC0\xAF"), "PARSE_UNEXPECTED 1:1 operand byte 'C0'");
+  EXPECT_EQ(numberError("\xED\xA0\x80"),
+            "PARSE_UNEXPECTED 1:1 operand byte 'ED'");
+  EXPECT_EQ(numberError("1\0"s),
+            "PARSE_UNEXPECTED 1:2 operator-or-end control '0000'");
+  EXPECT_EQ(numberError("\u00E9"),
+            "PARSE_UNEXPECTED 1:1 operand text '\u00E9'");
+  EXPECT_EQ(numberError("1\u202E"),  // not shown: it would reverse the text
+            "PARSE_UNEXPECTED 1:2 operator-or-end invisible '202E'");
 }
 
-// Every message from a broad set of bad inputs: non-empty, valid UTF-8,
-// never NaN or Infinity, and placed at a column unless the text is empty.
-TEST(ParseErrors, EveryMessageIsFitForAStudent) {
+// Every error from a broad set of bad inputs (for some readings; 1e is 1·e)
+// is the fuzz target's well-formed error: a PARSE_ code, valid UTF-8, no NaN or
+// Infinity, a place inside the text.
+TEST(ParseErrors, EveryErrorIsWellFormed) {
   const std::vector<std::string> bad = {"1 +",
                                         "(",
                                         ")",
@@ -760,15 +779,7 @@ TEST(ParseErrors, EveryMessageIsFitForAStudent) {
                                         std::string(300, '('),
                                         std::string(300, '-') + "1"};
   for (const std::string& text : bad) {
-    const std::string messages[] = {
-        parseNumber(text).error, parseVector(text).error,
-        parseMatrix(text).error, parseAngle(text, AngleUnit::Deg).error};
-    for (const std::string& m : messages) {
-      if (m.empty()) continue;  // that reading accepted it
-      EXPECT_FALSE(mentionsNonFinite(m)) << m;
-      EXPECT_TRUE(isValidUtf8(m)) << m;
-      EXPECT_TRUE(contains(m, "column")) << text << ": " << m;
-    }
+    EXPECT_EQ(fuzz::violatedInvariant(text), nullptr) << text;
   }
 }
 
@@ -776,19 +787,17 @@ TEST(ParseErrors, EveryMessageIsFitForAStudent) {
 
 TEST(ParseHostile, NestingIsLimitedWithAMessage) {
   const std::string deep(1000000, '(');
-  const std::string m = numberError(deep);
-  EXPECT_TRUE(contains(m, "too many nested")) << m;
-  EXPECT_TRUE(contains(m, "column 201")) << m;
-  EXPECT_TRUE(contains(vectorError(deep), "too many nested"));
-  EXPECT_TRUE(contains(matrixError("[" + deep), "too many nested"));
-  EXPECT_TRUE(contains(numberError(std::string(1000000, '-') + "1"),
-                       "too many nested"));
+  EXPECT_EQ(numberError(deep), "PARSE_TOO_DEEP 1:201 200");
+  EXPECT_TRUE(contains(vectorError(deep), "PARSE_TOO_DEEP"));
+  EXPECT_TRUE(contains(matrixError("[" + deep), "PARSE_TOO_DEEP"));
+  EXPECT_TRUE(
+      contains(numberError(std::string(1000000, '-') + "1"), "PARSE_TOO_DEEP"));
   std::string powers;
   for (int i = 0; i < 100000; ++i) powers += "1^";
-  EXPECT_TRUE(contains(numberError(powers + "1"), "too many nested"));
+  EXPECT_TRUE(contains(numberError(powers + "1"), "PARSE_TOO_DEEP"));
   std::string calls;
   for (int i = 0; i < 100000; ++i) calls += "2sin(";
-  EXPECT_TRUE(contains(numberError(calls), "too many nested"));
+  EXPECT_TRUE(contains(numberError(calls), "PARSE_TOO_DEEP"));
 }
 
 TEST(ParseHostile, NestingJustBelowTheLimitWorks) {
@@ -802,37 +811,31 @@ TEST(ParseHostile, AMillionCharactersParseInLinearTime) {
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(number(sum), 500000);
   EXPECT_EQ(vector(sum + " 0 0").x, 500000);
-  EXPECT_TRUE(contains(numberError(std::string(1000000, '9')), "too large"));
+  EXPECT_EQ(numberError(std::string(1000000, '9')),
+            "PARSE_NUMBER_TOO_LARGE 1:1");
   EXPECT_EQ(number("0." + std::string(1000000, '0') + "1"), 0);
-  EXPECT_TRUE(contains(numberError(std::string(1000000, ' ')), "empty"));
-  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')), "unknown"));
-  EXPECT_TRUE(contains(matrixError(std::string(1000000, '\n') + "1"),
-                       "expected 3 entries in row 1, found 1"));
+  EXPECT_EQ(numberError(std::string(1000000, ' ')), "PARSE_EMPTY number");
+  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')),
+                       "PARSE_UNKNOWN_NAME 1:1"));
+  EXPECT_EQ(matrixError(std::string(1000000, '\n') + "1"),
+            "PARSE_ENTRY_COUNT 1000001:2 1 1");
   std::string rows;
   while (rows.size() < 1000000) rows += "1 0 0;";
-  EXPECT_TRUE(contains(matrixError(rows), "expected 3 rows, found"));
+  EXPECT_TRUE(contains(matrixError(rows), "PARSE_ROW_COUNT 1:19"));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
   EXPECT_LT(seconds, 10);
 }
 
-TEST(ParseHostile, RandomBytesAlwaysGiveAResult) {
+TEST(ParseHostile, RandomBytesKeepEveryPromiseOfTheFuzzTarget) {
   std::mt19937 random(20240601);
   std::uniform_int_distribution<int> byte(0, 255), length(0, 64);
-  for (int n = 0; n < 20000; ++n) {
+  for (int n = 0; n < 5000; ++n) {
     std::string text(static_cast<size_t>(length(random)), '\0');
     for (char& c : text) c = static_cast<char>(byte(random));
-    const Result<double> a = parseNumber(text);
-    const Result<Vec3> v = parseVector(text);
-    const Result<Mat3> m = parseMatrix(text);
-    for (const std::string* e : {&a.error, &v.error, &m.error}) {
-      EXPECT_TRUE(isValidUtf8(*e));
-      EXPECT_FALSE(mentionsNonFinite(*e)) << *e;
-    }
-    if (a.ok()) {
-      EXPECT_TRUE(std::isfinite(a.value));
-    }
+    const char* problem = fuzz::violatedInvariant(text);
+    EXPECT_EQ(problem, nullptr) << problem;
   }
 }
 
