@@ -9,7 +9,9 @@
 # findings), then fuzzes from them alone with a fixed seed for a fixed number
 # of runs, SECONDS x ROTLAB_FUZZ_RATE (1000; about SECONDS of wall time on a
 # loaded 2-core machine). The same source gives the same runs on every
-# machine; ROTLAB_FUZZ_SEED (1) picks another fixed sequence.
+# machine (-reload=0: by default libFuzzer re-reads its corpus folder every
+# second, which made two runs of one seed differ); ROTLAB_FUZZ_SEED (1)
+# picks another fixed sequence.
 # --explore fuzzes for SECONDS of wall time from a random seed and keeps what
 # it learns in build/fuzz/corpus. A finding is saved as build/fuzz/crash-*:
 # fix it, then keep it as tests/native/parse_regressions/<what it found>.
@@ -34,9 +36,7 @@ common=(-max_len=1024 -timeout=5 -rss_limit_mb=2048 -dict=cpp/fuzz/parse.dict
 run() {
   local log=build/fuzz/last.log status=0
   "$fuzzer" "${common[@]}" "$@" >"$log" 2>&1 || status=$?
-  grep -E "^Done|ERROR|broken|SUMMARY" "$log" || true
-  echo "$(grep -c "^Executed" "$log" || true) committed inputs replayed," \
-    "$(grep -o "number_of_executed_units: [0-9]*" "$log" | grep -o "[0-9]*$" || echo 0) runs"
+  grep -E "^Done|DONE|ERROR|broken|SUMMARY" "$log" || true
   if ((status != 0)); then
     tail -n 40 "$log"
     echo "fuzz: failed (status $status); the input is build/fuzz/crash-* (see $log)" >&2
@@ -44,8 +44,9 @@ run() {
   return "$status"
 }
 
-echo "replaying the committed inputs"
-run tests/native/parse_corpus/* tests/native/parse_regressions/*
+inputs=(tests/native/parse_corpus/* tests/native/parse_regressions/*)
+echo "replaying the ${#inputs[@]} committed inputs"
+run "${inputs[@]}"
 
 if ((explore)); then
   mkdir -p build/fuzz/corpus
@@ -56,6 +57,6 @@ else
   work=build/fuzz/run
   rm -rf "$work" && mkdir -p "$work"
   echo "fuzzing: seed ${ROTLAB_FUZZ_SEED:-1}, $runs runs"
-  run -seed="${ROTLAB_FUZZ_SEED:-1}" -runs="$runs" "$work" \
+  run -seed="${ROTLAB_FUZZ_SEED:-1}" -runs="$runs" -reload=0 "$work" \
     tests/native/parse_corpus tests/native/parse_regressions
 fi
