@@ -64,15 +64,21 @@
 //   and "1-1" are one. Commas inside a call separate its arguments.
 //
 // Errors
-//   Every failure is a Result with a message for a student that says what was
-//   expected and where: "at column 7" (columns from 1, in Unicode code points),
-//   or "at line 2, column 3" when the text has content on several lines. A
-//   value that is not finite (1e400, 1/0, sqrt(-1)) is an error. Any byte
-//   string, invalid UTF-8 included, gives a Result; nesting deeper than 200
-//   levels is an error, so the parser's stack use is bounded. For one unit,
+//   Every failure is a Result whose error is a Message with a PARSE_ code
+//   (wire/codes/text.cjs; sentences in js/messages/text.cjs) and its params:
+//   function and argument, left empty here for the api layer to fill in;
+//   line and column (from 1, columns in Unicode code points) and multiline
+//   (the text has content on several lines, so the sentence names the line);
+//   what was expected and what was found (a token, and the text as typed).
+//   PARSE_EMPTY alone has no place: an empty text has no character to point
+//   at. A value that is not finite (1e400, 1/0, sqrt(-1)) is an error. Any
+//   byte string, invalid UTF-8 included, gives a Result, and every text
+//   param is valid UTF-8; nesting deeper than 200 levels is an error
+//   (PARSE_TOO_DEEP), so the parser's stack use is bounded. For one unit,
 //   parseNumber, parseAngle, parseVector and parseMatrix read an expression
 //   the same way: an entry (T) of a vector or matrix is accepted, with the
-//   same value, exactly when parseNumber(T) is.
+//   same value, exactly when parseNumber(T) is (cpp/fuzz/parse_invariants.hpp
+//   checks this and the rest for any bytes).
 #pragma once
 
 #include <string_view>
