@@ -80,8 +80,34 @@ const CODES = [null, {"name":"GIMBAL_LOCK","params":[["seq","seq"],["distance","
   {"name":"ROTATION_SCIPY_FORM","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["name","text"]]},
   {"name":"ROTATION_THREE_ORDER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["seen","token:rotationSeen"],["found","text"]]},
   {"name":"ROTATION_NUMBER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["detail","text"]]},
-  {"name":"PARSE_FAILED","params":[["function","text"],["argument","text"],["detail","text"]]}];
-const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array","number-or-float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"],"rotationSeen":["end","text","other"],"rotationExpected":["number","list","string","flag","rotation","axis","axis-angle","matrix","statement-end","argument-end"],"rotationItems":["angles","numbers","entries"],"rotationUnterminated":["string","comment"]};
+  {"name":"PARSE_EMPTY","params":[["function","text"],["argument","text"],["expected","token:reading"]]},
+  {"name":"PARSE_UNEXPECTED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["expected","token:expected"],["found","token:found"],["text","text"]]},
+  {"name":"PARSE_CALL_WITHOUT_PAREN","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["name","text"],["found","token:found"],["text","text"]]},
+  {"name":"PARSE_UNCLOSED","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["expected","token:closer"],["openLine","int"],["openColumn","int"],["found","token:found"],["text","text"]]},
+  {"name":"PARSE_CLOSES_NOTHING","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["text","text"]]},
+  {"name":"PARSE_NUMBER_TOO_LARGE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_RESULT_TOO_LARGE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_NOT_FINITE_NAME","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_DIVISION_BY_ZERO","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_ZERO_TO_NEGATIVE_POWER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_NEGATIVE_TO_FRACTIONAL_POWER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_TOO_DEEP","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["limit","int"]]},
+  {"name":"PARSE_UNKNOWN_NAME","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["text","text"]]},
+  {"name":"PARSE_ARITY","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["name","text"],["arity","int"],["count","int"]]},
+  {"name":"PARSE_SQRT_OF_NEGATIVE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["value","num"]]},
+  {"name":"PARSE_OUTSIDE_UNIT_RANGE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["name","text"],["value","num"]]},
+  {"name":"PARSE_UNIT_FIRST","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["text","text"]]},
+  {"name":"PARSE_SECOND_UNIT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["text","text"]]},
+  {"name":"PARSE_UNIT_ON_ANGLE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["text","text"]]},
+  {"name":"PARSE_ANGLE_EXPONENT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_ANGLE_POWER","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_ANGLE_PRODUCT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_DIVIDE_BY_ANGLE","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]},
+  {"name":"PARSE_ANGLE_ARGUMENT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["name","text"]]},
+  {"name":"PARSE_ENTRY_COUNT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["count","int"],["row","int"]]},
+  {"name":"PARSE_ROW_COUNT","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"],["count","int"]]},
+  {"name":"PARSE_SEMICOLON_IN_VECTOR","params":[["function","text"],["argument","text"],["line","int"],["column","int"],["multiline","bool"]]}];
+const TOKENS = {"shape":["number","vector","quaternion","matrix","row","string","object","options","boolean","input","float64array","number-or-float64array"],"received":["null","undefined","array","typed-array","object","string","number","boolean","function","other"],"rotationSeen":["end","text","other"],"rotationExpected":["number","list","string","flag","rotation","axis","axis-angle","matrix","statement-end","argument-end"],"rotationItems":["angles","numbers","entries"],"rotationUnterminated":["string","comment"],"reading":["number","vector","matrix"],"expected":["end","operator-or-end","operand","separator","open-bracket"],"closer":["close-paren","close-bracket"],"found":["end","line-end","text","hidden-name","byte","control","invisible"]};
 
 function read_euler(w, r, p) {
   const o = {

@@ -161,7 +161,33 @@ export interface MessageParams {
   ROTATION_SCIPY_FORM: { "function": string; "argument": string; "line": number; "column": number; "name": string };
   ROTATION_THREE_ORDER: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
   ROTATION_NUMBER: { "function": string; "argument": string; "line": number; "column": number; "detail": string };
-  PARSE_FAILED: { "function": string; "argument": string; "detail": string };
+  PARSE_EMPTY: { "function": string; "argument": string; "expected": 'number' | 'vector' | 'matrix' };
+  PARSE_UNEXPECTED: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "expected": 'end' | 'operator-or-end' | 'operand' | 'separator' | 'open-bracket'; "found": 'end' | 'line-end' | 'text' | 'hidden-name' | 'byte' | 'control' | 'invisible'; "text": string };
+  PARSE_CALL_WITHOUT_PAREN: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "name": string; "found": 'end' | 'line-end' | 'text' | 'hidden-name' | 'byte' | 'control' | 'invisible'; "text": string };
+  PARSE_UNCLOSED: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "expected": 'close-paren' | 'close-bracket'; "openLine": number; "openColumn": number; "found": 'end' | 'line-end' | 'text' | 'hidden-name' | 'byte' | 'control' | 'invisible'; "text": string };
+  PARSE_CLOSES_NOTHING: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "text": string };
+  PARSE_NUMBER_TOO_LARGE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_RESULT_TOO_LARGE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_NOT_FINITE_NAME: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_DIVISION_BY_ZERO: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_ZERO_TO_NEGATIVE_POWER: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_NEGATIVE_TO_FRACTIONAL_POWER: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_TOO_DEEP: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "limit": number };
+  PARSE_UNKNOWN_NAME: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "text": string };
+  PARSE_ARITY: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "name": string; "arity": number; "count": number };
+  PARSE_SQRT_OF_NEGATIVE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "value": number };
+  PARSE_OUTSIDE_UNIT_RANGE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "name": string; "value": number };
+  PARSE_UNIT_FIRST: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "text": string };
+  PARSE_SECOND_UNIT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "text": string };
+  PARSE_UNIT_ON_ANGLE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "text": string };
+  PARSE_ANGLE_EXPONENT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_ANGLE_POWER: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_ANGLE_PRODUCT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_DIVIDE_BY_ANGLE: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
+  PARSE_ANGLE_ARGUMENT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "name": string };
+  PARSE_ENTRY_COUNT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "count": number; "row": number };
+  PARSE_ROW_COUNT: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean; "count": number };
+  PARSE_SEMICOLON_IN_VECTOR: { "function": string; "argument": string; "line": number; "column": number; "multiline": boolean };
 }
 export type MessageCode = keyof MessageParams;
 /** A warning of a result: code, params and the English sentence. */

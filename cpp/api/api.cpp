@@ -197,24 +197,21 @@ Result<double> parseNumber(std::string_view text, std::string_view unit) {
   Check c("parseNumber");
   const auto u = c.unit(unit, "options.unit");
   if (!c.ok()) return c.failure<double>();
-  (void)u;  // the parser's v1.2 units: not yet
-  return named("parseNumber", "text", rl::parseNumber(text));
+  return named("parseNumber", "text", rl::parseNumber(text, *u));
 }
 
 Result<Vec3> parseVector(std::string_view text, std::string_view unit) {
   Check c("parseVector");
   const auto u = c.unit(unit, "options.unit");
   if (!c.ok()) return c.failure<Vec3>();
-  (void)u;
-  return named("parseVector", "text", rl::parseVector(text));
+  return named("parseVector", "text", rl::parseVector(text, *u));
 }
 
 Result<Mat3> parseMatrix(std::string_view text, std::string_view unit) {
   Check c("parseMatrix");
   const auto u = c.unit(unit, "options.unit");
   if (!c.ok()) return c.failure<Mat3>();
-  (void)u;
-  return named("parseMatrix", "text", rl::parseMatrix(text));
+  return named("parseMatrix", "text", rl::parseMatrix(text, *u));
 }
 
 Result<double> parseAngle(std::string_view text, std::string_view unit) {

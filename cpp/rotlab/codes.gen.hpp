@@ -77,7 +77,33 @@ enum class Code : std::uint16_t {
   ROTATION_SCIPY_FORM = 64,
   ROTATION_THREE_ORDER = 65,
   ROTATION_NUMBER = 66,
-  PARSE_FAILED = 67,
+  PARSE_EMPTY = 67,
+  PARSE_UNEXPECTED = 68,
+  PARSE_CALL_WITHOUT_PAREN = 69,
+  PARSE_UNCLOSED = 70,
+  PARSE_CLOSES_NOTHING = 71,
+  PARSE_NUMBER_TOO_LARGE = 72,
+  PARSE_RESULT_TOO_LARGE = 73,
+  PARSE_NOT_FINITE_NAME = 74,
+  PARSE_DIVISION_BY_ZERO = 75,
+  PARSE_ZERO_TO_NEGATIVE_POWER = 76,
+  PARSE_NEGATIVE_TO_FRACTIONAL_POWER = 77,
+  PARSE_TOO_DEEP = 78,
+  PARSE_UNKNOWN_NAME = 79,
+  PARSE_ARITY = 80,
+  PARSE_SQRT_OF_NEGATIVE = 81,
+  PARSE_OUTSIDE_UNIT_RANGE = 82,
+  PARSE_UNIT_FIRST = 83,
+  PARSE_SECOND_UNIT = 84,
+  PARSE_UNIT_ON_ANGLE = 85,
+  PARSE_ANGLE_EXPONENT = 86,
+  PARSE_ANGLE_POWER = 87,
+  PARSE_ANGLE_PRODUCT = 88,
+  PARSE_DIVIDE_BY_ANGLE = 89,
+  PARSE_ANGLE_ARGUMENT = 90,
+  PARSE_ENTRY_COUNT = 91,
+  PARSE_ROW_COUNT = 92,
+  PARSE_SEMICOLON_IN_VECTOR = 93,
 };
 
 // The code as wire/codes spells it (for tests and debugging; the wire
@@ -151,7 +177,33 @@ constexpr std::string_view codeName(Code c) {
     case Code::ROTATION_SCIPY_FORM: return "ROTATION_SCIPY_FORM";
     case Code::ROTATION_THREE_ORDER: return "ROTATION_THREE_ORDER";
     case Code::ROTATION_NUMBER: return "ROTATION_NUMBER";
-    case Code::PARSE_FAILED: return "PARSE_FAILED";
+    case Code::PARSE_EMPTY: return "PARSE_EMPTY";
+    case Code::PARSE_UNEXPECTED: return "PARSE_UNEXPECTED";
+    case Code::PARSE_CALL_WITHOUT_PAREN: return "PARSE_CALL_WITHOUT_PAREN";
+    case Code::PARSE_UNCLOSED: return "PARSE_UNCLOSED";
+    case Code::PARSE_CLOSES_NOTHING: return "PARSE_CLOSES_NOTHING";
+    case Code::PARSE_NUMBER_TOO_LARGE: return "PARSE_NUMBER_TOO_LARGE";
+    case Code::PARSE_RESULT_TOO_LARGE: return "PARSE_RESULT_TOO_LARGE";
+    case Code::PARSE_NOT_FINITE_NAME: return "PARSE_NOT_FINITE_NAME";
+    case Code::PARSE_DIVISION_BY_ZERO: return "PARSE_DIVISION_BY_ZERO";
+    case Code::PARSE_ZERO_TO_NEGATIVE_POWER: return "PARSE_ZERO_TO_NEGATIVE_POWER";
+    case Code::PARSE_NEGATIVE_TO_FRACTIONAL_POWER: return "PARSE_NEGATIVE_TO_FRACTIONAL_POWER";
+    case Code::PARSE_TOO_DEEP: return "PARSE_TOO_DEEP";
+    case Code::PARSE_UNKNOWN_NAME: return "PARSE_UNKNOWN_NAME";
+    case Code::PARSE_ARITY: return "PARSE_ARITY";
+    case Code::PARSE_SQRT_OF_NEGATIVE: return "PARSE_SQRT_OF_NEGATIVE";
+    case Code::PARSE_OUTSIDE_UNIT_RANGE: return "PARSE_OUTSIDE_UNIT_RANGE";
+    case Code::PARSE_UNIT_FIRST: return "PARSE_UNIT_FIRST";
+    case Code::PARSE_SECOND_UNIT: return "PARSE_SECOND_UNIT";
+    case Code::PARSE_UNIT_ON_ANGLE: return "PARSE_UNIT_ON_ANGLE";
+    case Code::PARSE_ANGLE_EXPONENT: return "PARSE_ANGLE_EXPONENT";
+    case Code::PARSE_ANGLE_POWER: return "PARSE_ANGLE_POWER";
+    case Code::PARSE_ANGLE_PRODUCT: return "PARSE_ANGLE_PRODUCT";
+    case Code::PARSE_DIVIDE_BY_ANGLE: return "PARSE_DIVIDE_BY_ANGLE";
+    case Code::PARSE_ANGLE_ARGUMENT: return "PARSE_ANGLE_ARGUMENT";
+    case Code::PARSE_ENTRY_COUNT: return "PARSE_ENTRY_COUNT";
+    case Code::PARSE_ROW_COUNT: return "PARSE_ROW_COUNT";
+    case Code::PARSE_SEMICOLON_IN_VECTOR: return "PARSE_SEMICOLON_IN_VECTOR";
   }
   return "?";
 }
@@ -222,5 +274,38 @@ namespace token_rotationUnterminated {
 constexpr int kString = 0;
 constexpr int kComment = 1;
 }  // namespace token_rotationUnterminated
+
+// tokens.reading
+namespace token_reading {
+constexpr int kNumber = 0;
+constexpr int kVector = 1;
+constexpr int kMatrix = 2;
+}  // namespace token_reading
+
+// tokens.expected
+namespace token_expected {
+constexpr int kEnd = 0;
+constexpr int kOperatorOrEnd = 1;
+constexpr int kOperand = 2;
+constexpr int kSeparator = 3;
+constexpr int kOpenBracket = 4;
+}  // namespace token_expected
+
+// tokens.closer
+namespace token_closer {
+constexpr int kCloseParen = 0;
+constexpr int kCloseBracket = 1;
+}  // namespace token_closer
+
+// tokens.found
+namespace token_found {
+constexpr int kEnd = 0;
+constexpr int kLineEnd = 1;
+constexpr int kText = 2;
+constexpr int kHiddenName = 3;
+constexpr int kByte = 4;
+constexpr int kControl = 5;
+constexpr int kInvisible = 6;
+}  // namespace token_found
 
 }  // namespace rotlab

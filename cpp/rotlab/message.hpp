@@ -48,6 +48,10 @@ struct Message {
   }
   Message& sequence(const EulerSeq& seq) { return put(sequenceNumber(seq)); }
 
+  // Moves a number param (parseRotation moves the parser's positions to the
+  // whole text).
+  void setNumber(int i, double x) { params().numbers[i] = x; }
+
   int count() const { return params_ ? params_->count : 0; }
   double number(int i) const { return params_->numbers[i]; }
   // The texts, in order; the api layer fills in the function and the

@@ -461,11 +461,298 @@ inline Message rotationNumber(std::string_view function, std::string_view argume
   return m;
 }
 
-inline Message parseFailed(std::string_view function, std::string_view argument, std::string_view detail) {
-  Message m(Code::PARSE_FAILED);
+inline Message parseEmpty(std::string_view function, std::string_view argument, int expected) {
+  Message m(Code::PARSE_EMPTY);
   m.text(function);
   m.text(argument);
-  m.text(detail);
+  m.put(expected);
+  return m;
+}
+
+inline Message parseUnexpected(std::string_view function, std::string_view argument, double line, double column, bool multiline, int expected, int found, std::string_view text) {
+  Message m(Code::PARSE_UNEXPECTED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(expected);
+  m.put(found);
+  m.text(text);
+  return m;
+}
+
+inline Message parseCallWithoutParen(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view name, int found, std::string_view text) {
+  Message m(Code::PARSE_CALL_WITHOUT_PAREN);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(name);
+  m.put(found);
+  m.text(text);
+  return m;
+}
+
+inline Message parseUnclosed(std::string_view function, std::string_view argument, double line, double column, bool multiline, int expected, double openLine, double openColumn, int found, std::string_view text) {
+  Message m(Code::PARSE_UNCLOSED);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(expected);
+  m.put(openLine);
+  m.put(openColumn);
+  m.put(found);
+  m.text(text);
+  return m;
+}
+
+inline Message parseClosesNothing(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view text) {
+  Message m(Code::PARSE_CLOSES_NOTHING);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(text);
+  return m;
+}
+
+inline Message parseNumberTooLarge(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_NUMBER_TOO_LARGE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseResultTooLarge(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_RESULT_TOO_LARGE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseNotFiniteName(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_NOT_FINITE_NAME);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseDivisionByZero(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_DIVISION_BY_ZERO);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseZeroToNegativePower(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_ZERO_TO_NEGATIVE_POWER);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseNegativeToFractionalPower(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_NEGATIVE_TO_FRACTIONAL_POWER);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseTooDeep(std::string_view function, std::string_view argument, double line, double column, bool multiline, double limit) {
+  Message m(Code::PARSE_TOO_DEEP);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(limit);
+  return m;
+}
+
+inline Message parseUnknownName(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view text) {
+  Message m(Code::PARSE_UNKNOWN_NAME);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(text);
+  return m;
+}
+
+inline Message parseArity(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view name, double arity, double count) {
+  Message m(Code::PARSE_ARITY);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(name);
+  m.put(arity);
+  m.put(count);
+  return m;
+}
+
+inline Message parseSqrtOfNegative(std::string_view function, std::string_view argument, double line, double column, bool multiline, double value) {
+  Message m(Code::PARSE_SQRT_OF_NEGATIVE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(value);
+  return m;
+}
+
+inline Message parseOutsideUnitRange(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view name, double value) {
+  Message m(Code::PARSE_OUTSIDE_UNIT_RANGE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(name);
+  m.put(value);
+  return m;
+}
+
+inline Message parseUnitFirst(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view text) {
+  Message m(Code::PARSE_UNIT_FIRST);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(text);
+  return m;
+}
+
+inline Message parseSecondUnit(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view text) {
+  Message m(Code::PARSE_SECOND_UNIT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(text);
+  return m;
+}
+
+inline Message parseUnitOnAngle(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view text) {
+  Message m(Code::PARSE_UNIT_ON_ANGLE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(text);
+  return m;
+}
+
+inline Message parseAngleExponent(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_ANGLE_EXPONENT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseAnglePower(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_ANGLE_POWER);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseAngleProduct(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_ANGLE_PRODUCT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseDivideByAngle(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_DIVIDE_BY_ANGLE);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  return m;
+}
+
+inline Message parseAngleArgument(std::string_view function, std::string_view argument, double line, double column, bool multiline, std::string_view name) {
+  Message m(Code::PARSE_ANGLE_ARGUMENT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.text(name);
+  return m;
+}
+
+inline Message parseEntryCount(std::string_view function, std::string_view argument, double line, double column, bool multiline, double count, double row) {
+  Message m(Code::PARSE_ENTRY_COUNT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(count);
+  m.put(row);
+  return m;
+}
+
+inline Message parseRowCount(std::string_view function, std::string_view argument, double line, double column, bool multiline, double count) {
+  Message m(Code::PARSE_ROW_COUNT);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
+  m.put(count);
+  return m;
+}
+
+inline Message parseSemicolonInVector(std::string_view function, std::string_view argument, double line, double column, bool multiline) {
+  Message m(Code::PARSE_SEMICOLON_IN_VECTOR);
+  m.text(function);
+  m.text(argument);
+  m.put(line);
+  m.put(column);
+  m.put(multiline ? 1 : 0);
   return m;
 }
 

@@ -26,17 +26,17 @@ constexpr size_t kNone = static_cast<size_t>(-1);
 
 // The parser's functions, in one place, so that the units of v1.2 (a `unit`
 // for plain numbers, whose cos(30) follows it) change one line each.
-Result<double> plainNumber(std::string_view text, AngleUnit) {
-  return parseNumber(text);
+Result<double> plainNumber(std::string_view text, AngleUnit unit) {
+  return parseNumber(text, unit);
 }
 Result<double> angleNumber(std::string_view text, AngleUnit unit) {
   return parseAngle(text, unit);
 }
-Result<Vec3> plainVector(std::string_view text, AngleUnit) {
-  return parseVector(text);
+Result<Vec3> plainVector(std::string_view text, AngleUnit unit) {
+  return parseVector(text, unit);
 }
-Result<Mat3> plainMatrix(std::string_view text, AngleUnit) {
-  return parseMatrix(text);
+Result<Mat3> plainMatrix(std::string_view text, AngleUnit unit) {
+  return parseMatrix(text, unit);
 }
 
 // ---------------------------------------------------------------- positions
@@ -657,9 +657,6 @@ class Reader {
   bool failTooDeep(size_t offset);
   template <typename Map>
   bool failFromParser(const Message& parser, std::string_view sub, Map toWhole);
-  std::string shiftPositions(const std::string& detail, std::string_view sub,
-                             const std::vector<size_t>& wholeOffsets,
-                             size_t& first);
 
   // ---- the link notation
   bool link(size_t headBegin, size_t headEnd, size_t colon);
@@ -810,73 +807,32 @@ bool Reader::failTooDeep(size_t offset) {
 }
 
 // The parser's message about `sub` (a part of the text, or a rewriting of
-// one) as ROTATION_NUMBER: its sentence with every position moved to the
-// whole text, and the first of them (where the parser stopped) as the line
-// and column. toWhole maps an offset in sub to one in the text.
-// Transitional: once the parser's errors are codes with a column, this
-// keeps the parser's code and moves the column.
+// one), with its code and params, every position in it moved to the whole
+// text: where it stopped (line, column) and, for PARSE_UNCLOSED, where the
+// bracket opened; multiline for the whole text. toWhole maps an offset in
+// sub to one in the text. An empty entry (PARSE_EMPTY: no position) is
+// placed where sub starts, as ROTATION_NUMBER.
 template <typename Map>
 bool Reader::failFromParser(const Message& parser, std::string_view sub,
                             Map toWhole) {
   if (soft_ > 0) return fail(0, msg::rotationNumber, "");
-  const std::string detail =
-      parser.texts().size() > 2 ? parser.texts()[2] : std::string();
-  std::vector<size_t> whole;
-  for (size_t i = 0; i <= sub.size(); ++i) whole.push_back(toWhole(i));
-  size_t first = kNone;
-  const std::string moved = shiftPositions(detail, sub, whole, first);
-  return fail(first == kNone ? whole[0] : first, msg::rotationNumber, moved);
-}
-
-std::string Reader::shiftPositions(const std::string& detail,
-                                   std::string_view sub,
-                                   const std::vector<size_t>& whole,
-                                   size_t& first) {
+  if (parser.code == Code::PARSE_EMPTY || parser.count() < 3)
+    return fail(toWhole(0), msg::rotationNumber, "");
   if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
-  std::string out;
-  for (size_t i = 0; i < detail.size();) {
-    size_t j = i, offset = kNone;
-    LineColumn p;
-    const bool endOfLine = startsWith(detail, i, "end of line ");
-    if (startsWith(detail, i, "at line ")) {
-      j += 8;
-      p.line = readDigits(detail, j);
-      if (startsWith(detail, j, ", column ")) {
-        j += 9;
-        p.column = readDigits(detail, j);
-        offset = offsetOf(sub, p);
-      }
-    } else if (startsWith(detail, i, "at column ")) {
-      j += 10;
-      p.column = readDigits(detail, j);
-      offset = offsetOf(sub, p);
-    } else if (endOfLine) {
-      j += 12;
-      p.line = readDigits(detail, j);
-      offset = offsetOf(sub, p);
-    }
-    if (offset == kNone) {
-      out += detail[i++];
-      continue;
-    }
-    const LineColumn at = locate(text_, whole[offset]);
-    if (first == kNone && !endOfLine) {
-      // where the parser stopped: the message's line and column
-      first = whole[offset];
-      if (!out.empty() && out.back() == ' ') out.pop_back();
-      i = j;
-      continue;
-    }
-    if (endOfLine)
-      out += "end of line " + std::to_string(at.line);
-    else if (severalLines_)
-      out += "at line " + std::to_string(at.line) + ", column " +
-             std::to_string(at.column);
-    else
-      out += "at column " + std::to_string(at.column);
-    i = j;
-  }
-  return out;
+  error_ = parser;
+  auto move = [&](int lineAt) {
+    const LineColumn inSub{static_cast<size_t>(parser.number(lineAt)),
+                           static_cast<size_t>(parser.number(lineAt + 1))};
+    const size_t offset = offsetOf(sub, inSub);
+    const LineColumn p = position(toWhole(offset == kNone ? sub.size() : offset));
+    error_.setNumber(lineAt, static_cast<double>(p.line));
+    error_.setNumber(lineAt + 1, static_cast<double>(p.column));
+  };
+  move(0);
+  error_.setNumber(2, severalLines_);
+  // PARSE_UNCLOSED: line, column, multiline, expected, openLine, openColumn.
+  if (parser.code == Code::PARSE_UNCLOSED) move(4);
+  return false;
 }
 
 // ---------------------------------------------------------------- links

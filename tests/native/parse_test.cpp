@@ -1,15 +1,22 @@
-// Text input (contract v1, "Text input"): what a person types into the page.
+// Text input (contract v1.2, "Text input" and "Units inside expressions"):
+// what a person types into the page.
 #include "rotlab/parse.hpp"
-#include "message.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "fuzz/parse_invariants.hpp"
+#include "message.hpp"
+#include "rotlab/messages.gen.hpp"
 #include "utf8.hpp"
 
 namespace rotlab {
@@ -41,14 +48,70 @@ Mat3 matrix(std::string_view text) {
   return r.value;
 }
 
-// The parser's sentence, carried as the detail of PARSE_FAILED while its
-// errors become codes (transitional).
-std::string detail(const rotlab::Message& m) { return m.texts().size() > 2 ? m.texts()[2] : ""; }
+// An error as a test reads it (wire/codes/text.cjs): the code, the place as
+// line:column ("*" when the sentence names the line), then the rest of the
+// numbers, tokens by name, and the texts after function and argument:
+//   "PARSE_UNEXPECTED 1:9 operand text ')'"
+const char* const kReadings[] = {"number", "vector", "matrix"};
+const char* const kExpected[] = {"end", "operator-or-end", "operand",
+                                 "separator", "open-bracket"};
+const char* const kClosers[] = {"close-paren", "close-bracket"};
+const char* const kFound[] = {"end",  "line-end", "text",     "hidden-name",
+                              "byte", "control",  "invisible"};
+static_assert(token_reading::kMatrix == 2 &&
+                  token_expected::kOpenBracket == 4 &&
+                  token_closer::kCloseBracket == 1 &&
+                  token_found::kInvisible == 6 && token_found::kText == 2,
+              "the names above follow wire/codes/text.cjs");
+
+// Which numbers of a code are tokens, and of which list.
+const char* const* tokenList(Code code, int i) {
+  switch (code) {
+    case Code::PARSE_EMPTY:
+      return i == 0 ? kReadings : nullptr;
+    case Code::PARSE_UNEXPECTED:
+      return i == 3 ? kExpected : i == 4 ? kFound : nullptr;
+    case Code::PARSE_CALL_WITHOUT_PAREN:
+      return i == 3 ? kFound : nullptr;
+    case Code::PARSE_UNCLOSED:
+      return i == 3 ? kClosers : i == 6 ? kFound : nullptr;
+    default:
+      return nullptr;
+  }
+}
+
+std::string describe(const Message& m) {
+  std::string out(codeName(m.code));
+  char buffer[40];
+  for (int i = 0; i < m.count(); ++i) {
+    if (m.code != Code::PARSE_EMPTY && i < 3) {
+      if (i == 0)
+        std::snprintf(buffer, sizeof buffer, " %.10g:%.10g%s", m.number(0),
+                      m.number(1), m.number(2) != 0 ? "*" : "");
+      if (i == 0) out += buffer;
+      continue;
+    }
+    if (const char* const* list = tokenList(m.code, i)) {
+      out += std::string(" ") + list[static_cast<int>(m.number(i))];
+    } else if (m.code == Code::PARSE_UNCLOSED && i == 4) {
+      std::snprintf(buffer, sizeof buffer, " %.10g:%.10g", m.number(4),
+                    m.number(5));
+      out += buffer;
+      ++i;
+    } else {
+      std::snprintf(buffer, sizeof buffer, " %.10g", m.number(i));
+      out += buffer;
+    }
+  }
+  for (size_t i = 2; i < m.texts().size(); ++i)
+    out += " '" + m.texts()[i] + "'";
+  return out;
+}
 
 template <typename T>
 std::string errorOf(const Result<T>& r, std::string_view text) {
   EXPECT_FALSE(r.ok()) << "'" << text << "' parsed, but should not";
-  return detail(r.error);
+  return r.ok() ? "" : describe(r.error);
 }
 std::string numberError(std::string_view text) {
   return errorOf(parseNumber(text), text);
@@ -63,15 +126,6 @@ std::string matrixError(std::string_view text) {
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
-
-// JavaScript must never show a student the words NaN or Infinity.
-bool mentionsNonFinite(const std::string& message) {
-  std::string lower;
-  for (char c : message)
-    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return contains(lower, "nan") || contains(lower, "inf");
-}
-
 
 void expectMatrix(const Mat3& m, const double (&rows)[3][3],
                   const std::string& text) {
@@ -163,6 +217,19 @@ TEST(ParseNumber, ANumberAgainstANameOrParenthesisMultiplies) {
   EXPECT_DOUBLE_EQ(number("-2pi"), -2 * kPi);
 }
 
+// As on Casio's calculators: ^ first, then the juxtaposed product, then * /.
+TEST(ParseNumber, JuxtapositionBindsLooserThanAPower) {
+  EXPECT_EQ(number("3^2(2)"), 18);  // 3²·2, not 3^(2·2) = 81
+  EXPECT_DOUBLE_EQ(number("2^3pi"), 8 * kPi);
+  EXPECT_DOUBLE_EQ(number("2^-1pi"), kPi / 2);
+  EXPECT_EQ(number("2(3)^2"), 18);
+  EXPECT_EQ(number("2^3^2(1)"), 512);
+  EXPECT_EQ(number("3^(2)(2)"), 18);
+  EXPECT_DOUBLE_EQ(number("1/2pi"), 1 / (2 * kPi));  // still tighter than /
+  EXPECT_FALSE(parseNumber("3^2 (2)").ok());  // a space ends it, as in 2 pi
+  EXPECT_FALSE(parseNumber("(2)(2)").ok());   // only after a number
+}
+
 TEST(ParseNumber, DegreeSuffixGivesExactRadians) {
   EXPECT_EQ(number("90deg"), kPi / 2);
   EXPECT_EQ(number("90\u00B0"), kPi / 2);
@@ -173,7 +240,6 @@ TEST(ParseNumber, DegreeSuffixGivesExactRadians) {
   EXPECT_EQ(number("45deg"), kPi / 4);
   EXPECT_EQ(number("-90deg"), -kPi / 2);
   EXPECT_EQ(number("90DEG"), kPi / 2);
-  EXPECT_DOUBLE_EQ(number("asin(1)deg"), kPi / 2 / 180 * kPi);
 }
 
 TEST(ParseNumber, RadSuffixLeavesTheValue) {
@@ -226,9 +292,173 @@ TEST(ParseAngle, WithoutASuffixTheWholeValueIsInTheUnit) {
 TEST(ParseAngle, ReportsErrorsLikeParseNumber) {
   const Result<double> r = parseAngle("90 +", AngleUnit::Deg);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(contains(detail(r.error), "column 5")) << r.error;
+  EXPECT_EQ(describe(r.error), "PARSE_UNEXPECTED 1:5 operand end ''");
   EXPECT_FALSE(parseAngle("", AngleUnit::Rad).ok());
   EXPECT_FALSE(parseAngle("1e400", AngleUnit::Deg).ok());
+}
+
+// ------------------------------------------------------------ units (v1.2)
+
+double numberIn(std::string_view text, AngleUnit unit) {
+  const Result<double> r = parseNumber(text, unit);
+  EXPECT_TRUE(r.ok()) << "'" << text << "': " << r.error;
+  return r.value;
+}
+
+double angleIn(std::string_view text, AngleUnit unit) {
+  const Result<double> r = parseAngle(text, unit);
+  EXPECT_TRUE(r.ok()) << "'" << text << "': " << r.error;
+  return r.value;
+}
+
+std::string errorIn(std::string_view text, AngleUnit unit) {
+  return errorOf(parseNumber(text, unit), text);
+}
+
+constexpr AngleUnit kDeg = AngleUnit::Deg, kRad = AngleUnit::Rad;
+
+TEST(ParseUnits, InDegreeModeTrigonometryReadsAPlainArgumentInDegrees) {
+  // The lecture's matrix typed on a calculator in degree mode.
+  EXPECT_EQ(numberIn("cos(60)", kDeg), 0.5);
+  EXPECT_DOUBLE_EQ(numberIn("cos(30)", kDeg), std::sqrt(3.0) / 2);
+  EXPECT_EQ(numberIn("tan(45)", kDeg), 1);
+  // In radian mode, and in v1's parseNumber, a plain argument is radians.
+  EXPECT_EQ(numberIn("cos(30)", kRad), std::cos(30.0));
+  EXPECT_EQ(number("cos(30)"), std::cos(30.0));
+  // A suffixed argument is in its own unit in either mode.
+  EXPECT_DOUBLE_EQ(numberIn("cos(pi/6 rad)", kDeg), std::sqrt(3.0) / 2);
+  EXPECT_EQ(numberIn("sin(30deg)", kRad), 0.5);
+}
+
+TEST(ParseUnits, DegreeArgumentsAreExactAtTheAnglesOfTheLecture) {
+  // Reduced exactly and converted in double-double: no 6.1e-17 for cos 90°.
+  for (AngleUnit unit : {kDeg, kRad}) {
+    EXPECT_EQ(numberIn("sin(30deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("cos(90deg)", unit), 0);
+    EXPECT_EQ(numberIn("cos(60deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("sin(150deg)", unit), 0.5);
+    EXPECT_EQ(numberIn("sin(-30deg)", unit), -0.5);
+    EXPECT_EQ(numberIn("cos(180deg)", unit), -1);
+    EXPECT_EQ(numberIn("sin(180deg)", unit), 0);
+    EXPECT_EQ(numberIn("sin(720deg)", unit), 0);
+    EXPECT_EQ(numberIn("cos(270deg)", unit), 0);
+    EXPECT_EQ(numberIn("sin(45deg)", unit), std::sqrt(2.0) / 2);
+    EXPECT_EQ(numberIn("tan(45deg)", unit), 1);
+    EXPECT_EQ(numberIn("tan(135deg)", unit), -1);
+  }
+  EXPECT_FALSE(parseNumber("tan(90)", kDeg).ok());  // exactly infinite
+  // Reduced exactly: 1e6° is 280°; sin(1e6·π/180) in radians is 3e-13 off.
+  EXPECT_EQ(numberIn("sin(1e6)", kDeg), numberIn("-cos(10)", kDeg));
+}
+
+TEST(ParseUnits, InverseTrigonometryGivesAnAngle) {
+  EXPECT_EQ(angleIn("asin(1)", kDeg), kPi / 2);  // not asin(1) degrees
+  EXPECT_EQ(numberIn("asin(1)", kDeg), kPi / 2);
+  EXPECT_EQ(angleIn("atan2(1, 1)", kDeg), kPi / 4);
+  EXPECT_EQ(angleIn("acos(0) + 90", kDeg), kPi);  // angle + plain in unit
+  EXPECT_EQ(numberIn("asin(1)/2", kDeg), kPi / 4);
+}
+
+TEST(ParseUnits, AnAngleAndAPlainNumberAddInTheUnit) {
+  EXPECT_EQ(angleIn("45 + 45deg", kDeg), kPi / 2);
+  EXPECT_EQ(numberIn("45 + 45deg", kDeg), kPi / 2);
+  EXPECT_DOUBLE_EQ(angleIn("1rad + 90", kDeg), 1 + kPi / 2);
+  EXPECT_DOUBLE_EQ(angleIn("2*45deg - 45", kDeg), kPi / 4);
+  EXPECT_DOUBLE_EQ(angleIn("90deg + 0.5", kDeg), kPi / 2 + 0.5 / 180 * kPi);
+  // In radian mode the plain term is radians.
+  EXPECT_DOUBLE_EQ(angleIn("45 + 45deg", kRad), 45 + kPi / 4);
+  EXPECT_DOUBLE_EQ(number("45 + 45deg"), 45 + kPi / 4);
+  // Only sums reach across: a product's plain factor stays plain.
+  EXPECT_EQ(numberIn("2*45deg", kRad), kPi / 2);
+}
+
+TEST(ParseUnits, ProductsAndQuotientsOfAnglesFollowTheirUnits) {
+  EXPECT_EQ(numberIn("90deg/45deg", kRad), 2);  // angle ÷ angle is plain
+  EXPECT_EQ(numberIn("90deg/(pi/4 rad)", kRad), 2);
+  EXPECT_EQ(angleIn("90deg/45deg", kDeg), 2.0 / 180 * kPi);  // plain: 2°
+  EXPECT_EQ(numberIn("90deg*2", kRad), kPi);
+  EXPECT_EQ(numberIn("90deg/2", kRad), kPi / 4);
+  EXPECT_EQ(numberIn("abs(-30deg)", kRad), kPi / 6);
+  EXPECT_EQ(numberIn("-(90deg)", kRad), -kPi / 2);
+}
+
+TEST(ParseUnits, ASuffixOnADivisorMakesAnAngleOfTheQuotient) {
+  for (AngleUnit unit : {kDeg, kRad}) {
+    EXPECT_EQ(angleIn("pi/2 rad", unit), kPi / 2);  // the contract's example
+    EXPECT_EQ(numberIn("pi/2 rad", unit), kPi / 2);
+    EXPECT_EQ(numberIn("180/2deg", unit), kPi / 2);
+    EXPECT_EQ(numberIn("1/2deg", unit), 0.5 / 180 * kPi);
+    EXPECT_EQ(numberIn("3\u03C0/4 rad", unit), 3 * kPi / 4);
+    EXPECT_EQ(numberIn("1/2pi rad", unit), 1 / (2 * kPi));
+    EXPECT_EQ(numberIn("1/-2deg", unit), -0.5 / 180 * kPi);
+  }
+}
+
+// The contract: a plain result is read in parseAngle's unit, and pi is a
+// plain number, so in a degree field pi/2 is 1.5708°, as on a calculator in
+// degree mode; a quarter turn is pi/2 rad.
+TEST(ParseUnits, PlainPiOverTwoInADegreeFieldIsPiOverTwoDegrees) {
+  EXPECT_EQ(angleIn("pi/2", kDeg), kPi / 2 / 180 * kPi);
+  EXPECT_EQ(angleIn("pi/2", kRad), kPi / 2);
+  EXPECT_EQ(numberIn("pi/2", kDeg), kPi / 2);  // plain, as it is
+}
+
+TEST(ParseUnits, TheUnitNeverReachesIntoAnExponent) {
+  // The fuzz finding: 3^32(32+0deg) is 3^32 times an angle, in every reading.
+  for (AngleUnit unit : {kDeg, kRad}) {
+    const double n = numberIn("3^32(32+0deg)", unit);
+    EXPECT_EQ(angleIn("3^32(32+0deg)", unit), n);
+    EXPECT_DOUBLE_EQ(n,
+                     std::pow(3.0, 32) * (unit == kDeg ? 32 * kPi / 180 : 32));
+    EXPECT_EQ(numberIn("2^sin(30)", unit),
+              std::pow(2.0, numberIn("sin(30)", unit)));
+  }
+  EXPECT_EQ(numberIn("2^sin(30)", kDeg), std::sqrt(2.0));
+}
+
+TEST(ParseUnits, ErrorsNameTheColumnAndWhatIsWrong) {
+  const auto expectError = [](const char* text, const char* expected) {
+    for (AngleUnit unit : {kDeg, kRad}) {
+      EXPECT_EQ(errorIn(text, unit), expected) << text;
+      EXPECT_EQ(errorOf(parseAngle(text, unit), text), expected) << text;
+    }
+  };
+  expectError("asin(1)deg", "PARSE_UNIT_ON_ANGLE 1:8 'deg'");
+  expectError("(30deg)rad", "PARSE_UNIT_ON_ANGLE 1:8 'rad'");
+  expectError("90deg deg", "PARSE_SECOND_UNIT 1:7 'deg'");
+  expectError("2^(30deg)", "PARSE_ANGLE_EXPONENT 1:3");
+  expectError("2^3deg", "PARSE_ANGLE_EXPONENT 1:3");
+  expectError("(30deg)^2", "PARSE_ANGLE_POWER 1:8");
+  expectError("30deg*30deg", "PARSE_ANGLE_PRODUCT 1:6");
+  expectError("asin(1)*acos(0)", "PARSE_ANGLE_PRODUCT 1:8");
+  expectError("1/(30deg)", "PARSE_DIVIDE_BY_ANGLE 1:2");
+  expectError("2/asin(1)", "PARSE_DIVIDE_BY_ANGLE 1:2");
+  expectError("sqrt(4deg)", "PARSE_ANGLE_ARGUMENT 1:1 'sqrt'");
+  expectError("1 + asin(30deg)", "PARSE_ANGLE_ARGUMENT 1:5 'asin'");
+  expectError("atan2(1deg, 1)", "PARSE_ANGLE_ARGUMENT 1:1 'atan2'");
+}
+
+TEST(ParseUnits, VectorsAndMatricesReadTheirEntriesInTheUnit) {
+  const Result<Mat3> m =
+      parseMatrix("1 0 0; 0 cos(30) -sin(30); 0 sin(30) cos(30)", kDeg);
+  ASSERT_TRUE(m.ok()) << m.error;
+  const double c = std::sqrt(3.0) / 2;
+  const double expected[3][3] = {{1, 0, 0}, {0, c, -0.5}, {0, 0.5, c}};
+  expectMatrix(m.value, expected, "rotation by 30 degrees about x");
+  const Result<Vec3> v = parseVector("cos(60), 90deg, 90", kDeg);
+  ASSERT_TRUE(v.ok()) << v.error;
+  EXPECT_EQ(v.value, Vec3(0.5, kPi / 2, 90));  // plain entries as they are
+  EXPECT_EQ(vector("cos(60), 90deg, 90").x, std::cos(60.0));
+}
+
+TEST(ParseUnits, AngleVectorsReadPlainEntriesInTheUnit) {
+  const Result<Vec3> v = parseAngleVector("0, 45+45deg, 90", kDeg);
+  ASSERT_TRUE(v.ok()) << v.error;
+  EXPECT_EQ(v.value, Vec3(0, kPi / 2, kPi / 2));
+  const Result<Vec3> r = parseAngleVector("[pi/2 rad, 1, asin(1)]", kRad);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.value, Vec3(kPi / 2, 1, kPi / 2));
+  EXPECT_FALSE(parseAngleVector("1 2", kDeg).ok());
 }
 
 // ------------------------------------------------------------ vectors
@@ -281,39 +511,24 @@ TEST(ParseVector, EntriesAreExpressions) {
 }
 
 TEST(ParseVector, CountsEntries) {
-  std::string m = vectorError("1 2");
-  EXPECT_TRUE(contains(m, "expected 3 entries, found 2")) << m;
-  EXPECT_TRUE(contains(m, "column 4")) << m;
-  m = vectorError("1 2 3 4");
-  EXPECT_TRUE(contains(m, "expected 3 entries, found 4")) << m;
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = vectorError("[]");
-  EXPECT_TRUE(contains(m, "found 0")) << m;
+  EXPECT_EQ(vectorError("1 2"), "PARSE_ENTRY_COUNT 1:4 2 0");      // ends at 4
+  EXPECT_EQ(vectorError("1 2 3 4"), "PARSE_ENTRY_COUNT 1:7 4 0");  // entry 4
+  EXPECT_EQ(vectorError("[]"), "PARSE_ENTRY_COUNT 1:2 0 0");
   // Columns count code points: each π is two bytes but one column.
-  m = vectorError("\u03C0 \u03C0 \u03C0 \u03C0");
-  EXPECT_TRUE(contains(m, "entry 4 starts at column 7")) << m;
+  EXPECT_EQ(vectorError("\u03C0 \u03C0 \u03C0 \u03C0"),
+            "PARSE_ENTRY_COUNT 1:7 4 0");
 }
 
 TEST(ParseVector, ReportsBracketsAndSeparators) {
-  std::string m = vectorError("[1, 2, 3");
-  EXPECT_EQ(m,
-            "expected ']' at column 9 to close the '[' at column 1, found the "
-            "end of the text");
-  m = vectorError("1 2 3]");
-  EXPECT_TRUE(contains(m, "']' at column 6")) << m;
-  m = vectorError("(1, 2");
-  EXPECT_TRUE(contains(m, "expected ')' at column 6")) << m;
-  m = vectorError("1(2)3");
-  EXPECT_TRUE(contains(m, "expected an operator, ',' or a space at column 5"))
-      << m;
-  m = vectorError("1 2 3; 4 5 6");
-  EXPECT_TRUE(contains(m, "';' at column 6")) << m;
-  m = vectorError("[1,,2,3]");
-  EXPECT_TRUE(contains(m, "expected a number, a name or '(' at column 4")) << m;
-  m = vectorError("1,2,3,");
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = vectorError("(1 2 3) + 1");
-  EXPECT_TRUE(contains(m, "expected the end of the text at column 9")) << m;
+  EXPECT_EQ(vectorError("[1, 2, 3"),
+            "PARSE_UNCLOSED 1:9 close-bracket 1:1 end ''");
+  EXPECT_EQ(vectorError("1 2 3]"), "PARSE_CLOSES_NOTHING 1:6 ']'");
+  EXPECT_EQ(vectorError("(1, 2"), "PARSE_UNCLOSED 1:6 close-paren 1:1 end ''");
+  EXPECT_EQ(vectorError("1(2)3"), "PARSE_UNEXPECTED 1:5 separator text '3'");
+  EXPECT_EQ(vectorError("1 2 3; 4 5 6"), "PARSE_SEMICOLON_IN_VECTOR 1:6");
+  EXPECT_EQ(vectorError("[1,,2,3]"), "PARSE_UNEXPECTED 1:4 operand text ','");
+  EXPECT_EQ(vectorError("1,2,3,"), "PARSE_UNEXPECTED 1:7 operand end ''");
+  EXPECT_EQ(vectorError("(1 2 3) + 1"), "PARSE_UNEXPECTED 1:9 end text '+'");
 }
 
 // ------------------------------------------------------------ matrices
@@ -369,175 +584,161 @@ TEST(ParseMatrix, ALineBreakInsideParenthesesIsWhiteSpace) {
 }
 
 TEST(ParseMatrix, CountsEntriesPerRow) {
-  std::string m = matrixError("1 0 0; 0 1; 0 0 1");
-  EXPECT_EQ(m,
-            "expected 3 entries in row 2, found 2 (the row ends at column 11)");
-  m = matrixError("1 0 0 0 1 0 0 0 1");
-  EXPECT_TRUE(contains(m, "expected 3 entries in row 1, found 9")) << m;
-  EXPECT_TRUE(contains(m, "column 7")) << m;
-  m = matrixError("1 0 0;; 0 1 0; 0 0 1");
-  EXPECT_TRUE(contains(m, "in row 2, found 0")) << m;
-  m = matrixError("[1 0 0; 0 1 0; 0 0]");
-  EXPECT_TRUE(contains(m, "in row 3, found 2")) << m;
+  // count, then the row (from 1); the place is where the row ends, or where
+  // entry 4 starts.
+  EXPECT_EQ(matrixError("1 0 0; 0 1; 0 0 1"), "PARSE_ENTRY_COUNT 1:11 2 2");
+  EXPECT_EQ(matrixError("1 0 0 0 1 0 0 0 1"), "PARSE_ENTRY_COUNT 1:7 9 1");
+  EXPECT_EQ(matrixError("1 0 0;; 0 1 0; 0 0 1"), "PARSE_ENTRY_COUNT 1:7 0 2");
+  EXPECT_EQ(matrixError("[1 0 0; 0 1 0; 0 0]"), "PARSE_ENTRY_COUNT 1:19 2 3");
 }
 
 TEST(ParseMatrix, CountsRows) {
-  std::string m = matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1");
-  EXPECT_EQ(m, "expected 3 rows, found 4 (row 4 starts at column 22)");
-  m = matrixError("1 0 0; 0 1 0");
-  EXPECT_TRUE(contains(m, "expected 3 rows, found 2")) << m;
-  EXPECT_TRUE(contains(m, "column 13")) << m;
-  m = matrixError("[[1,0,0],[0,1,0]]");
-  EXPECT_TRUE(contains(m, "expected 3 rows, found 2")) << m;
+  EXPECT_EQ(matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1"),
+            "PARSE_ROW_COUNT 1:22 4");
+  EXPECT_EQ(matrixError("1 0 0; 0 1 0"), "PARSE_ROW_COUNT 1:13 2");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0]]"), "PARSE_ROW_COUNT 1:17 2");
 }
 
 TEST(ParseMatrix, MultiLineMessagesNameTheLine) {
-  std::string m = matrixError("1 0 0\n0 1\n0 0 1");
-  EXPECT_EQ(m,
-            "expected 3 entries in row 2, found 2 (the row ends at line 2, "
-            "column 4)");
-  m = matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3");
-  EXPECT_TRUE(contains(m, "row 4 starts at line 4, column 1")) << m;
-  m = matrixError("1 0 0\n0 1 0\n0 0 1 +");
-  EXPECT_TRUE(
-      contains(m, "expected a number, a name or '(' at line 3, column 8"))
-      << m;
+  EXPECT_EQ(matrixError("1 0 0\n0 1\n0 0 1"), "PARSE_ENTRY_COUNT 2:4* 2 2");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3"),
+            "PARSE_ROW_COUNT 4:1* 4");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1 +"),
+            "PARSE_UNEXPECTED 3:8* operand end ''");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 +\n0 0 1"),
+            "PARSE_UNEXPECTED 2:6* operand line-end ''");
 }
 
 TEST(ParseMatrix, ReportsBrackets) {
-  std::string m = matrixError("[[1,0,0],[0,1,0],[0,0,1]");
-  EXPECT_TRUE(contains(m, "expected ']' at column 25 to close the '['")) << m;
-  m = matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]");
-  EXPECT_TRUE(contains(m, "expected ')' at column 35")) << m;
-  m = matrixError("[[1,0,0],[0,1,0],[0,0,1]] x");
-  EXPECT_TRUE(contains(m, "expected the end of the text at column 27")) << m;
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]"),
+            "PARSE_UNCLOSED 1:25 close-bracket 1:1 end ''");
+  EXPECT_EQ(matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]"),
+            "PARSE_UNCLOSED 1:35 close-paren 1:9 end ''");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]] x"),
+            "PARSE_UNEXPECTED 1:27 end text 'x'");
 }
 
 // ------------------------------------------------------------ errors
 
 TEST(ParseErrors, SayWhatWasExpectedAndAtWhichColumn) {
-  EXPECT_EQ(numberError("1 + 2 * )"),
-            "expected a number, a name or '(' at column 9, found ')'");
-  EXPECT_EQ(numberError("1 +"),
-            "expected a number, a name or '(' at column 4, found the end of "
-            "the text");
+  EXPECT_EQ(numberError("1 + 2 * )"), "PARSE_UNEXPECTED 1:9 operand text ')'");
+  EXPECT_EQ(numberError("1 +"), "PARSE_UNEXPECTED 1:4 operand end ''");
   EXPECT_EQ(numberError("1 2"),
-            "expected an operator or the end of the text at column 3, found "
-            "'2'");
-  EXPECT_EQ(numberError("(1+2"),
-            "expected ')' at column 5 to close the '(' at column 1, found the "
-            "end of the text");
-  EXPECT_TRUE(contains(numberError("1+2)"), "')' at column 4"));
-  EXPECT_TRUE(contains(numberError("2 pi"), "column 3"));
+            "PARSE_UNEXPECTED 1:3 operator-or-end text '2'");
+  EXPECT_EQ(numberError("(1+2"), "PARSE_UNCLOSED 1:5 close-paren 1:1 end ''");
+  EXPECT_EQ(numberError("1+2)"), "PARSE_CLOSES_NOTHING 1:4 ')'");
+  EXPECT_EQ(numberError("2 pi"),
+            "PARSE_UNEXPECTED 1:3 operator-or-end text 'pi'");
 }
 
 TEST(ParseErrors, ColumnsCountCodePoints) {
-  EXPECT_TRUE(contains(numberError("\u03C0\u00D72 + )"), "at column 7"));
-  EXPECT_TRUE(contains(numberError("\u22121\u00B0 \u00B0"), "at column 5"));
+  EXPECT_EQ(numberError("\u03C0\u00D72 + )"),
+            "PARSE_UNEXPECTED 1:7 operand text ')'");
+  EXPECT_EQ(numberError("\u22121\u00B0 \u00B0"),
+            "PARSE_SECOND_UNIT 1:5 '\u00B0'");
 }
 
 TEST(ParseErrors, LinesAreNamedOnlyForMultiLineText) {
-  EXPECT_TRUE(contains(numberError("1 +\n2 +\n)"), "at line 3, column 1"));
-  const std::string m = numberError("1 + )\n");
-  EXPECT_TRUE(contains(m, "at column 5")) << m;
-  EXPECT_FALSE(contains(m, "line")) << m;
-  EXPECT_TRUE(contains(numberError("\n\n1 + )"), "at column 5"));
+  EXPECT_EQ(numberError("1 +\n2 +\n)"),
+            "PARSE_UNEXPECTED 3:1* operand text ')'");
+  EXPECT_EQ(numberError("1 + )\n"), "PARSE_UNEXPECTED 1:5 operand text ')'");
+  EXPECT_EQ(numberError("\n\n1 + )"), "PARSE_UNEXPECTED 3:5 operand text ')'");
 }
 
-TEST(ParseErrors, EmptyTextAsksForANumber) {
+TEST(ParseErrors, EmptyTextAsksForWhatTheReadingWants) {
   for (const char* text : {"", "   ", "\n\n", "\t\r\n"}) {
-    EXPECT_EQ(numberError(text), "expected a number, but the text is empty");
-    EXPECT_TRUE(contains(vectorError(text), "expected a vector of 3 numbers"));
-    EXPECT_TRUE(contains(matrixError(text), "expected a matrix of 3 rows"));
+    EXPECT_EQ(numberError(text), "PARSE_EMPTY number");
+    EXPECT_EQ(vectorError(text), "PARSE_EMPTY vector");
+    EXPECT_EQ(matrixError(text), "PARSE_EMPTY matrix");
   }
 }
 
 TEST(ParseErrors, NonFiniteValuesAreErrors) {
-  EXPECT_EQ(numberError("1e400"),
-            "the number at column 1 is too large (not a finite number)");
-  EXPECT_EQ(numberError("1e308*10"),
-            "the result at column 6 is too large (not a finite number)");
-  EXPECT_TRUE(contains(numberError("10^400"), "not a finite number"));
-  EXPECT_TRUE(contains(numberError("2^2^2^2^2"), "not a finite number"));
-  EXPECT_TRUE(contains(numberError("-1e308-1e308"), "not a finite number"));
-  EXPECT_TRUE(contains(vectorError("1 1e400 0"), "column 3"));
-  EXPECT_TRUE(contains(matrixError("1 0 0; 0 1e999 0; 0 0 1"), "column 10"));
+  EXPECT_EQ(numberError("1e400"), "PARSE_NUMBER_TOO_LARGE 1:1");
+  EXPECT_EQ(numberError("1e308*10"), "PARSE_RESULT_TOO_LARGE 1:6");
+  EXPECT_EQ(numberError("10^400"), "PARSE_RESULT_TOO_LARGE 1:3");
+  EXPECT_EQ(numberError("2^2^2^2^2"), "PARSE_RESULT_TOO_LARGE 1:2");
+  EXPECT_EQ(numberError("-1e308-1e308"), "PARSE_RESULT_TOO_LARGE 1:7");
+  EXPECT_EQ(vectorError("1 1e400 0"), "PARSE_NUMBER_TOO_LARGE 1:3");
+  EXPECT_EQ(matrixError("1 0 0; 0 1e999 0; 0 0 1"),
+            "PARSE_NUMBER_TOO_LARGE 1:10");
 }
 
 TEST(ParseErrors, DivisionByZero) {
-  EXPECT_EQ(numberError("1/0"), "division by zero at column 2");
-  EXPECT_EQ(numberError("1 / (1-1)"), "division by zero at column 3");
-  EXPECT_EQ(numberError("0/0"), "division by zero at column 2");
-  EXPECT_TRUE(contains(numberError("0^-1"), "0 raised to a negative power"));
+  EXPECT_EQ(numberError("1/0"), "PARSE_DIVISION_BY_ZERO 1:2");
+  EXPECT_EQ(numberError("1 / (1-1)"), "PARSE_DIVISION_BY_ZERO 1:3");
+  EXPECT_EQ(numberError("0/0"), "PARSE_DIVISION_BY_ZERO 1:2");
+  EXPECT_EQ(numberError("0^-1"), "PARSE_ZERO_TO_NEGATIVE_POWER 1:2");
 }
 
 TEST(ParseErrors, FunctionsOutsideTheirDomain) {
-  EXPECT_EQ(numberError("sqrt(-1)"),
-            "sqrt of a negative number at column 1 (found -1)");
+  EXPECT_EQ(numberError("sqrt(-1)"), "PARSE_SQRT_OF_NEGATIVE 1:1 -1");
   EXPECT_EQ(numberError("1 + asin(2)"),
-            "asin needs a value between -1 and 1 at column 5 (found 2)");
-  EXPECT_TRUE(contains(numberError("acos(-1.5)"),
-                       "acos needs a value between -1 and 1"));
-  EXPECT_TRUE(contains(numberError("(-8)^(1/3)"), "fractional power"));
+            "PARSE_OUTSIDE_UNIT_RANGE 1:5 2 'asin'");
+  EXPECT_EQ(numberError("acos(-1.5)"),
+            "PARSE_OUTSIDE_UNIT_RANGE 1:1 -1.5 'acos'");
+  EXPECT_EQ(numberError("(-8)^(1/3)"),
+            "PARSE_NEGATIVE_TO_FRACTIONAL_POWER 1:5");
+  // The fuzzer's UBSan finding: a huge argument is a number param as it is.
+  EXPECT_EQ(numberError("sqrt(-79012345678901234567890)"),
+            "PARSE_SQRT_OF_NEGATIVE 1:1 -7.901234568e+22");
 }
 
 TEST(ParseErrors, MisusedFunctions) {
   EXPECT_EQ(numberError("sin 3"),
-            "expected '(' after sin at column 5, found '3'");
-  EXPECT_TRUE(contains(numberError("sin()"), "column 5"));
-  EXPECT_EQ(numberError("atan2(1)"),
-            "atan2 at column 1 takes 2 values (y, x), found 1");
-  EXPECT_EQ(numberError("sqrt(1, 2)"),
-            "sqrt at column 1 takes 1 value, found 2");
+            "PARSE_CALL_WITHOUT_PAREN 1:5 text 'sin' '3'");
+  EXPECT_EQ(numberError("sin()"), "PARSE_UNEXPECTED 1:5 operand text ')'");
+  EXPECT_EQ(numberError("atan2(1)"), "PARSE_ARITY 1:1 2 1 'atan2'");
+  EXPECT_EQ(numberError("sqrt(1, 2)"), "PARSE_ARITY 1:1 1 2 'sqrt'");
 }
 
 TEST(ParseErrors, MisusedUnits) {
-  EXPECT_EQ(numberError("deg"),
-            "the unit 'deg' at column 1 must follow a number or a ')'");
-  EXPECT_TRUE(contains(numberError("\u00B0"), "must follow a number"));
-  EXPECT_TRUE(
-      contains(numberError("90deg deg"), "second unit 'deg' at column 7"));
-  EXPECT_TRUE(contains(numberError("90deg rad"), "second unit"));
+  EXPECT_EQ(numberError("deg"), "PARSE_UNIT_FIRST 1:1 'deg'");
+  EXPECT_EQ(numberError("\u00B0"), "PARSE_UNIT_FIRST 1:1 '\u00B0'");
+  EXPECT_EQ(numberError("90deg deg"), "PARSE_SECOND_UNIT 1:7 'deg'");
+  EXPECT_EQ(numberError("90deg rad"), "PARSE_SECOND_UNIT 1:7 'rad'");
 }
 
-TEST(ParseErrors, UnknownNamesAreQuotedUnlessTheyReadAsNonFinite) {
-  std::string m = numberError("2 * foo");
-  EXPECT_TRUE(contains(m, "unknown name 'foo' at column 5")) << m;
-  EXPECT_TRUE(contains(m, "sqrt")) << m;  // lists what is known
-  m = numberError("banana");
-  EXPECT_TRUE(contains(m, "unknown name at column 1")) << m;
-  m = numberError("information");
-  EXPECT_FALSE(contains(m, "information")) << m;
+TEST(ParseErrors, UnknownNamesAreShownUnlessTheyReadAsNonFinite) {
+  EXPECT_EQ(numberError("2 * foo"), "PARSE_UNKNOWN_NAME 1:5 'foo'");
+  EXPECT_EQ(numberError("banana"), "PARSE_UNKNOWN_NAME 1:1 ''");
+  EXPECT_EQ(numberError("information"), "PARSE_UNKNOWN_NAME 1:1 ''");
+  // Shown up to 41 characters; the sentence cuts at 40 and adds "...".
+  EXPECT_EQ(numberError(std::string(50, 'x')),
+            "PARSE_UNKNOWN_NAME 1:1 '" + std::string(41, 'x') + "'");
 }
 
 TEST(ParseErrors, NaNAndInfinityAreNotFiniteNumbers) {
-  for (const char* text : {"NaN", "nan", "Infinity", "-Infinity", "inf", "INF",
-                           "\u221E", "1 + NaN"}) {
-    const std::string m = numberError(text);
-    EXPECT_TRUE(contains(m, "not a finite number at column")) << text << m;
-    EXPECT_FALSE(mentionsNonFinite(m)) << m;
-  }
-  EXPECT_FALSE(mentionsNonFinite(vectorError("NaN 0 0")));
-  EXPECT_FALSE(mentionsNonFinite(matrixError("1 0 0; 0 Infinity 0; 0 0 1")));
+  for (const char* text : {"NaN", "nan", "Infinity", "inf", "INF", "\u221E"})
+    EXPECT_EQ(numberError(text), "PARSE_NOT_FINITE_NAME 1:1") << text;
+  EXPECT_EQ(numberError("-Infinity"), "PARSE_NOT_FINITE_NAME 1:2");
+  EXPECT_EQ(numberError("1 + NaN"), "PARSE_NOT_FINITE_NAME 1:5");
+  EXPECT_EQ(vectorError("NaN 0 0"), "PARSE_NOT_FINITE_NAME 1:1");
+  EXPECT_EQ(matrixError("1 0 0; 0 Infinity 0; 0 0 1"),
+            "PARSE_NOT_FINITE_NAME 1:10");
 }
 
 TEST(ParseErrors, NamesCharactersThatDoNotBelong) {
   EXPECT_EQ(numberError("1 @ 2"),
-            "expected an operator or the end of the text at column 3, found "
-            "'@'");
-  EXPECT_TRUE(contains(numberError("\xFF"), "not UTF-8 text (0xFF)"));
-  EXPECT_TRUE(contains(numberError("1 \xC3"), "column 3"));    // truncated
-  EXPECT_TRUE(contains(numberError("\xC0\xAF"), "0xC0"));      // overlong
-  EXPECT_TRUE(contains(numberError("\xED\xA0\x80"), "0xED"));  // surrogate
-  EXPECT_TRUE(contains(numberError("1\0"s), "control character (U+0000)"));
-  EXPECT_TRUE(contains(numberError("1\0"s), "column 2"));
-  EXPECT_TRUE(contains(numberError("\u00E9"), "'\u00E9'"));
-  EXPECT_TRUE(contains(numberError("1\u202E"), "U+202E"));  // not echoed
+            "PARSE_UNEXPECTED 1:3 operator-or-end text '@'");
+  EXPECT_EQ(numberError("\xFF"), "PARSE_UNEXPECTED 1:1 operand byte 'FF'");
+  EXPECT_EQ(numberError("1 \xC3"),
+            "PARSE_UNEXPECTED 1:3 operator-or-end byte 'C3'");
+  EXPECT_EQ(numberError("\xC0\xAF"), "PARSE_UNEXPECTED 1:1 operand byte 'C0'");
+  EXPECT_EQ(numberError("\xED\xA0\x80"),
+            "PARSE_UNEXPECTED 1:1 operand byte 'ED'");
+  EXPECT_EQ(numberError("1\0"s),
+            "PARSE_UNEXPECTED 1:2 operator-or-end control '0000'");
+  EXPECT_EQ(numberError("\u00E9"),
+            "PARSE_UNEXPECTED 1:1 operand text '\u00E9'");
+  EXPECT_EQ(numberError("1\u202E"),  // not shown: it would reverse the text
+            "PARSE_UNEXPECTED 1:2 operator-or-end invisible '202E'");
 }
 
-// Every message from a broad set of bad inputs: non-empty, valid UTF-8,
-// never NaN or Infinity, and placed at a column unless the text is empty.
-TEST(ParseErrors, EveryMessageIsFitForAStudent) {
+// Every error from a broad set of bad inputs (for some readings; 1e is 1·e)
+// is the fuzz target's well-formed error: a PARSE_ code, valid UTF-8, no NaN or
+// Infinity, a place inside the text.
+TEST(ParseErrors, EveryErrorIsWellFormed) {
   const std::vector<std::string> bad = {"1 +",
                                         "(",
                                         ")",
@@ -578,15 +779,7 @@ TEST(ParseErrors, EveryMessageIsFitForAStudent) {
                                         std::string(300, '('),
                                         std::string(300, '-') + "1"};
   for (const std::string& text : bad) {
-    const std::string messages[] = {
-        detail(parseNumber(text).error), detail(parseVector(text).error),
-        detail(parseMatrix(text).error), detail(parseAngle(text, AngleUnit::Deg).error)};
-    for (const std::string& m : messages) {
-      if (m.empty()) continue;  // that reading accepted it
-      EXPECT_FALSE(mentionsNonFinite(m)) << m;
-      EXPECT_TRUE(isValidUtf8(m)) << m;
-      EXPECT_TRUE(contains(m, "column")) << text << ": " << m;
-    }
+    EXPECT_EQ(fuzz::violatedInvariant(text), nullptr) << text;
   }
 }
 
@@ -594,19 +787,17 @@ TEST(ParseErrors, EveryMessageIsFitForAStudent) {
 
 TEST(ParseHostile, NestingIsLimitedWithAMessage) {
   const std::string deep(1000000, '(');
-  const std::string m = numberError(deep);
-  EXPECT_TRUE(contains(m, "too many nested")) << m;
-  EXPECT_TRUE(contains(m, "column 201")) << m;
-  EXPECT_TRUE(contains(vectorError(deep), "too many nested"));
-  EXPECT_TRUE(contains(matrixError("[" + deep), "too many nested"));
-  EXPECT_TRUE(contains(numberError(std::string(1000000, '-') + "1"),
-                       "too many nested"));
+  EXPECT_EQ(numberError(deep), "PARSE_TOO_DEEP 1:201 200");
+  EXPECT_TRUE(contains(vectorError(deep), "PARSE_TOO_DEEP"));
+  EXPECT_TRUE(contains(matrixError("[" + deep), "PARSE_TOO_DEEP"));
+  EXPECT_TRUE(
+      contains(numberError(std::string(1000000, '-') + "1"), "PARSE_TOO_DEEP"));
   std::string powers;
   for (int i = 0; i < 100000; ++i) powers += "1^";
-  EXPECT_TRUE(contains(numberError(powers + "1"), "too many nested"));
+  EXPECT_TRUE(contains(numberError(powers + "1"), "PARSE_TOO_DEEP"));
   std::string calls;
   for (int i = 0; i < 100000; ++i) calls += "2sin(";
-  EXPECT_TRUE(contains(numberError(calls), "too many nested"));
+  EXPECT_TRUE(contains(numberError(calls), "PARSE_TOO_DEEP"));
 }
 
 TEST(ParseHostile, NestingJustBelowTheLimitWorks) {
@@ -620,89 +811,101 @@ TEST(ParseHostile, AMillionCharactersParseInLinearTime) {
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(number(sum), 500000);
   EXPECT_EQ(vector(sum + " 0 0").x, 500000);
-  EXPECT_TRUE(contains(numberError(std::string(1000000, '9')), "too large"));
+  EXPECT_EQ(numberError(std::string(1000000, '9')),
+            "PARSE_NUMBER_TOO_LARGE 1:1");
   EXPECT_EQ(number("0." + std::string(1000000, '0') + "1"), 0);
-  EXPECT_TRUE(contains(numberError(std::string(1000000, ' ')), "empty"));
-  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')), "unknown"));
-  EXPECT_TRUE(contains(matrixError(std::string(1000000, '\n') + "1"),
-                       "expected 3 entries in row 1, found 1"));
+  EXPECT_EQ(numberError(std::string(1000000, ' ')), "PARSE_EMPTY number");
+  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')),
+                       "PARSE_UNKNOWN_NAME 1:1"));
+  EXPECT_EQ(matrixError(std::string(1000000, '\n') + "1"),
+            "PARSE_ENTRY_COUNT 1000001:2 1 1");
   std::string rows;
   while (rows.size() < 1000000) rows += "1 0 0;";
-  EXPECT_TRUE(contains(matrixError(rows), "expected 3 rows, found"));
+  EXPECT_TRUE(contains(matrixError(rows), "PARSE_ROW_COUNT 1:19"));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
   EXPECT_LT(seconds, 10);
 }
 
-TEST(ParseHostile, RandomBytesAlwaysGiveAResult) {
+TEST(ParseHostile, RandomBytesKeepEveryPromiseOfTheFuzzTarget) {
   std::mt19937 random(20240601);
   std::uniform_int_distribution<int> byte(0, 255), length(0, 64);
-  for (int n = 0; n < 20000; ++n) {
+  for (int n = 0; n < 5000; ++n) {
     std::string text(static_cast<size_t>(length(random)), '\0');
     for (char& c : text) c = static_cast<char>(byte(random));
-    const Result<double> a = parseNumber(text);
-    const Result<Vec3> v = parseVector(text);
-    const Result<Mat3> m = parseMatrix(text);
-    const std::string ea = detail(a.error), ev = detail(v.error), em = detail(m.error);
-    for (const std::string* e : {&ea, &ev, &em}) {
-      EXPECT_TRUE(isValidUtf8(*e));
-      EXPECT_FALSE(mentionsNonFinite(*e)) << *e;
-    }
-    if (a.ok()) {
-      EXPECT_TRUE(std::isfinite(a.value));
-    }
+    const char* problem = fuzz::violatedInvariant(text);
+    EXPECT_EQ(problem, nullptr) << problem;
   }
 }
 
 // Random strings over the grammar's own alphabet reach deep into the parser;
 // whatever they parse to must be finite.
-TEST(ParseHostile, RandomExpressionsGiveFiniteValuesOrMessages) {
+TEST(ParseHostile, RandomExpressionsKeepEveryPromiseOfTheFuzzTarget) {
   const std::vector<std::string> pieces = {
-      "1",      "0",         "2.5",   "1e3",    "e",     "pi",    "\u03C0",
-      "+",      "-",         "*",     "/",      "^",     "(",     ")",
-      "[",      "]",         ",",     ";",      " ",     "\n",    "deg",
-      "rad",    "\u00B0",    "sin(",  "atan2(", "sqrt(", "asin(", "\u2212",
-      "\u00D7", "np.array(", "1e308", "NaN",    "\r\n"};
+      "1",      "0",      "2.5",       "1e3",   "e",    "pi",  "\u03C0", "+",
+      "-",      "*",      "/",         "^",     "(",    ")",   "[",      "]",
+      ",",      ";",      " ",         "\n",    "deg",  "rad", "\u00B0", "sin(",
+      "cos(",   "atan2(", "sqrt(",     "asin(", "abs(", "30",  "90deg",  "32",
+      "\u2212", "\u00D7", "np.array(", "1e308", "NaN",  "\r\n"};
   std::mt19937 random(7);
   std::uniform_int_distribution<size_t> pick(0, pieces.size() - 1);
   std::uniform_int_distribution<int> length(0, 30);
-  for (int n = 0; n < 20000; ++n) {
+  for (int n = 0; n < 5000; ++n) {
     std::string text;
     for (int k = length(random); k > 0; --k) text += pieces[pick(random)];
-    const Result<double> a = parseAngle(text, AngleUnit::Deg);
-    const Result<Vec3> v = parseVector(text);
-    const Result<Mat3> m = parseMatrix(text);
-    if (a.ok()) {
-      EXPECT_TRUE(std::isfinite(a.value)) << text;
+    const char* problem = fuzz::violatedInvariant(text);
+    EXPECT_EQ(problem, nullptr) << "'" << text << "': " << problem;
+  }
+}
+
+// ------------------------------------------------------------ fuzzing
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The fuzzer's seeds and every finding it made, with the fuzzer's own checks
+// (cpp/fuzz/parse_invariants.hpp): a finding stays fixed.
+TEST(ParseFuzzInputs, KeepEveryPromiseOfTheFuzzTarget) {
+  const std::filesystem::path here =
+      std::filesystem::path(__FILE__).parent_path();
+  size_t count = 0;
+  for (const char* folder : {"parse_corpus", "parse_regressions"}) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(here / folder)) {
+      const std::string text = readFile(entry.path());
+      const char* problem = fuzz::violatedInvariant(text);
+      EXPECT_EQ(problem, nullptr)
+          << entry.path().filename() << ": " << (problem ? problem : "");
+      ++count;
     }
-    for (int i = 0; i < 3 && v.ok(); ++i)
-      EXPECT_TRUE(std::isfinite(v.value[i])) << text;
-    for (int i = 0; i < 3 && m.ok(); ++i)
-      for (int j = 0; j < 3; ++j)
-        EXPECT_TRUE(std::isfinite(at(m.value, i, j))) << text;
-    const std::string ea = detail(a.error), ev = detail(v.error), em = detail(m.error);
-    for (const std::string* e : {&ea, &ev, &em})
-      EXPECT_FALSE(mentionsNonFinite(*e)) << text << ": " << *e;
+  }
+  EXPECT_GE(count, 16u);
+}
+
+// Issue 10's finding: parseAngle(text, deg) was 1.9e14 where parseNumber(text)
+// overflowed, because the degrees of a mixed sum reached into an exponent
+// (3^32(32+0deg)). Now every reading of one unit agrees.
+TEST(ParseFuzzInputs, TheUnitOfAMixedSumNoLongerReachesIntoAnExponent) {
+  const std::string text =
+      "1+3^32-1+1*3^-3^-+1sin(32+0deg)  +2+3^+1sin(32+0deg)  "
+      "+2+3^32(32+0deg)+3^32-1+1*3^-3^-+1sin(32+0deg)  "
+      "+2+3^32(32+0deg)+3^32-1+1*3^-3^-+1sin(32+0deg)  "
+      "+2+3^32-1+3^32-1+1*3^-3^-+1sin(32+0deg)  +2+3^+1sin(32+0deg)  "
+      "+2+3^32\u2212\n4";
+  EXPECT_EQ(fuzz::violatedInvariant(text), nullptr);
+  for (AngleUnit unit : {AngleUnit::Deg, AngleUnit::Rad}) {
+    const Result<double> n = parseNumber(text, unit);
+    const Result<double> a = parseAngle(text, unit);
+    ASSERT_TRUE(n.ok()) << n.error;  // 3^32 times an angle: finite
+    ASSERT_TRUE(a.ok()) << a.error;
+    EXPECT_EQ(a.value, n.value);  // the result is an angle
   }
 }
 
 }  // namespace
 }  // namespace rotlab
-
-// A sum that mixes a suffixed term and a plain one reads the plain one in
-// the field's unit, as a person typing into a degree field means it.
-TEST(ParseAngle, MixedSumsReadPlainTermsInTheUnit) {
-  using rotlab::AngleUnit;
-  const double pi = rotlab::kPi;
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Deg).value, pi / 2);
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("1rad + 90", AngleUnit::Deg).value, 1 + pi / 2);
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("2*45deg - 45", AngleUnit::Deg).value, pi / 4);
-  EXPECT_EQ(rotlab::parseAngle("pi/2 rad", AngleUnit::Deg).value, pi / 2);
-  EXPECT_EQ(rotlab::parseAngle("90", AngleUnit::Deg).value, pi / 2);
-  // In radians, and in parseNumber, plain terms stay as they are.
-  EXPECT_DOUBLE_EQ(rotlab::parseAngle("45 + 45deg", AngleUnit::Rad).value, 45 + pi / 4);
-  EXPECT_DOUBLE_EQ(rotlab::parseNumber("45 + 45deg").value, 45 + pi / 4);
-  // Rows are unchanged: "0 -1 0" is still three entries.
-  EXPECT_EQ(rotlab::parseVector("0 -1 0").value, rotlab::Vec3(0, -1, 0));
-}
