@@ -111,6 +111,26 @@ function fill(text, params, lang, phrases) {
   return lang === 'zh' ? tidy(out) : out;
 }
 
+// The params a condition reads, from its source: (p) => p.angle === 0.
+function paramsRead(fn) {
+  if (fn.params) return fn.params;
+  const src = String(fn);
+  const arg = /^\s*(?:function\s*\w*\s*)?\(?\s*(\w+)/.exec(src);
+  if (!arg) return [];
+  return [...src.matchAll(new RegExp(`\\b${arg[1]}\\s*\\.\\s*(\\w+)`, 'g'))].map((m) => m[1]);
+}
+
+// One case's condition from several (a null one always holds): null when
+// all are, else a condition that says which params it reads (fn.params),
+// so that the catalogue's tests can see them through the combination.
+function allOf(...conditions) {
+  const fns = conditions.filter(Boolean);
+  if (!fns.length) return null;
+  const f = (p) => fns.every((g) => g(p));
+  f.params = [...new Set(fns.flatMap(paramsRead))];
+  return f;
+}
+
 // Every placeholder name a template uses, over all its cases (tests).
 function placeholders(template) {
   const texts = typeof template === 'string' ? [template] : template.map(([, t]) => t);
@@ -119,4 +139,4 @@ function placeholders(template) {
   return names;
 }
 
-module.exports = { fill, pick, placeholders, formatG };
+module.exports = { fill, pick, placeholders, formatG, allOf, paramsRead };

@@ -5,6 +5,8 @@
 // C" below it; what was found is the text as typed, the end of the text, or
 // a character that a message cannot show.
 
+const { allOf } = require('./format.cjs');
+
 const PLACE = {
   en: { line: 'at line {line}, column {column}', column: 'at column {column}' },
   zh: { line: '在第 {line} 行第 {column} 列', column: '在第 {column} 列' },
@@ -28,10 +30,7 @@ function placed(lang, text, when = null) {
     : [[null, '']];
   for (const [atLine, place] of places)
     for (const [shown, found] of founds)
-      cases.push([
-        (p) => (!when || when(p)) && (!atLine || atLine(p)) && (!shown || shown(p)),
-        text.replace('{place}', place).replace('{found}', found),
-      ]);
+      cases.push([allOf(when, atLine, shown), text.replace('{place}', place).replace('{found}', found)]);
   return cases;
 }
 

@@ -7,6 +7,8 @@
 // 2, column 3" when the text has content on several lines (params.multiline);
 // placed() writes the two cases.
 
+const { allOf } = require('./format.cjs');
+
 const AT = {
   en: { one: 'at column {column}', many: 'at line {line}, column {column}' },
   zh: { one: '第 {column} 列', many: '第 {line} 行第 {column} 列' },
@@ -34,7 +36,7 @@ function cases(list) {
   for (const [when, en, zh] of list)
     for (const lang of ['en', 'zh'])
       for (const [where, text] of placed(en, zh)[lang])
-        out[lang].push([(p) => (!when || when(p)) && (!where || where(p)), text]);
+        out[lang].push([allOf(when, where), text]);
   return out;
 }
 

@@ -457,7 +457,8 @@ describe('errors of the text parser', () => {
     expectRotLabError(e, fn, 'text');
     expect(TEXT_CODES).toContain(e.code);
     if (e.code === 'PARSE_FAILED') expect(typeof e.params.detail).toBe('string');
-    else expect(Number.isInteger(e.params.column)).toBe(true);
+    // An empty text has no place to point at (PARSE_EMPTY); every other error has one.
+    else if (e.code !== 'PARSE_EMPTY') expect(Number.isInteger(e.params.column)).toBe(true);
     expect(rl.parseNumber('1 + 2')).toBe(3);
   });
 
