@@ -3,7 +3,7 @@
 #   native: the core and its GoogleTest suites (build/native)
 #   wasm:   the WebAssembly module (build/wasm/rotlab_core.{js,wasm})
 #   site:   the wasm module, then the playground bundled into build/site
-#   fuzz:   the libFuzzer target for the parser, with ASan and UBSan (build/fuzz)
+#   fuzz:   the libFuzzer targets of the text parser and of parseRotation, with ASan and UBSan (build/fuzz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
@@ -26,7 +26,7 @@ wasm() {
 
 fuzz() {
   CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROTLAB_TESTS=OFF -DROTLAB_FUZZ=ON >/dev/null
-  cmake --build build/fuzz -j"$jobs" --target parse_fuzzer
+  cmake --build build/fuzz -j"$jobs" --target parse_fuzzer rotation_text_fuzzer
 }
 
 case "$what" in

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the text parser (libFuzzer + ASan + UBSan; cpp/fuzz/).
+# Fuzzes the text parser and parseRotation (libFuzzer + ASan + UBSan;
+# cpp/fuzz/: parse_fuzzer, rotation_text_fuzzer), each from its committed
+# inputs (tests/native/parse_*, tests/native/rotation_text_corpus).
 #
 # Usage: scripts/fuzz.sh [SECONDS]            what npm test runs (SECONDS 20)
 #        scripts/fuzz.sh --explore SECONDS    a long run, to look for findings
@@ -27,7 +29,6 @@ bash scripts/build.sh fuzz
 # UBSan's checks are recoverable in this build: without halt_on_error it only
 # prints, and the run passes (how a float-to-size_t cast went unnoticed).
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-fuzzer=build/fuzz/parse_fuzzer
 common=(-max_len=1024 -timeout=5 -rss_limit_mb=2048 -dict=cpp/fuzz/parse.dict
   -artifact_prefix=build/fuzz/ -print_final_stats=1)
 
@@ -44,19 +45,24 @@ run() {
   return "$status"
 }
 
-inputs=(tests/native/parse_corpus/* tests/native/parse_regressions/*)
-echo "replaying the ${#inputs[@]} committed inputs"
-run "${inputs[@]}"
+# One fuzzer: its name, then its folders of committed inputs.
+fuzz_one() {
+  fuzzer=build/fuzz/$1
+  shift
+  local dirs=("$@") inputs=()
+  for d in "${dirs[@]}"; do inputs+=("$d"/*); done
+  echo "== $(basename "$fuzzer"): replaying the ${#inputs[@]} committed inputs"
+  run "${inputs[@]}"
+  if ((explore)); then
+    mkdir -p "build/fuzz/corpus-$(basename "$fuzzer")"
+    run -max_total_time="$seconds" "build/fuzz/corpus-$(basename "$fuzzer")" "${dirs[@]}"
+  else
+    local runs=$((seconds * ${ROTLAB_FUZZ_RATE:-1000})) work="build/fuzz/run-$(basename "$fuzzer")"
+    rm -rf "$work" && mkdir -p "$work"
+    echo "fuzzing: seed ${ROTLAB_FUZZ_SEED:-1}, $runs runs"
+    run -seed="${ROTLAB_FUZZ_SEED:-1}" -runs="$runs" -reload=0 "$work" "${dirs[@]}"
+  fi
+}
 
-if ((explore)); then
-  mkdir -p build/fuzz/corpus
-  run -max_total_time="$seconds" build/fuzz/corpus tests/native/parse_corpus \
-    tests/native/parse_regressions
-else
-  runs=$((seconds * ${ROTLAB_FUZZ_RATE:-1000}))
-  work=build/fuzz/run
-  rm -rf "$work" && mkdir -p "$work"
-  echo "fuzzing: seed ${ROTLAB_FUZZ_SEED:-1}, $runs runs"
-  run -seed="${ROTLAB_FUZZ_SEED:-1}" -runs="$runs" -reload=0 "$work" \
-    tests/native/parse_corpus tests/native/parse_regressions
-fi
+fuzz_one parse_fuzzer tests/native/parse_corpus tests/native/parse_regressions
+fuzz_one rotation_text_fuzzer tests/native/rotation_text_corpus

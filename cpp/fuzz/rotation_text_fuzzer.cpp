@@ -2,7 +2,7 @@
 // in either unit and quaternion order, give a Result, never a crash, hang or
 // unbounded recursion. An accepted rotation is valid input for analyze
 // (finite; quaternion and axis non-zero; a sequence that is one) and
-// analyze takes it; a failure is a ROTATION_ code with a line and a column
+// analyze takes it; a failure is a ROTATION_ or PARSE_ code with a line and a column
 // from 1, and texts that are valid UTF-8 and never say NaN or Infinity.
 //
 //   bash scripts/build.sh fuzz   (or: cmake --build build/fuzz --target rotation_text_fuzzer)
@@ -68,7 +68,10 @@ void checkValue(const RotationText& r) {
 }
 
 void checkError(const rotlab::Message& m) {
-  check(rotlab::codeName(m.code).rfind("ROTATION_", 0) == 0);
+  // parseRotation's own codes, or the parser's for a number it could not
+  // read (its place moved to the whole text; an empty entry is ROTATION_).
+  const std::string_view code = rotlab::codeName(m.code);
+  check(code.rfind("ROTATION_", 0) == 0 || (code.rfind("PARSE_", 0) == 0 && m.code != rotlab::Code::PARSE_EMPTY));
   check(m.count() >= 2 && m.number(0) >= 1 && m.number(1) >= 1);
   for (const std::string& t : m.texts()) {
     check(isValidUtf8(t));
