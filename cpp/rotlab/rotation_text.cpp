@@ -1941,12 +1941,20 @@ bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
   Rewritten rw;
   rewrite(r, rw, 0);
   rw.from.push_back(toks_[r.end - 1].end);
-  const Result<double> x =
-      angle ? angleNumber(rw.text, unit) : plainNumber(rw.text, unit);
+  // Code computes in its language, whose functions take and give radians as
+  // plain numbers (np.sin(30) is the sine of 30 radians, np.arctan2(1, 1) is
+  // 0.785...), and only then does degrees=True read the number in degrees;
+  // so not v1.2's units inside expressions, which would read sin(30) as
+  // sin 30 degrees and arctan2(1, 1) as 45 degrees. In radians the two
+  // agree. x / 180 * pi is the parser's own conversion of degrees.
+  const bool degrees = angle && unit == AngleUnit::Deg;
+  const Result<double> x = angle && !degrees
+                               ? angleNumber(rw.text, unit)
+                               : plainNumber(rw.text, AngleUnit::Rad);
   if (!x.ok())
     return failFromParser(x.error, rw.text,
                           [&rw](size_t o) { return rw.from[o]; });
-  out = x.value;
+  out = degrees ? x.value / 180 * kPi : x.value;
   return true;
 }
 
@@ -2122,9 +2130,13 @@ void Reader::rewrite(Range r, Rewritten& out, int depth) {
       }
       const size_t close = isPunct(j + 1, "(") ? closing(j + 1, r.end) : kNone;
       if (isDegToRad(s) && close != kNone && depth < kMaxDepth) {
+        // As the language computes it, on the number whatever it came from
+        // (glm::radians(atan2(1.0, 1.0)) is fine): not a deg suffix, which
+        // v1.2 refuses on what is already an angle. x / 180 * pi is the
+        // parser's own conversion of degrees, bit for bit.
         out.add("(", t.begin);
         rewrite(Range{j + 2, close}, out, depth + 1);
-        out.add(")deg", toks_[close].begin);
+        out.add(")/180*pi", toks_[close].begin);
         j = close;
         pos = toks_[close].end;
         continue;

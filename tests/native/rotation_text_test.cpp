@@ -40,7 +40,8 @@ bool contains(const std::string& text, const std::string& part) {
 
 // An error as the tests read it: its code, where reading stopped, the
 // number params after line and column, and its texts after function and
-// argument (a ROTATION_NUMBER's detail is the first).
+// argument (for the parser's PARSE_ codes: multiline first among the
+// numbers, and what was found, if the code names it, first among the texts).
 struct TextError {
   std::string code;
   int line = 0, column = 0;
@@ -74,13 +75,19 @@ TextError errorOf(std::string_view text, AngleUnit unit = kDegrees) {
     EXPECT_EQ(e_.column, column_) << "'" << (input) << "': " << e_.code; \
   } while (0)
 
-// ... and a part of the parser's sentence (ROTATION_NUMBER's detail).
-#define EXPECT_NUMBER_ERROR(input, line_, column_, part)       \
-  do {                                                         \
-    EXPECT_ERROR_AT(input, "ROTATION_NUMBER", line_, column_); \
-    const TextError n_ = errorOf(input);                       \
-    EXPECT_TRUE(contains(n_.text(), part))                     \
-        << "'" << (input) << "': " << n_.text();               \
+// The parser's error about a number inside the text, kept with its code and
+// every position moved to the whole text: the code, where it stopped, the
+// numbers after the column (multiline for the whole text, then the code's
+// own: for PARSE_UNCLOSED the closer, openLine, openColumn, found) and its
+// texts after function and argument.
+#define EXPECT_PARSE_ERROR(input, code_, line_, column_, numbers_, texts_) \
+  do {                                                                   \
+    EXPECT_ERROR_AT(input, code_, line_, column_);                       \
+    const TextError n_ = errorOf(input);                                 \
+    EXPECT_EQ(n_.numbers, (std::vector<double> numbers_))                \
+        << "'" << (input) << "'";                                        \
+    EXPECT_EQ(n_.texts, (std::vector<std::string> texts_))               \
+        << "'" << (input) << "'";                                        \
   } while (0)
 
 // The rotation as a unit quaternion with w >= 0, whatever the form.
@@ -126,8 +133,14 @@ TEST(RotationTextLink, ReadsAnglesInTheUnitUnlessASuffixSaysOtherwise) {
 }
 
 TEST(RotationTextLink, EachAngleIsAnExpressionAndCommasInsideACallDoNotSplit) {
-  const RotationText r = read("ZYX:atan2(1,1) rad,(45+45),-sqrt(4)", kDegrees);
+  // v1.2: atan2 returns an angle (45 degrees, whatever the unit) ...
+  const RotationText r = read("ZYX:atan2(1,1),(45+45),-sqrt(4)", kDegrees);
   EXPECT_EQ(r.vec, Vec3(kPi / 4, kPi / 2, -2 * kDeg));
+  EXPECT_EQ(read("ZYX:atan2(1,1),(45+45),-sqrt(4)", kRadians).vec,
+            Vec3(kPi / 4, 90, -2));
+  // ... so a unit on it is an error, at the unit
+  EXPECT_PARSE_ERROR("ZYX:atan2(1,1) rad,(45+45),-sqrt(4)",
+                     "PARSE_UNIT_ON_ANGLE", 1, 16, ({0}), ({"rad"}));
 }
 
 TEST(RotationTextLink, AllowsWhiteSpaceAndAnEnclosingBracket) {
@@ -165,18 +178,42 @@ TEST(RotationTextLink, WrongNumberOfAnglesNamesTheCountAndTheColumn) {
 }
 
 TEST(RotationTextLink, AnErrorInsideANumberIsAtItsColumnInTheWholeText) {
-  EXPECT_NUMBER_ERROR("ZYX:72,45,60+", 1, 14, "expected a number");
-  EXPECT_NUMBER_ERROR("ZYX: 72, foo, 60", 1, 10, "unknown name 'foo'");
+  using namespace token_expected;
+  EXPECT_PARSE_ERROR("ZYX:72,45,60+", "PARSE_UNEXPECTED", 1, 14,
+                     ({0, kOperand, token_found::kEnd}), ({""}));
+  EXPECT_PARSE_ERROR("ZYX:72,45+,60", "PARSE_UNEXPECTED", 1, 11,
+                     ({0, kOperand, token_found::kEnd}), ({""}));
+  EXPECT_PARSE_ERROR("ZYX: 72, foo, 60", "PARSE_UNKNOWN_NAME", 1, 10, ({0}),
+                     ({"foo"}));
   // the place where the parser stopped is the message's; another it names
   // (where the '(' opened) is moved to the whole text too
-  EXPECT_NUMBER_ERROR("ZYX:atan2(1,1,0,0", 1, 18,
-                      "to close the '(' at column 10");
-  EXPECT_NUMBER_ERROR("quat:1,0,0,1/0", 1, 13, "division by zero");
+  EXPECT_PARSE_ERROR("ZYX:atan2(1,1,0,0", "PARSE_UNCLOSED", 1, 18,
+                     ({0, token_closer::kCloseParen, 1, 10, token_found::kEnd}),
+                     ({""}));
+  EXPECT_PARSE_ERROR("axis:(1,0,0:90", "PARSE_UNCLOSED", 1, 12,
+                     ({0, token_closer::kCloseParen, 1, 6, token_found::kEnd}),
+                     ({""}));
+  EXPECT_PARSE_ERROR("quat:1,0,0,1/0", "PARSE_DIVISION_BY_ZERO", 1, 13, ({0}),
+                     ({}));
+  // a link over several lines: lines of the whole text, and multiline
+  EXPECT_PARSE_ERROR("ZYX:atan2(1,\n1,0,0", "PARSE_UNCLOSED", 2, 6,
+                     ({1, token_closer::kCloseParen, 1, 10, token_found::kEnd}),
+                     ({""}));
+  EXPECT_PARSE_ERROR("ZYX:\n1,\n2,\n3+", "PARSE_UNEXPECTED", 4, 3,
+                     ({1, kOperand, token_found::kEnd}), ({""}));
+  EXPECT_PARSE_ERROR("matrix:1,0,0\n0,1,0\n0,0,(1", "PARSE_UNCLOSED", 3, 7,
+                     ({1, token_closer::kCloseParen, 3, 5, token_found::kEnd}),
+                     ({""}));
 }
 
 TEST(RotationTextLink, ColumnsCountCodePointsNotBytes) {
   // π and ° are two bytes each in UTF-8, one column each
-  EXPECT_NUMBER_ERROR("ZYX:\u03C0,90\u00B0,x", 1, 11, "unknown name 'x'");
+  EXPECT_PARSE_ERROR("ZYX:\u03C0,90\u00B0,x", "PARSE_UNKNOWN_NAME", 1, 11,
+                     ({0}), ({"x"}));
+  EXPECT_PARSE_ERROR("ZYX:\u03C0,atan2(1,\u03C0,0", "PARSE_UNCLOSED", 1, 18,
+                     ({0, token_closer::kCloseParen, 1, 12,
+                       token_found::kEnd}),
+                     ({""}));
 }
 
 TEST(RotationTextLink, QuaternionFollowsTheOrderUnlessTheHeadNamesOne) {
@@ -231,8 +268,10 @@ TEST(RotationTextLink, MatrixTakesEveryParseMatrixForm) {
     EXPECT_EQ(at(r.matrix, 0, 1), -1) << text;
     EXPECT_EQ(at(r.matrix, 1, 0), 1) << text;
   }
-  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0", 1, 19, "expected 3 rows, found 2");
-  EXPECT_NUMBER_ERROR("matrix:1,0,0;0,1,0;0,0,x", 1, 24, "unknown name 'x'");
+  EXPECT_PARSE_ERROR("matrix:1,0,0;0,1,0", "PARSE_ROW_COUNT", 1, 19, ({0, 2}),
+                     ({}));
+  EXPECT_PARSE_ERROR("matrix:1,0,0;0,1,0;0,0,x", "PARSE_UNKNOWN_NAME", 1, 24,
+                     ({0}), ({"x"}));
 }
 
 TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {
@@ -242,12 +281,13 @@ TEST(RotationTextLink, AnUnknownHeadIsAnErrorThatListsTheForms) {
 }
 
 TEST(RotationTextLink, NonFiniteWordsAreErrorsThatDoNotSayNaN) {
-  for (const char* text : {"ZYX:nan,0,0", "quat:inf,0,0,0", "ZYX:1e400,0,0",
-                           "rotvec:Infinity,0,0"}) {
-    const TextError e = errorOf(text);
-    EXPECT_EQ(e.code, "ROTATION_NUMBER") << text;
-    EXPECT_GE(e.column, 5) << text;
-  }
+  EXPECT_PARSE_ERROR("ZYX:nan,0,0", "PARSE_NOT_FINITE_NAME", 1, 5, ({0}), ({}));
+  EXPECT_PARSE_ERROR("quat:inf,0,0,0", "PARSE_NOT_FINITE_NAME", 1, 6, ({0}),
+                     ({}));
+  EXPECT_PARSE_ERROR("ZYX:1e400,0,0", "PARSE_NUMBER_TOO_LARGE", 1, 5, ({0}),
+                     ({}));
+  EXPECT_PARSE_ERROR("rotvec:Infinity,0,0", "PARSE_NOT_FINITE_NAME", 1, 8,
+                     ({0}), ({}));
 }
 
 TEST(RotationTextLink, ReadsAShortLinkInAboutAMicrosecond) {
@@ -310,6 +350,29 @@ TEST(RotationTextScipy, NumpySpellingsInsideNumbersAndLists) {
   EXPECT_DOUBLE_EQ(
       read("R.from_quat([0, 0, np.sin(np.pi/4), np.cos(np.pi/4)])").quat.w,
       std::sqrt(0.5));
+}
+
+// Code computes in its language: numpy's functions take and give radians as
+// plain numbers, and degrees=True reads the number they gave in degrees,
+// whatever the page's unit (not v1.2's units inside expressions, which are
+// the link notation's).
+TEST(RotationTextScipy, NumpyFunctionsAreInRadiansAndDegreesReadsTheirNumber) {
+  const double atan1 = std::atan2(1.0, 1.0);
+  for (AngleUnit unit : {kDegrees, kRadians}) {
+    EXPECT_EQ(read("R.from_euler('z', np.arctan2(1, 1))", unit).angle, atan1);
+    EXPECT_EQ(read("R.from_euler('z', np.arctan2(1, 1), degrees=True)", unit)
+                  .angle,
+              atan1 / 180 * kPi);
+    EXPECT_DOUBLE_EQ(
+        read("R.from_euler('z', np.sin(30), degrees=True)", unit).angle,
+        std::sin(30.0) / 180 * kPi);
+    EXPECT_EQ(read("R.from_euler('zyx', [90, 45, 0], degrees=True)", unit).vec,
+              Vec3(kPi / 2, kPi / 4, 0));
+    EXPECT_EQ(read("R.from_euler('zyx', np.deg2rad([np.arctan2(1, 1), 0, 0]))",
+                   unit)
+                  .vec.x,
+              atan1 / 180 * kPi);
+  }
 }
 
 TEST(RotationTextScipy, FromQuatIsScalarLastUnlessScalarFirst) {
@@ -387,8 +450,10 @@ TEST(RotationTextScipy, ErrorsNameTheArgument) {
                   "ROTATION_EXPECTED", 1, 40);
   EXPECT_ERROR_AT("R.from_mrp([0, 0, 1])", "ROTATION_SCIPY_FORM", 1, 1);
   EXPECT_EQ(errorOf("R.from_mrp([0, 0, 1])").text(), "from_mrp");
-  EXPECT_NUMBER_ERROR("R.from_euler('zyx', [1, 2, np.nan])", 1, 28,
-                      "not a finite number");
+  EXPECT_PARSE_ERROR("R.from_euler('zyx', [1, 2, np.nan])",
+                     "PARSE_NOT_FINITE_NAME", 1, 28, ({0}), ({}));
+  EXPECT_PARSE_ERROR("R.from_euler('zyx', [1, 2, 1/0])",
+                     "PARSE_DIVISION_BY_ZERO", 1, 29, ({0}), ({}));
 }
 
 // ------------------------------------------------------------ three.js
@@ -472,6 +537,15 @@ TEST(RotationTextGlm, AngleAxisRadiansAndPi) {
   EXPECT_EQ(r.angle, kPi / 2);
   EXPECT_EQ(read("glm::angleAxis(glm::pi<double>() / 2, "
                  "glm::normalize(glm::dvec3(0, 0, 2)))")
+                .angle,
+            kPi / 2);
+  // glm::radians converts the number, even one atan2 gave (in radians)
+  EXPECT_EQ(read("glm::angleAxis(glm::radians(atan2(1.0, 1.0)), "
+                 "glm::dvec3(0, 0, 1))")
+                .angle,
+            std::atan2(1.0, 1.0) / 180 * kPi);
+  EXPECT_EQ(read("glm::angleAxis(glm::radians(45.0) + glm::radians(45.0), "
+                 "glm::dvec3(0, 0, 1))")
                 .angle,
             kPi / 2);
   EXPECT_ERROR_AT("glm::angleAxis(1.0, glm::dvec3(0, 0, 0))",
@@ -633,9 +707,9 @@ TEST(RotationTextCode, CommentsOfEveryLanguageAreSkipped) {
 }
 
 TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {
-  EXPECT_NUMBER_ERROR(
-      "import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])", 2, 32,
-      "unknown name 'foo'");
+  EXPECT_PARSE_ERROR(
+      "import numpy as np\nr = R.from_euler('zyx', [1, 2, foo])",
+      "PARSE_UNKNOWN_NAME", 2, 32, ({1}), ({"foo"}));
   EXPECT_ERROR_AT("x = 1\nr = R.from_euler('zyx', [1, 2, 3]",
                   "ROTATION_UNCLOSED", 2, 34);
   EXPECT_EQ(errorOf("x = 1\nr = R.from_euler('zyx', [1, 2, 3]").numbers,
@@ -643,11 +717,11 @@ TEST(RotationTextCode, ErrorsNameTheLineAndColumnInTheWholeSnippet) {
   EXPECT_ERROR_AT("a = 1\nr = R.from_euler('zyx, [1, 2, 3])",
                   "ROTATION_UNTERMINATED", 2, 18);
   EXPECT_ERROR_AT("/* one\ntwo", "ROTATION_UNTERMINATED", 1, 1);
-  EXPECT_NUMBER_ERROR(
+  EXPECT_PARSE_ERROR(
       "m = np.array([[1, 0, 0],\n              [0, 1, 0],\n              [0, "
       "0, x]])\n"
       "R.from_matrix(m)",
-      3, 22, "unknown name 'x'");
+      "PARSE_UNKNOWN_NAME", 3, 22, ({1}), ({"x"}));
   EXPECT_ERROR_AT("q = glm::dquat(1, 0, 0, 0) q", "ROTATION_EXPECTED", 1, 28);
 }
 
@@ -669,7 +743,11 @@ void expectCleanFailure(std::string_view text) {
   for (AngleUnit unit : {kDegrees, kRadians}) {
     const Result<RotationText> r = parseRotation(text, unit, QuatOrder::Xyzw);
     if (r.ok()) continue;
-    EXPECT_EQ(codeName(r.error.code).rfind("ROTATION_", 0), 0u) << r.error;
+    // parseRotation's own codes, or the parser's about a number in it
+    const std::string_view code = codeName(r.error.code);
+    EXPECT_TRUE(code.rfind("ROTATION_", 0) == 0 ||
+                (code.rfind("PARSE_", 0) == 0 && code != "PARSE_EMPTY"))
+        << r.error;
     ASSERT_GE(r.error.count(), 2) << r.error;
     EXPECT_GE(r.error.number(0), 1) << r.error;
     EXPECT_GE(r.error.number(1), 1) << r.error;
