@@ -106,7 +106,7 @@ export function mountAngVel(root, rl, opts = {}) {
     out.check.textContent = rate(check);
     const codes = new Set(w.warnings.map((x) => x.code));
     let kind = 'general';
-    if (codes.has('ANGLE_PI')) kind = 'half-turn';
+    if (codes.has('VELOCITY_HALF_TURN')) kind = 'half-turn';
     else if (fmt(w.angle) === '0') kind = 'still';
     else if (dqWorld.w < 0) kind = 'far-side';
     caseNote.dataset.case = kind;

@@ -108,7 +108,7 @@ export function mountExpLog(root, rl, opts = {}) {
     out.logR.textContent = angleVecText(log.rotvec, state.degrees);
     boxes.logHat.replaceChildren(matBlock(log.hat));
     let kind = 'same';
-    if (codes.has('ANGLE_PI')) kind = 'half-turn';
+    if (codes.has('LOG_HALF_TURN')) kind = 'half-turn';
     else if (fmt(theta) === '0') kind = 'identity';
     else if (!samePrinted(log.rotvec, v)) kind = 'wrapped';
     logNote.dataset.case = kind;

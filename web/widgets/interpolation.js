@@ -615,12 +615,12 @@ export function mountInterpolation(root, rl, opts = {}) {
   const normPlot = linePlot(normCanvas);
   const plots = [speedPlot, detPlot, normPlot];
 
-  // The matrices at the current t. rl.interpolate has no longer-arc option,
-  // so on the longer arc the nearest sample of the curve stands in.
+  // The matrices at the current t, on the arc chosen (interpolate's arc
+  // option: the quaternion methods and rotvec-offset turn the long way).
   function matricesAt(t) {
+    const arc = { arc: state.longerArc ? 'longer' : 'shorter' };
     return METHODS.map((m, i) => {
-      if (state.longerArc) return state.curves[i][Math.round(t * (SAMPLES - 1))];
-      const r = rl.interpolate(m.id, state.q0, state.q1, t, state.seq);
+      const r = rl.interpolate(m.id, state.q0, state.q1, t, state.seq, arc);
       return i === MATRIX_LERP ? { ...r, ...rl.checkMatrix(r.matrix) } : r;
     });
   }
@@ -662,19 +662,19 @@ export function mountInterpolation(root, rl, opts = {}) {
   // Everything that depends on t.
   function showT() {
     if (!state.curves) return;
-    const t = state.t;
-    el.dataset.t = String(Math.round(t * 1e6) / 1e6);
-    slider.value = String(t);
-    tOut.textContent = fmt(t, 3);
+    const at = state.t;
+    el.dataset.t = String(Math.round(at * 1e6) / 1e6);
+    slider.value = String(at);
+    tOut.textContent = fmt(at, 3);
     try {
-      state.current = matricesAt(t);
+      state.current = matricesAt(at);
     } catch (e) {
       status.textContent = errorText(e, t);
       return;
     }
     showBadges(state.current);
     if (gfx) gfx.setMarkers(state.current);
-    for (const p of plots) p.setCursor(t);
+    for (const p of plots) p.setCursor(at);
     render();
   }
 

@@ -45,8 +45,8 @@ registerZh({
   'θ = 180°: R is symmetric, so R − Rᵀ = 0 and gives no axis, yet the axis is defined (up to its sign). It has to be found another way: from R + I = 2uuᵀ, whose non-zero columns lie along u, or through the quaternion. RotLab’s axisAngleFromMatrix gives u = {axis} (−u is the same half turn).':
     'θ = 180°：R 是对称矩阵，所以 R − Rᵀ = 0，给不出转轴，但转轴是确定的（只差一个符号）。必须换一种方法求：由 R + I = 2uuᵀ，它的非零列沿 u 方向；或者通过四元数。RotLab 的 axisAngleFromMatrix 给出 u = {axis}（−u 是同一个半圈旋转）。',
   'sin θ ≠ 0, so R ≠ Rᵀ and its vector points along the axis.': 'sin θ ≠ 0，所以 R ≠ Rᵀ，它的向量沿转轴方向。',
-  'θ is within 1e-7 rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.':
-    'θ 与 180° 相差不到 1e-7 rad：R − Rᵀ 几乎为零，由它读出的转轴大部分是舍入误差。四元数的方法（RotLab 的 axisAngleFromMatrix）给出 u = {axis}。',
+  'θ is within {tolerance} rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.':
+    'θ 与 180° 相差不到 {tolerance} rad：R − Rᵀ 几乎为零，由它读出的转轴大部分是舍入误差。四元数的方法（RotLab 的 axisAngleFromMatrix）给出 u = {axis}。',
   'Where M takes the basis vectors': 'M 把基向量变到哪里',
   'The columns of M: M e_x (red), M e_y (green), M e_z (blue); dashed, those of the nearest rotation R when M is not one; the grey line is the axis.':
     'M 的各列：M e_x（红）、M e_y（绿）、M e_z（蓝）；虚线是 M 不是旋转矩阵时最接近的旋转矩阵 R 的各列；灰线是转轴。',
@@ -126,14 +126,16 @@ export function mountMatrixCheck(root, rl, opts = {}) {
   }
 
   // R − Rᵀ = 2 sin θ [u]× vanishes at θ = 0 and at θ = 180°; the core's
-  // cos θ tells the two apart.
+  // SKEW_ZERO says which (params.halfTurn), NEAR_HALF_TURN its tolerance.
   function axisCase(s, r) {
-    const codes = new Set(s.warnings.map((w) => w.code));
+    const warning = (code) => s.warnings.find((w) => w.code === code);
     const viaQuat = () => fmtVec(rl.axisAngleFromMatrix(r).axis);
-    if (codes.has('NEAR_HALF_TURN') && s.axis)
-      return ['near-half-turn', t('θ is within 1e-7 rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.', { axis: viaQuat() })];
+    const near = warning('NEAR_HALF_TURN');
+    if (near && s.axis)
+      return ['near-half-turn', t('θ is within {tolerance} rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.', { axis: viaQuat(), tolerance: near.params.tolerance.toExponential(0) })];
     if (s.axis) return ['general', t('sin θ ≠ 0, so R ≠ Rᵀ and its vector points along the axis.')];
-    if (s.cosAngle < 0)
+    const zero = warning('SKEW_ZERO');
+    if (zero && zero.params.halfTurn)
       return ['half-turn', t('θ = 180°: R is symmetric, so R − Rᵀ = 0 and gives no axis, yet the axis is defined (up to its sign). It has to be found another way: from R + I = 2uuᵀ, whose non-zero columns lie along u, or through the quaternion. RotLab’s axisAngleFromMatrix gives u = {axis} (−u is the same half turn).', { axis: viaQuat() })];
     return ['identity', t('θ = 0: R = I and R − Rᵀ = 0. No axis is needed: a turn by 0 is the same about every axis.')];
   }

@@ -109,9 +109,8 @@ export function mountVectors(root, rl, opts = {}) {
   function draw(info, va, vb) {
     const items = [];
     const longest = Math.max(info.normA, info.normB);
-    const crossLength = Math.hypot(...info.cross);
-    if (crossLength > 0) {
-      items.push({ kind: 'arrow', to: info.cross.map((x) => (x * longest) / crossLength), cls: 'c', label: 'a × b' });
+    if (info.crossNorm > 0) {
+      items.push({ kind: 'arrow', to: info.cross.map((x) => (x * longest) / info.crossNorm), cls: 'c', label: 'a × b' });
       const steps = 24;
       const r = 0.3 * Math.min(info.normA, info.normB);
       const arc = Array.from({ length: steps + 1 }, (_, i) => rl.rodrigues(info.cross, (info.angle * i) / steps, va).map((x) => (x * r) / info.normA));
@@ -149,9 +148,8 @@ export function mountVectors(root, rl, opts = {}) {
       state.last = { info: rl.playground.vectorInfo(va, vb), va, vb };
       state.texts = { a: a.map((f) => f.value), b: b.map((f) => f.value) };
     } catch (e) {
-      // The core names the argument ("b is ...", "a ...").
-      const text = errorText(e, t);
-      (text.startsWith('b') ? b : a)[0].setError(text);
+      // The core names the argument in the error's params.
+      (e.params && e.params.argument === 'b' ? b : a)[0].setError(errorText(e, t));
       return;
     }
     render();
