@@ -43,6 +43,8 @@ add_library(rotlab_core STATIC
   cpp/rotlab/analysis.cpp
   cpp/rotlab/lie.cpp
   cpp/rotlab/lecture.cpp
+  cpp/rotlab/rotvec_paths.cpp
+  cpp/rotlab/sequences.cpp
   cpp/api/check.cpp
   cpp/api/api.cpp
   cpp/api/batch.cpp)

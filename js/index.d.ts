@@ -153,6 +153,38 @@ export interface RotLabPlayground {
   swingTwist(q: Quat, axis: Vec3): SwingTwist;
   /** The lecture's two ways of interpolating rotation vectors, at t. */
   rotvecLerp(r0: Vec3, r1: Vec3, t: number): RotvecLerp;
+  /**
+   * Both ways over the whole path, sampled at `samples` evenly spaced t in [0, 1] (default 129, an
+   * integer from 2 to 100000): the angle each turns, its least and greatest angular speed (angle per
+   * unit t) and where it takes `probe`, a unit vector perpendicular to the axis of R1 R0^T.
+   */
+  rotvecPaths(r0: Vec3, r1: Vec3, options?: { samples?: number }): RotvecPaths;
+  /**
+   * The 24 sequences (intrinsic XYZ ... ZYZ, then extrinsic xyz ... zyz) with their kinds, the two
+   * singular values of the second angle (lockAngle: pi/2 or 0; otherLock: -pi/2 or pi) and its range.
+   */
+  eulerSequences(): SequenceInfo[];
+}
+
+export interface RotvecPath {
+  turned: number;
+  speedMin: number;
+  speedMax: number;
+  points: Vec3[];
+}
+export interface RotvecPaths {
+  probe: Vec3;
+  componentWise: RotvecPath;
+  offset: RotvecPath;
+}
+export interface SequenceInfo {
+  seq: Seq;
+  intrinsic: boolean;
+  properEuler: boolean;
+  lockAngle: number;
+  otherLock: number;
+  secondMin: number;
+  secondMax: number;
 }
 
 /** Warnings of the lecture widgets' functions, beside the contract's codes. */
@@ -240,6 +272,8 @@ export interface RotvecLerp {
   componentWise: Vec3;
   /** The rotation vector of exp(t log(R1 R0^T)) R0, shorter arc; length in [0, pi]. */
   offset: Vec3;
+  /** The angle between the two rotations, in [0, pi]. */
+  apart: number;
 }
 
 /** Every function validates its arguments and throws an Error naming the argument and the problem. */

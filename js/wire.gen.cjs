@@ -198,6 +198,39 @@ function read_rotvecLerp(w, r, p) {
   const o = {
     componentWise: [r[p + 0], r[p + 0 + 1], r[p + 0 + 2]],
     offset: [r[p + 3], r[p + 3 + 1], r[p + 3 + 2]],
+    apart: r[p + 6],
+  };
+  return o;
+}
+
+function read_rotvecPath(w, r, p) {
+  const o = {
+    turned: r[p + 0],
+    speedMin: r[p + 1],
+    speedMax: r[p + 2],
+    points: w.list(r[p + 3], r[p + 3 + 1], 3, (w, r, p) => [r[p], r[p + 1], r[p + 2]]),
+  };
+  return o;
+}
+
+function read_rotvecPaths(w, r, p) {
+  const o = {
+    probe: [r[p + 0], r[p + 0 + 1], r[p + 0 + 2]],
+    componentWise: read_rotvecPath(w, r, p + 3),
+    offset: read_rotvecPath(w, r, p + 8),
+  };
+  return o;
+}
+
+function read_sequenceInfo(w, r, p) {
+  const o = {
+    seq: SEQUENCES[r[p + 0]],
+    intrinsic: r[p + 1] !== 0,
+    properEuler: r[p + 2] !== 0,
+    lockAngle: r[p + 3],
+    otherLock: r[p + 4],
+    secondMin: r[p + 5],
+    secondMax: r[p + 6],
   };
   return o;
 }
@@ -567,6 +600,22 @@ function bindPlayground(w, x, B) {
     if (x._rl_rotvecLerp() !== 0) throw w.failure("rotvecLerp");
     const $v = w.view();
     return read_rotvecLerp(w, $v, B);
+  },
+  rotvecPaths(r0, r1, options = undefined) {
+    w.begin();
+    const options$ = w.options("rotvecPaths", "options", options);
+    w.vec3(B + 0, "rotvecPaths", "r0", r0);
+    w.vec3(B + 3, "rotvecPaths", "r1", r1);
+    w.num(B + 6, "rotvecPaths", "options.samples", (options$.samples === undefined ? 129 : options$.samples));
+    if (x._rl_rotvecPaths() !== 0) throw w.failure("rotvecPaths");
+    const $v = w.view();
+    return read_rotvecPaths(w, $v, B);
+  },
+  eulerSequences() {
+    w.begin();
+    if (x._rl_eulerSequences() !== 0) throw w.failure("eulerSequences");
+    const $v = w.view();
+    return w.list($v[B], $v[B + 1], 7, read_sequenceInfo);
   },
   };
 }

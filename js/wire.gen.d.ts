@@ -91,6 +91,27 @@ export interface WireSwingTwist {
 export interface WireRotvecLerp {
   componentWise: Vec3;
   offset: Vec3;
+  apart: number;
+}
+export interface WireRotvecPath {
+  turned: number;
+  speedMin: number;
+  speedMax: number;
+  points: Vec3[];
+}
+export interface WireRotvecPaths {
+  probe: Vec3;
+  componentWise: WireRotvecPath;
+  offset: WireRotvecPath;
+}
+export interface WireSequenceInfo {
+  seq: Seq;
+  intrinsic: boolean;
+  properEuler: boolean;
+  lockAngle: number;
+  otherLock: number;
+  secondMin: number;
+  secondMax: number;
 }
 
 /** Every message code, with its params (angles in radians). */
@@ -186,4 +207,6 @@ export interface WirePlayground {
   angularVelocity(q0: Quat, q1: Quat, dt: number): WireAngularVelocity;
   swingTwist(q: Quat, axis: Vec3): WireSwingTwist;
   rotvecLerp(r0: Vec3, r1: Vec3, t: number): WireRotvecLerp;
+  rotvecPaths(r0: Vec3, r1: Vec3, options?: { samples?: number }): WireRotvecPaths;
+  eulerSequences(): WireSequenceInfo[];
 }

@@ -180,7 +180,8 @@ function cppExports(table, prefix) {
   const lines = [];
   for (const [name, fn] of Object.entries(table)) {
     const args = wireArgs(fn);
-    lines.push(`EMSCRIPTEN_KEEPALIVE int rl_${prefix}${name}() {`, '  wire::Reader in;');
+    lines.push(`EMSCRIPTEN_KEEPALIVE int rl_${prefix}${name}() {`);
+    if (args.length) lines.push('  wire::Reader in;');
     const names = [];
     for (const a of args) {
       const v = `a${names.length}`;
@@ -189,6 +190,7 @@ function cppExports(table, prefix) {
       if (a.kind === 'input') names.push(`${v}.value`, `${v}.seq`);
       else names.push(v);
     }
+    if (holdsList(fn.result)) lines.push('  wire::lists.clear();');
     lines.push(`  return wire::finish(rotlab::api::${name}(${names.join(', ')}));`, '}');
   }
   return lines;
@@ -209,10 +211,29 @@ function structs() {
   }));
 }
 
-// Numbers a result kind takes in io (warnings: only where they start).
+// list:<item>, a list of any length of one result kind: its item kind, or
+// null for any other kind.
+const listItem = (kind) => (kind.startsWith('list:') ? kind.slice(5) : null);
+
+// Whether a result kind is or holds a list (a list item must not: items are
+// written through one scratch buffer, cpp/bindings/wire.hpp).
+function holdsList(kind) {
+  if (listItem(kind)) return true;
+  const s = schema.structs[kind];
+  return !!s && structs().find((x) => x.name === kind).fields.some((f) => holdsList(f.kind));
+}
+
+// Numbers a result kind takes in io (warnings: only where they start; a
+// list: where its items are and how many).
 function resultSlots(kind) {
-  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0, curve: 2 };
+  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0 };
   if (kind in fixed) return fixed[kind];
+  const item = listItem(kind);
+  if (item) {
+    if (holdsList(item)) throw new Error(`${kind}: a list item holds no list`);
+    resultSlots(item);
+    return 2;
+  }
   const s = schema.structs[kind];
   if (!s) throw new Error(`unknown result kind ${kind}`);
   return structs()
@@ -286,10 +307,12 @@ function jsRead(kind, at, r = 'r') {
       return `SEQUENCES[${r}[${at}]]`;
     case 'warnings':
       return `w.warnings(${at})`;
-    case 'curve':
-      return `w.list(${r}[${at}], ${r}[${at} + 1], ${resultSlots('curveSample')}, read_curveSample)`;
-    default:
-      return `read_${kind}(w, ${r}, ${at})`;
+    default: {
+      const item = listItem(kind);
+      if (!item) return `read_${kind}(w, ${r}, ${at})`;
+      const read = schema.structs[item] ? `read_${item}` : `(w, r, p) => ${jsRead(item, 'p')}`;
+      return `w.list(${r}[${at}], ${r}[${at} + 1], ${resultSlots(item)}, ${read})`;
+    }
   }
 }
 
@@ -400,7 +423,7 @@ const pascal = (s) => s[0].toUpperCase() + s.slice(1);
 const tsStructName = (s) => `Wire${pascal(s)}`;
 function tsResult(kind) {
   if (kind === 'warnings') return 'Message[]';
-  if (kind === 'curve') return `${tsStructName('curveSample')}[]`;
+  if (listItem(kind)) return `${tsResult(listItem(kind))}[]`;
   return TS_ARG[kind] || tsStructName(kind);
 }
 

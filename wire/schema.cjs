@@ -26,9 +26,11 @@
 // kind is an object is an options object ({} when left out) whose fields
 // are [kind, default] (no default: optional, the core gets its own default).
 //
-// Result kinds: num, bool, vec3, quat, mat3, a struct of `structs` (C++
+// Result kinds: num, bool, vec3, quat, mat3, seq, a struct of `structs` (C++
 // members of the same names unless `cpp` says how to write one), `warnings`
-// (a list of messages, see wire/codes), `curve` (a list of `curveSample`).
+// (a list of messages, see wire/codes, last in a struct), `list:<kind>` (a
+// std::vector of any length of one of these kinds, as a result or a field;
+// an item holds no list itself).
 // A field kind ending in '?' is left out of the object when the core says
 // it is absent; ending in '|null' it is null then.
 
@@ -118,7 +120,21 @@ module.exports = {
       cpp: 'SwingTwist',
       fields: { swing: 'quat', twist: 'quat', twistAngle: 'num', swingAngle: 'num', warnings: 'warnings' },
     },
-    rotvecLerp: { cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3' } },
+    rotvecLerp: { cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3', apart: 'num' } },
+    rotvecPath: { cpp: 'RotvecPath', fields: { turned: 'num', speedMin: 'num', speedMax: 'num', points: 'list:vec3' } },
+    rotvecPaths: { cpp: 'RotvecPaths', fields: { probe: 'vec3', componentWise: 'rotvecPath', offset: 'rotvecPath' } },
+    sequenceInfo: {
+      cpp: 'SequenceInfo',
+      fields: {
+        seq: 'seq',
+        intrinsic: 'bool',
+        properEuler: 'bool',
+        lockAngle: 'num',
+        otherLock: 'num',
+        secondMin: 'num',
+        secondMax: 'num',
+      },
+    },
   },
 
   // Contract v1.2, in the order of ../shared/api.md.
@@ -183,7 +199,7 @@ module.exports = {
         ['q1', 'quat'],
         ['options', { samples: ['num', 121], seq: ['seq', 'XYZ'], longerArc: ['bool', false], point: ['vec3', [1, 0, 0]] }],
       ],
-      result: 'curve',
+      result: 'list:curveSample',
     },
     rodriguesSteps: { args: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3']], result: 'steps' },
     objectToWorld: { args: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3']], result: 'vec3' },
@@ -197,5 +213,7 @@ module.exports = {
     angularVelocity: { args: [['q0', 'quat'], ['q1', 'quat'], ['dt', 'num']], result: 'angularVelocity' },
     swingTwist: { args: [['q', 'quat'], ['axis', 'vec3']], result: 'swingTwist' },
     rotvecLerp: { args: [['r0', 'vec3'], ['r1', 'vec3'], ['t', 'num']], result: 'rotvecLerp' },
+    rotvecPaths: { args: [['r0', 'vec3'], ['r1', 'vec3'], ['options', { samples: ['num', 129] }]], result: 'rotvecPaths' },
+    eulerSequences: { args: [], result: 'list:sequenceInfo' },
   },
 };

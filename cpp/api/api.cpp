@@ -339,4 +339,15 @@ Result<RotvecLerp> rotvecLerp(const Vec3& r0, const Vec3& r1, double t) {
   return c.result(rl::rotvecLerp(r0, r1, t));
 }
 
+Result<RotvecPaths> rotvecPaths(const Vec3& r0, const Vec3& r1, double samples) {
+  Check c("rotvecPaths");
+  c.rotvec(r0, "r0").rotvec(r1, "r1");
+  if (c.ok() && !(samples >= 2 && samples <= 100000 && samples == std::floor(samples)))
+    c.fail(msg::outOfRange("rotvecPaths", "options.samples", samples, 2, 100000));
+  if (!c.ok()) return c.failure<RotvecPaths>();
+  return c.result(rl::rotvecPaths(r0, r1, static_cast<int>(samples)));
+}
+
+Result<std::vector<SequenceInfo>> eulerSequences() { return Result<std::vector<SequenceInfo>>::of(rl::eulerSequences()); }
+
 }  // namespace rotlab::api

@@ -16,6 +16,8 @@
 #include "rotlab/lecture.hpp"
 #include "rotlab/matrix.hpp"
 #include "rotlab/result.hpp"
+#include "rotlab/rotvec_paths.hpp"
+#include "rotlab/sequences.hpp"
 #include "rotlab/vector.hpp"
 
 namespace rotlab::api {
@@ -94,5 +96,9 @@ Result<AngularVelocity> angularVelocity(const Quat& q0, const Quat& q1, double d
 Result<SwingTwist> swingTwist(const Quat& q, const Vec3& axis);
 // r0, r1 finite and of finite length; t finite.
 Result<RotvecLerp> rotvecLerp(const Vec3& r0, const Vec3& r1, double t);
+// r0, r1 as rotvecLerp's; samples a whole number from 2 to 100000.
+Result<RotvecPaths> rotvecPaths(const Vec3& r0, const Vec3& r1, double samples);
+// No arguments: the 24 sequences and their kinds (rotlab/sequences.hpp).
+Result<std::vector<SequenceInfo>> eulerSequences();
 
 }  // namespace rotlab::api

@@ -20,6 +20,8 @@
 #include "rotlab/messages.gen.hpp"
 #include "rotlab/parse.hpp"
 #include "rotlab/result.hpp"
+#include "rotlab/rotvec_paths.hpp"
+#include "rotlab/sequences.hpp"
 #include "rotlab/vector.hpp"
 
 namespace rotlab::api {
@@ -111,7 +113,15 @@ class Check {
   static bool allFinite(const SwingTwist& s) {
     return allFinite(s.swing) && allFinite(s.twist) && allFinite(s.twistAngle) && allFinite(s.swingAngle);
   }
-  static bool allFinite(const RotvecLerp& r) { return allFinite(r.componentWise) && allFinite(r.offset); }
+  static bool allFinite(const RotvecLerp& r) {
+    return allFinite(r.componentWise) && allFinite(r.offset) && allFinite(r.apart);
+  }
+  static bool allFinite(const RotvecPath& p) {
+    return allFinite(p.turned) && allFinite(p.speedMin) && allFinite(p.speedMax) && allFinite(p.points);
+  }
+  static bool allFinite(const RotvecPaths& p) {
+    return allFinite(p.probe) && allFinite(p.componentWise) && allFinite(p.offset);
+  }
 
   const char* function_;
   Message error_;

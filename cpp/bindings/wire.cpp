@@ -11,7 +11,8 @@
 namespace wire {
 
 double io[kIoSize];
-std::vector<double> list;
+std::deque<std::vector<double>> lists;
+double scratch[kIoSize];
 
 const std::string_view kSequences[24] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX",
                                          "YXY", "YZY", "ZXZ", "ZYZ", "xyz", "xzy", "yxz", "yzx",

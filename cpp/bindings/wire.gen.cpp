@@ -21,6 +21,9 @@ void put(wire::Writer& w, const rotlab::So3Log& v);
 void put(wire::Writer& w, const rotlab::AngularVelocity& v);
 void put(wire::Writer& w, const rotlab::SwingTwist& v);
 void put(wire::Writer& w, const rotlab::RotvecLerp& v);
+void put(wire::Writer& w, const rotlab::RotvecPath& v);
+void put(wire::Writer& w, const rotlab::RotvecPaths& v);
+void put(wire::Writer& w, const rotlab::SequenceInfo& v);
 
 void put(wire::Writer& w, const rotlab::EulerAngles& v) {
   put(w, v.angles);
@@ -127,6 +130,30 @@ void put(wire::Writer& w, const rotlab::SwingTwist& v) {
 void put(wire::Writer& w, const rotlab::RotvecLerp& v) {
   put(w, v.componentWise);
   put(w, v.offset);
+  put(w, v.apart);
+}
+
+void put(wire::Writer& w, const rotlab::RotvecPath& v) {
+  put(w, v.turned);
+  put(w, v.speedMin);
+  put(w, v.speedMax);
+  put(w, v.points);
+}
+
+void put(wire::Writer& w, const rotlab::RotvecPaths& v) {
+  put(w, v.probe);
+  put(w, v.componentWise);
+  put(w, v.offset);
+}
+
+void put(wire::Writer& w, const rotlab::SequenceInfo& v) {
+  put(w, v.seq);
+  put(w, v.intrinsic);
+  put(w, v.properEuler);
+  put(w, v.lockAngle);
+  put(w, v.otherLock);
+  put(w, v.secondMin);
+  put(w, v.secondMax);
 }
 
 }  // namespace wire
@@ -326,6 +353,7 @@ EMSCRIPTEN_KEEPALIVE int rl_interpolationCurve() {
   const auto a4 = in.choice(wire::kSequences);
   const auto a5 = in.flag();
   const auto a6 = in.vec3();
+  wire::lists.clear();
   return wire::finish(rotlab::api::interpolationCurve(a0, a1, a2, a3, a4, a5, a6));
 }
 EMSCRIPTEN_KEEPALIVE int rl_rodriguesSteps() {
@@ -399,6 +427,18 @@ EMSCRIPTEN_KEEPALIVE int rl_rotvecLerp() {
   const auto a1 = in.vec3();
   const auto a2 = in.num();
   return wire::finish(rotlab::api::rotvecLerp(a0, a1, a2));
+}
+EMSCRIPTEN_KEEPALIVE int rl_rotvecPaths() {
+  wire::Reader in;
+  const auto a0 = in.vec3();
+  const auto a1 = in.vec3();
+  const auto a2 = in.num();
+  wire::lists.clear();
+  return wire::finish(rotlab::api::rotvecPaths(a0, a1, a2));
+}
+EMSCRIPTEN_KEEPALIVE int rl_eulerSequences() {
+  wire::lists.clear();
+  return wire::finish(rotlab::api::eulerSequences());
 }
 
 }  // extern "C"

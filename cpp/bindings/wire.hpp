@@ -15,6 +15,7 @@
 #include <emscripten/emscripten.h>
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -122,8 +123,13 @@ struct Writer {
   void present(bool b) { put(b); }
 };
 
-// Storage of the lists of variable length.
-extern std::vector<double> list;
+// Where the lists of variable length of the last result are kept (until the
+// next function with a list in its result: its export clears them first, so
+// the other calls pay nothing), and where each list item is written
+// before it is appended there. A list item holds no list of its own
+// (scripts/gen-wire.mjs checks), so one scratch suffices.
+extern std::deque<std::vector<double>> lists;
+extern double scratch[kIoSize];
 
 // Every kind is written by put(w, value): the primitives by the Writer, the
 // structs by the writers generated from the schema (wire.gen.cpp).
@@ -133,18 +139,17 @@ void put(Writer& w, const T& value) {
 }
 // A count, then each message: code, how many numbers, the numbers.
 void put(Writer& w, const std::vector<rotlab::Message>& messages);
-// A list of any length (interpolationCurve): written elsewhere, io gets
-// where it starts and how many items it has.
+// A list of any length (kind list:<item> in wire/schema.cjs), as a result
+// or a field of one: its items are stored apart, and io gets where they
+// start and how many there are.
 template <typename T>
 void put(Writer& w, const std::vector<T>& items) {
-  list.clear();
+  std::vector<double>& list = lists.emplace_back();
   for (const auto& item : items) {
-    // Each item is written into io (the scratch), then appended.
-    Writer each;
+    Writer each{scratch};
     put(each, item);
-    list.insert(list.end(), io, each.p);
+    list.insert(list.end(), scratch, each.p);
   }
-  w.p = io;
   w.put(static_cast<double>(reinterpret_cast<std::uintptr_t>(list.data())));
   w.put(static_cast<double>(items.size()));
 }

@@ -130,6 +130,7 @@ RotvecLerp rotvecLerp(const Vec3& r0, const Vec3& r1, double t) {
   const Quat q0 = quatFromRotvec(r0);
   const Vec3 step = rotvecFromQuat(multiply(quatFromRotvec(r1), conjugate(q0)));
   r.offset = rotvecFromQuat(multiply(quatFromRotvec(t * step), q0));
+  r.apart = axisAngleFromQuat(multiply(quatFromRotvec(r.offset), conjugate(quatFromRotvec(r.componentWise)))).angle;
   return r;
 }
 

@@ -108,8 +108,10 @@ SwingTwist swingTwist(const Quat& q, const Vec3& axis);
 //     interpolate's 'rotvec-offset', R0 exp(t log(R0^T R1)), written in
 //     fixed axes). Its length is in [0, pi]: at t = 0 it is r0 itself only
 //     when |r0| <= pi.
+// apart: the angle between the two rotations, in [0, pi].
 struct RotvecLerp {
   Vec3 componentWise, offset;
+  double apart;
 };
 RotvecLerp rotvecLerp(const Vec3& r0, const Vec3& r1, double t);
 

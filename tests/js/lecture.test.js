@@ -532,7 +532,7 @@ describe('rotvecLerp', () => {
     const r0 = [0.2, 0.1, -0.3];
     const r1 = [0, 2.5, 1];
     const r = p.rotvecLerp(r0, r1, 0.25);
-    expect(Object.keys(r).sort()).toEqual(['componentWise', 'offset']);
+    expect(Object.keys(r).sort()).toEqual(['apart', 'componentWise', 'offset']);
     expect(r.componentWise).toEqual(r0.map((x, i) => 0.75 * x + 0.25 * r1[i]));
     // The offset is interpolate's 'rotvec-offset'.
     const m = rl.interpolate('rotvec-offset', rl.quatFromRotvec(r0), rl.quatFromRotvec(r1), 0.25).matrix;
