@@ -14,6 +14,7 @@
 // when THREE.Euler has the order); GLM and Eigen q (quaternion), m (matrix)
 // and qe (Euler angles as a product of axis rotations). The comments are in
 // the page's language (a translator from lib/i18n.js); the code is the same.
+import { combination, lockWarning } from './gimballock.js';
 import { registerZh, translator } from './i18n.js';
 
 registerZh({
@@ -35,8 +36,14 @@ registerZh({
   "Euler angles '{seq}' (extrinsic): the first rotation is the rightmost factor": "欧拉角 '{seq}'（外旋）：第一个旋转是最右边的因子",
   "Eigen::Quaterniond's constructor takes w first: (w, x, y, z); q.coeffs() is x, y, z, w": 'Eigen::Quaterniond 的构造函数 w 在前：(w, x, y, z)；q.coeffs() 是 x, y, z, w',
   'the comma initializer fills the matrix row by row': '逗号初始化按行填充矩阵',
-  'gimbal lock: only the first and third angles together are determined; RotLab sets the third to 0,': '万向节死锁：只有第一个角与第三个角的组合是确定的；RotLab 把第三个角设为 0，',
-  'exact at the lock, off by up to about 1e-7 rad just beside it (the quaternion is exact)': '在死锁处是精确的，在其附近最多差约 1e-7 rad（四元数是精确的）',
+  'gimbal lock: the first and third axes lie along one line, and only {combination} of the first and third angles is determined;':
+    '万向节死锁：第一个轴和第三个轴落在同一条直线上，只有第一个角与第三个角的{combination}是确定的；',
+  'how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)':
+    '它在两个角之间怎样分配并不唯一，RotLab 把第三个角设为 0（四元数除符号外是唯一的）',
+  'near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:':
+    '接近万向节死锁：只有这组角能给出这个旋转，但它们是病态的：',
+  'a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes':
+    '旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{combination}几乎不变',
 });
 
 const RAD_TO_DEG = 180 / Math.PI;
@@ -96,17 +103,20 @@ function checkAnalysis(analysis, seq) {
   [quat.w, quat.x, quat.y, quat.z, ...matrix.flat(), ...euler.angles].forEach(finite);
 }
 
-function lockNote(euler, comment, t) {
-  if (!euler.gimbalLock) return [];
-  // The contract's rule: within 1e-7 rad of the lock the third angle is 0,
-  // which is exact at the lock and up to about that far off beside it.
-  return [
-    `${comment} ${t('gimbal lock: only the first and third angles together are determined; RotLab sets the third to 0,')}`,
-    `${comment} ${t('exact at the lock, off by up to about 1e-7 rad just beside it (the quaternion is exact)')}`,
-  ];
+// Contract v1.2 (lib/gimballock.js): at exact lock the split is not unique,
+// beside it (inside the band) unique but ill-conditioned.
+function lockNote(analysis, comment, t) {
+  const w = lockWarning(analysis);
+  if (!w) return [];
+  const combo = combination(w, t);
+  const lines = w.params.exact
+    ? [t('gimbal lock: the first and third axes lie along one line, and only {combination} of the first and third angles is determined;', { combination: combo }), t('how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)')]
+    : [t('near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:'), t('a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes', { combination: combo })];
+  return lines.map((line) => `${comment} ${line}`);
 }
 
-function scipy({ quat: q, euler }, seq, degrees, t) {
+function scipy(analysis, seq, degrees, t) {
+  const { quat: q, euler } = analysis;
   const angles = euler.angles.map(degrees ? degreesText : exact).join(', ');
   return [
     'from scipy.spatial.transform import Rotation as R',
@@ -114,7 +124,7 @@ function scipy({ quat: q, euler }, seq, degrees, t) {
     isIntrinsic(seq)
       ? `# ${t("'{seq}' in upper case: intrinsic (the axes move with the object), as in RotLab; lower case '{lower}' is extrinsic", { seq, lower: seq.toLowerCase() })}`
       : `# ${t("'{seq}' in lower case: extrinsic (fixed world axes), as in RotLab; upper case '{upper}' is intrinsic", { seq, upper: seq.toUpperCase() })}`,
-    ...lockNote(euler, '#', t),
+    ...lockNote(analysis, '#', t),
     `r = R.from_euler('${seq}', [${angles}]${degrees ? ', degrees=True' : ''})`,
     `# ${t('the same rotation from its quaternion: scipy puts the scalar last, [x, y, z, w]')}`,
     `r2 = R.from_quat([${[q.x, q.y, q.z, q.w].map(exact).join(', ')}])`,
@@ -124,7 +134,8 @@ function scipy({ quat: q, euler }, seq, degrees, t) {
 // THREE.Euler's orders are intrinsic Tait-Bryan sequences. An extrinsic
 // sequence is the intrinsic one of its axes reversed; proper Euler angles
 // (ZXZ, ...) have no THREE.Euler order.
-function three({ quat: q, euler }, seq, degrees, t) {
+function three(analysis, seq, degrees, t) {
+  const { quat: q, euler } = analysis;
   const lines = ['import * as THREE from "three";', '', `// ${t('three.js quaternions are (x, y, z, w)')}`, `const q = new THREE.Quaternion(${[q.x, q.y, q.z, q.w].map(exact).join(', ')});`];
   if (isProper(seq)) {
     lines.push(`// ${t("THREE.Euler has no order '{seq}' (proper Euler angles: the first and last axes are the same); use the quaternion", { seq })}`);
@@ -139,7 +150,7 @@ function three({ quat: q, euler }, seq, degrees, t) {
     isIntrinsic(seq)
       ? `// ${t("THREE.Euler takes the angles about x, y, z (in that order, whatever the order string); order '{order}' is intrinsic, as in RotLab", { order })}`
       : `// ${t("THREE.Euler's orders are intrinsic: extrinsic '{seq}' is order '{order}'; it takes the angles about x, y, z, in that order", { seq, order })}`,
-    ...lockNote(euler, '//', t),
+    ...lockNote(analysis, '//', t),
     `const e = new THREE.Euler(${byAxis.map(angle).join(', ')}, '${order}');`,
     'const q2 = new THREE.Quaternion().setFromEuler(e);',
   );
@@ -152,7 +163,8 @@ function eulerNote(seq, t) {
     : t("Euler angles '{seq}' (extrinsic): the first rotation is the rightmost factor", { seq });
 }
 
-function glm({ quat: q, matrix: m, euler }, seq, degrees, t) {
+function glm(analysis, seq, degrees, t) {
+  const { quat: q, matrix: m, euler } = analysis;
   const col = (j) => `glm::dvec3(${[0, 1, 2].map((i) => cpp(exact(m[i][j]))).join(', ')})`;
   const angle = (a) => (degrees ? `glm::radians(${cpp(degreesText(a))})` : cpp(exact(a)));
   const axis = (a) => `glm::dvec3(${UNIT[a].join(', ')})`;
@@ -168,12 +180,13 @@ function glm({ quat: q, matrix: m, euler }, seq, degrees, t) {
     `             ${col(1)},`,
     `             ${col(2)});`,
     `// ${eulerNote(seq, t)}`,
-    ...lockNote(euler, '//', t),
+    ...lockNote(analysis, '//', t),
     `glm::dquat qe = ${product.join('\n              * ')};`,
   ].join('\n');
 }
 
-function eigen({ quat: q, matrix: m, euler }, seq, degrees, t) {
+function eigen(analysis, seq, degrees, t) {
+  const { quat: q, matrix: m, euler } = analysis;
   const row = (i) => m[i].map((x) => cpp(exact(x))).join(', ');
   const angle = (a) => (degrees ? `${cpp(degreesText(a))} * EIGEN_PI / 180` : cpp(exact(a)));
   const product = factors(seq, euler.angles).map(([a, x]) => `Eigen::AngleAxisd(${angle(x)}, Eigen::Vector3d::Unit${a}())`);
@@ -188,7 +201,7 @@ function eigen({ quat: q, matrix: m, euler }, seq, degrees, t) {
     `     ${row(1)},`,
     `     ${row(2)};`,
     `// ${eulerNote(seq, t)}`,
-    ...lockNote(euler, '//', t),
+    ...lockNote(analysis, '//', t),
     `Eigen::Quaterniond qe(${product.join('\n                    * ')});`,
   ].join('\n');
 }

@@ -5,6 +5,7 @@
 import { BvhError, jointRotation } from '../lib/bvh.js';
 import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
 import { degreesText } from '../lib/codegen.js';
+import { combination, lockWarning } from '../lib/gimballock.js';
 import { registerZh, translator } from '../lib/i18n.js';
 
 // A root joint of the lecture's example: intrinsic ZYX 72°, 45°, 60°.
@@ -38,8 +39,10 @@ registerZh({
   'Use in converter': '在转换器中使用',
   'Sent to the converter.': '已发送到转换器。',
   'The missing rotation channels ({axes}) count as 0°.': '缺少的旋转通道（{axes}）按 0° 计。',
-  'Gimbal lock: the second angle is at ±90°, so the first and third axes line up and only their combination matters. RotLab reports the same rotation with the third angle 0.':
-    '万向节死锁：第二个角为 ±90°，第一和第三个轴重合，只有它们的组合有意义。RotLab 报告同一个旋转，并把第三个角设为 0。',
+  'Gimbal lock: the second angle is at ±90°, so the first and third axes lie along one line and only {combination} of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.':
+    '万向节死锁：第二个角为 ±90°，第一个轴和第三个轴落在同一条直线上，只有第一个角与第三个角的{combination}是确定的。它在两个角之间怎样分配并不唯一：RotLab 报告同一个旋转，并把第三个角设为 0。',
+  'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes.':
+    '万向节死锁：第二个角与 ±90° 相差不到 {tolerance} rad，第一个轴和第三个轴几乎落在同一条直线上。只有 RotLab 给出的这组角能得到这个旋转，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{combination}几乎不变。',
   'R = R_first · R_second · R_third': 'R = R_第一 · R_第二 · R_第三',
   'RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).':
     'RotLab 用其取值范围内的角度报告同一个旋转（第一、三个角在 (−180°, 180°]，第二个角在 [−90°, 90°]）。',
@@ -180,8 +183,14 @@ export function mountBvh(root, rl, opts = {}) {
     out.position.textContent = pos.length ? pos.map((c) => `${c} ${fmt(j.position[c], 6)}`).join(', ') : t('none (no position channels)');
     const notes = [];
     if (given.length < 3) notes.push(t('The missing rotation channels ({axes}) count as 0°.', { axes: j.seq.slice(given.length).split('').map((x) => `${x}rotation`).join(', ') }));
-    if (codes.has('GIMBAL_LOCK')) {
-      notes.push(t('Gimbal lock: the second angle is at ±90°, so the first and third axes line up and only their combination matters. RotLab reports the same rotation with the third angle 0.'));
+    const lock = lockWarning(a);
+    if (lock) {
+      const combo = combination(lock, t);
+      notes.push(
+        lock.params.exact
+          ? t('Gimbal lock: the second angle is at ±90°, so the first and third axes lie along one line and only {combination} of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', { combination: combo })
+          : t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes.', { combination: combo, tolerance: lock.params.tolerance.toExponential(0) }),
+      );
     } else if (a.euler.angles.some((x, i) => Math.abs(x - j.angles[i]) > 1e-9)) {
       notes.push(t('RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).'));
     }

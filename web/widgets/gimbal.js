@@ -17,8 +17,8 @@
 import * as THREE from 'three';
 import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
+import { lockWarning } from '../lib/gimballock.js';
 import { readSettings, splitList } from '../lib/settings.js';
-import { SEQUENCES } from './converter.js';
 import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
 
 const RADII = [1.2, 1.0, 0.8];
@@ -33,8 +33,14 @@ registerZh({
   'Three nested rings for the current Euler sequence. When two line up, one degree of freedom is lost: gimbal lock.':
     '按当前欧拉角顺序嵌套的三个环。当两个环转到同一平面时，就失去一个自由度：万向节死锁。',
   'A gimbal: three nested rings for the Euler angles, the airplane in the inner ring': '万向节：三个欧拉角对应三个嵌套的环，飞机在最内环里',
-  'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane. The inner {inner} axis lines up with the outer {outer} axis, so turning either ring does the same: one degree of freedom is lost.':
-    '万向节死锁：外环 {outer} 和中环 {middle} 处在同一平面内。内环的 {inner} 轴与外环的 {outer} 轴重合，转动这两个环的效果相同：失去了一个自由度。',
+  'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.':
+    '万向节死锁：外环 {outer} 和中环 {middle} 处在同一平面内，内环的 {inner} 轴与外环的 {outer} 轴落在同一条直线上，方向相同。转动这两个环中的任何一个，飞机都绕这同一条直线转动：失去了一个自由度。只有 θ1 + θ3 是确定的，它在 θ1 和 θ3 之间怎样分配并不唯一。',
+  'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.':
+    '万向节死锁：外环 {outer} 和中环 {middle} 处在同一平面内，内环的 {inner} 轴与外环的 {outer} 轴落在同一条直线上，方向相反。转动这两个环中的任何一个，飞机都绕这同一条直线转动：失去了一个自由度。只有 θ1 − θ3 是确定的，它在 θ1 和 θ3 之间怎样分配并不唯一。',
+  'Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.':
+    '万向节死锁（相差不到 {tolerance} rad）：外环 {outer} 和中环 {middle} 几乎处在同一平面内，内环的 {inner} 轴几乎与外环的 {outer} 轴落在同一条直线上。只有这组角能给出这个旋转，但它们是病态的：旋转稍有变化，θ1 和 θ3 就会变化很大，而 θ1 + θ3 几乎不变。',
+  'Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.':
+    '万向节死锁（相差不到 {tolerance} rad）：外环 {outer} 和中环 {middle} 几乎处在同一平面内，内环的 {inner} 轴几乎与外环的 {outer} 轴落在同一条直线上。只有这组角能给出这个旋转，但它们是病态的：旋转稍有变化，θ1 和 θ3 就会变化很大，而 θ1 − θ3 几乎不变。',
   'Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).':
     '接近万向节死锁：外环 {outer} 和中环 {middle} 几乎处在同一平面内（θ2 = {angle}）。',
   'Intrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.': '内旋 {seq}：外环 {outer}，中环 {middle}，内环 {inner}。',
@@ -54,8 +60,6 @@ registerZh({
 
 // Alone, the lecture's example: intrinsic ZYX (72°, 45°, 60°).
 const PRESET = { seq: 'ZYX', angles: ['72', '45', '60'] };
-const TAIT_BRYAN = (seq) => new Set(seq.toUpperCase()).size === 3;
-const isSequence = (s) => SEQUENCES.includes(s) || SEQUENCES.includes(s.toUpperCase()) && s === s.toLowerCase();
 
 const other = (p, q) => LETTERS.find((l) => l !== p && l !== q);
 
@@ -181,13 +185,23 @@ export function mountGimbal(root, rl, opts = {}) {
     paint();
   }
 
-  function describeLock(state, angles) {
+  // At exact lock the split of θ1 and θ3 is not unique; inside the band it is
+  // unique but ill-conditioned (lib/gimballock.js). The core says which, and
+  // whether the sum or the difference is what stays.
+  function describeLock(state, angles, a) {
     const [outer, middle, inner] = plan.map((ring) => ring.axis);
-    if (state === 'locked')
-      return t(
-        'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane. The inner {inner} axis lines up with the outer {outer} axis, so turning either ring does the same: one degree of freedom is lost.',
-        { outer, middle, inner },
-      );
+    const lock = lockWarning(a);
+    if (state === 'locked') {
+      const sum = !lock || lock.params.sum;
+      const rings = { outer, middle, inner, tolerance: lock ? lock.params.tolerance.toExponential(0) : '' };
+      if (lock && !lock.params.exact)
+        return sum
+          ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', rings)
+          : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', rings);
+      return sum
+        ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings)
+        : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings);
+    }
     return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', {
       outer,
       middle,
@@ -210,7 +224,7 @@ export function mountGimbal(root, rl, opts = {}) {
     lit = state === 'free' ? [false, false, false] : [true, true, false];
     paint();
     lockNote.hidden = state === 'free';
-    lockNote.textContent = state === 'free' ? '' : describeLock(state, angles);
+    lockNote.textContent = state === 'free' ? '' : describeLock(state, angles, a);
     const [outer, middle, inner] = plan.map((ring) => `${ring.axis} θ${ring.index + 1} = ${degrees(angles[ring.index])}`);
     const rings = { seq, outer, middle, inner };
     status.textContent =
@@ -240,11 +254,14 @@ export function mountGimbal(root, rl, opts = {}) {
 
 // The gimbal's own controls when it is alone: the sequence, intrinsic or
 // extrinsic, three angles (through the core's parseAngle), the unit, and a
-// button that moves the middle angle to the lock (90° for Tait-Bryan
-// sequences, 0° for proper Euler ones, where the outer and inner axes are the
-// same letter).
+// button that moves the middle angle to the lock (the core's list of
+// sequences says where: 90° for Tait-Bryan sequences, 0° for proper Euler
+// ones, where the outer and inner axes are the same letter).
 function ownControls(el, rl, opts, t, draw) {
   const cfg = readSettings(opts);
+  const kinds = rl.playground.eulerSequences();
+  const kindOf = (s) => kinds.find((k) => k.seq === s);
+  const intrinsicAxes = kinds.filter((k) => k.intrinsic).map((k) => k.seq);
   const { onState = () => {} } = opts;
   const state = { degrees: cfg.degrees, seq: PRESET.seq, texts: null };
   const unit = () => (state.degrees ? 'deg' : 'rad');
@@ -254,7 +271,7 @@ function ownControls(el, rl, opts, t, draw) {
     const colon = v.indexOf(':');
     const seq = colon < 0 ? '' : v.slice(0, colon).trim();
     // The core's words, which errorText translates (as lib/permalink.js readLink says it).
-    if (!isSequence(seq)) throw new Error('the sequence must be three axis letters such as ZYX or zyx');
+    if (!kindOf(seq)) throw new Error('the sequence must be three axis letters such as ZYX or zyx');
     const texts = splitList(v.slice(colon + 1));
     if (texts.length !== 3 || texts.includes('')) throw new Error('three angles are needed');
     for (const x of texts) rl.parseAngle(x, state.degrees ? 'deg' : 'rad');
@@ -262,7 +279,7 @@ function ownControls(el, rl, opts, t, draw) {
   });
   state.seq = start ? start.seq : PRESET.seq;
 
-  const seqSelect = h('select', { 'aria-label': t('Gimbal Euler sequence') }, SEQUENCES.map((s) => h('option', { value: s, text: s })));
+  const seqSelect = h('select', { 'aria-label': t('Gimbal Euler sequence') }, intrinsicAxes.map((s) => h('option', { value: s, text: s })));
   const kind = h('select', { 'aria-label': t('Gimbal intrinsic or extrinsic') }, [h('option', { value: 'intrinsic', text: t('Intrinsic') }), h('option', { value: 'extrinsic', text: t('Extrinsic') })]);
   const fields = [1, 2, 3].map((n, i) => field(t('Gimbal angle {n}', { n }), { value: (start ? start.texts : presetTexts())[i], size: 7 }));
   const unitLabels = fields.map(() => h('span', { class: 'gimbal-unit', text: state.degrees ? '°' : 'rad' }));
@@ -341,7 +358,10 @@ function ownControls(el, rl, opts, t, draw) {
     update();
   });
   lockButton.addEventListener('click', () => {
-    fields[1].value = inUnit(TAIT_BRYAN(seq()) ? 90 : 0);
+    // The lock angle as a text that reads back exactly (1.5707963267948966,
+    // not 1.570796, which is 3e-7 rad off: outside the lock band).
+    const lock = kindOf(seq()).lockAngle;
+    fields[1].value = state.degrees ? fmt(lock * RAD_TO_DEG, 10) : String(lock);
     update();
   });
   let mounted = false; // onState() only for changes after mount

@@ -2,9 +2,9 @@
 // r_t = (1 − t) r0 + t r1, which is a rotation at every t but does not
 // follow the rotations (near 180° it can go the long way round), and through
 // the offset rotation, R_t = exp(t log(R1 R0ᵀ)) R0, which turns along the
-// shorter arc at a constant rate. Every rotation comes from the core
-// (rl.playground.rotvecLerp, rl.quatFromRotvec, rl.rotateVector); the page
-// adds up and prints the angles the core returns.
+// shorter arc at a constant rate. Every number comes from the core
+// (rl.playground.rotvecLerp at t, rl.playground.rotvecPaths for the whole
+// path); the page prints and draws them.
 import { RAD_TO_DEG, componentRow, errorText, fmt, h, readFields } from '../lib/dom.js';
 import { registerZh } from '../lib/i18n.js';
 import { readRotation } from '../lib/permalink.js';
@@ -51,8 +51,6 @@ registerZh({
 
 const PRESET = { from: ['0', '0', '170'], to: ['0', '0', '-170'], t: 0.5 };
 const SAMPLES = 128;
-const E_X = [1, 0, 0];
-const E_Y = [0, 1, 0];
 
 export function mountRotvecInterp(root, rl, opts = {}) {
   const { t, degrees: startDegrees, order, ignored, read, notify } = setup(opts);
@@ -123,58 +121,28 @@ export function mountRotvecInterp(root, rl, opts = {}) {
   ]);
   root.append(el);
 
-  // The angle of the rotation taking p to q (both quaternions), from the core.
-  const between = (p, q) => rl.axisAngleFromQuat(rl.quatMultiply(q, rl.quatConjugate(p))).angle;
+  // Both methods over t, from the core: the angle each turns, its speed
+  // and the path of the probe R_t p.
+  const samplePath = (v0, v1) => ({ v0, v1, ...rl.playground.rotvecPaths(v0, v1, { samples: SAMPLES + 1 }) });
 
-  // A unit vector p perpendicular to the axis of R1 R0ᵀ (the part of e_x,
-  // or of e_y when e_x lies close to the axis, not along it): along the
-  // offset path its tip moves on a great circle, so both paths show.
-  function probe(q0, q1) {
-    const axis = rl.axisAngleFromQuat(rl.quatMultiply(q1, rl.quatConjugate(q0))).axis;
-    const length = (v) => rl.playground.vectorInfo(v, v).normA;
-    let p = rl.playground.vectorInfo(E_X, axis).rejection;
-    if (length(p) < 0.3) p = rl.playground.vectorInfo(E_Y, axis).rejection;
-    const n = length(p);
-    return p.map((x) => x / n);
-  }
-
-  // Both methods sampled over t: the path of R_t p, and the angle each step
-  // turns (their sum is the angle turned, their spread the speed).
-  function samplePath(v0, v1) {
-    const steps = { cw: [], off: [] };
-    const tips = { cw: [], off: [] };
-    const p = probe(rl.quatFromRotvec(v0), rl.quatFromRotvec(v1));
-    let prev = null;
-    for (let i = 0; i <= SAMPLES; i++) {
-      const s = rl.playground.rotvecLerp(v0, v1, i / SAMPLES);
-      const q = { cw: rl.quatFromRotvec(s.componentWise), off: rl.quatFromRotvec(s.offset) };
-      for (const k of ['cw', 'off']) {
-        tips[k].push(rl.rotateVector(q[k], p));
-        if (prev) steps[k].push(between(prev[k], q[k]));
-      }
-      prev = q;
-    }
-    const stats = (a) => ({ total: a.reduce((x, y) => x + y, 0), lo: Math.min(...a) * SAMPLES, hi: Math.max(...a) * SAMPLES });
-    return { v0, v1, p, tips, cw: stats(steps.cw), off: stats(steps.off) };
-  }
-
-  const speedText = ({ lo, hi }) => {
+  const speedText = ({ speedMin, speedMax }) => {
     // The same speed to the printed digits: constant.
-    const a = angleText(lo, state.degrees);
-    const b = angleText(hi, state.degrees);
+    const a = angleText(speedMin, state.degrees);
+    const b = angleText(speedMax, state.degrees);
     return a === b ? t('{v} per unit of t, constant', { v: a }) : t('{lo} to {hi} per unit of t', { lo: a, hi: b });
   };
 
   function renderPath() {
-    const p = state.path;
-    out.cwTotal.textContent = `≈ ${angleText(p.cw.total, state.degrees)}`;
-    out.offTotal.textContent = `≈ ${angleText(p.off.total, state.degrees)}`;
-    out.cwSpeed.textContent = speedText(p.cw);
-    out.offSpeed.textContent = speedText(p.off);
-    const cw = angleText(p.cw.total, state.degrees);
-    const off = angleText(p.off.total, state.degrees);
+    const { componentWise: cwPath, offset: offPath } = state.path;
+    out.cwTotal.textContent = `≈ ${angleText(cwPath.turned, state.degrees)}`;
+    out.offTotal.textContent = `≈ ${angleText(offPath.turned, state.degrees)}`;
+    out.cwSpeed.textContent = speedText(cwPath);
+    out.offSpeed.textContent = speedText(offPath);
+    const cw = angleText(cwPath.turned, state.degrees);
+    const off = angleText(offPath.turned, state.degrees);
     let kind = 'same';
-    if (cw !== off) kind = p.cw.total > p.off.total + Math.PI / 2 ? 'long-way' : 'differ';
+    // The long way: component-wise turns more than a quarter turn further.
+    if (cw !== off) kind = cwPath.turned > offPath.turned + Math.PI / 2 ? 'long-way' : 'differ';
     verdict.dataset.case = kind;
     el.dataset.case = kind;
     verdict.textContent = {
@@ -194,14 +162,14 @@ export function mountRotvecInterp(root, rl, opts = {}) {
     out.cwRot.textContent = rotationText(t, rl, q.cw, state.degrees);
     out.off.textContent = angleVecText(s.offset, state.degrees);
     out.offRot.textContent = rotationText(t, rl, q.off, state.degrees);
-    out.apart.textContent = angleText(between(q.cw, q.off), state.degrees);
+    out.apart.textContent = angleText(s.apart, state.degrees);
     const items = [];
-    for (const [k, cls] of [['cw', 'h'], ['off', 'c']]) {
-      items.push({ kind: 'path', points: p.tips[k], cls });
-      items.push({ kind: 'dot', at: rl.rotateVector(q[k], p.p), cls });
+    for (const [k, path, cls] of [['cw', p.componentWise, 'h'], ['off', p.offset, 'c']]) {
+      items.push({ kind: 'path', points: path.points, cls });
+      items.push({ kind: 'dot', at: rl.rotateVector(q[k], p.probe), cls });
     }
-    items.push({ kind: 'dot', at: p.tips.off[0], cls: 'd', r: 2.5, label: 'R0 p' });
-    items.push({ kind: 'dot', at: p.tips.off[SAMPLES], cls: 'd', r: 2.5, label: 'R1 p' });
+    items.push({ kind: 'dot', at: p.offset.points[0], cls: 'd', r: 2.5, label: 'R0 p' });
+    items.push({ kind: 'dot', at: p.offset.points[SAMPLES], cls: 'd', r: 2.5, label: 'R1 p' });
     drawing.draw(items, { extent: 1.15 });
   }
 
