@@ -80,6 +80,7 @@ test('bad arguments throw an Error with code and params, and the module keeps wo
   bad(() => rl.playground.rotvecPaths([NaN, 0, 0], [0, 0, 1]), 'NOT_FINITE', 'r0[0]');
   bad(() => rl.playground.rotvecPaths([0, 0, 0], [0, 0, 1], { samples: 1 }), 'OUT_OF_RANGE', 'options.samples');
   bad(() => rl.playground.rotvecPaths([0, 0, 0], [0, 0, 1], { samples: 2.5 }), 'OUT_OF_RANGE', 'options.samples');
+  bad(() => rl.playground.rotvecPaths([0, 0, 0], [0, 0, 1], { samples: NaN }), 'NOT_FINITE', 'options.samples');
   bad(() => rl.playground.rotvecPaths([0, 0], [0, 0, 1]), 'WRONG_TYPE', 'r0');
   expect(rl.playground.rotvecPaths([0, 0, 0], [0, 0, 1], { samples: 2 }).offset.points).toHaveLength(2);
 });
