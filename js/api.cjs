@@ -8,10 +8,10 @@ const { makeWire } = require('./wire.cjs');
 const { bindFunctions, bindPlayground } = require('./wire.gen.cjs');
 
 function makeApi(core) {
-  const { w, x, B } = makeWire(core);
+  const { w, x, B, rotlabError, wrongType } = makeWire(core);
   const api = bindFunctions(w, x, B);
   api.playground = Object.freeze(bindPlayground(w, x, B));
-  api.batch = makeBatch(core, () => w.failure());
+  api.batch = makeBatch(core, { failure: () => w.failure(), rotlabError, wrongType });
   return Object.freeze(api);
 }
 

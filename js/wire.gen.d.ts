@@ -124,7 +124,7 @@ export interface MessageParams {
   ROUNDED_ROTATION: { "error": number; "digits": number; "tolerance": number };
   REFLECTION: { "determinant": number };
   NOT_UNIT: { "norm": number; "tolerance": number };
-  WRONG_TYPE: { "function": string; "argument": string; "expected": 'number' | 'vector' | 'quaternion' | 'matrix' | 'row' | 'string' | 'object' | 'options' | 'boolean' | 'input' | 'float64array'; "received": 'null' | 'undefined' | 'array' | 'typed-array' | 'object' | 'string' | 'number' | 'boolean' | 'function' | 'other'; "length": number };
+  WRONG_TYPE: { "function": string; "argument": string; "expected": 'number' | 'vector' | 'quaternion' | 'matrix' | 'row' | 'string' | 'object' | 'options' | 'boolean' | 'input' | 'float64array' | 'number-or-float64array'; "received": 'null' | 'undefined' | 'array' | 'typed-array' | 'object' | 'string' | 'number' | 'boolean' | 'function' | 'other'; "length": number };
   BROKEN_TEXT: { "function": string; "argument": string };
   TEXT_TOO_LONG: { "function": string; "argument": string; "length": number; "max": number };
   INPUT_UNKNOWN_KEY: { "function": string; "argument": string; "key": string };
@@ -145,6 +145,15 @@ export interface MessageParams {
   BATCH_ITEM_NOT_FINITE: { "function": string; "argument": string; "index": number };
   BATCH_ITEM_ZERO_QUATERNION: { "function": string; "argument": string; "index": number };
   BATCH_ITEM_NOT_A_ROTATION: { "function": string; "argument": string; "index": number; "error": number; "tolerance": number; "determinant": number };
+  BATCH_OUT_OF_MEMORY: { "function": string; "argument": string; "length": number };
+  BATCH_ALLOC_LENGTH: { "function": string; "argument": string };
+  BATCH_BUFFER_FREED: { "function": string; "argument": string };
+  BATCH_FREED_TWICE: { "function": string; "argument": string };
+  BATCH_LENGTH_NOT_MULTIPLE: { "function": string; "argument": string; "length": number; "per": number };
+  BATCH_COUNTS_DIFFER: { "function": string; "argument": string; "count": number; "other": string; "otherCount": number };
+  BATCH_OUT_LENGTH: { "function": string; "argument": string; "length": number; "count": number; "needed": number };
+  BATCH_OUT_VIEW: { "function": string; "argument": string };
+  BATCH_INTERNAL: { "function": string; "argument": string };
   ZERO_VECTOR: { "a": boolean; "b": boolean };
   PARALLEL: {  };
   OPPOSITE: {  };

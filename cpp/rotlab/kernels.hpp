@@ -76,13 +76,12 @@ Q4<F> unit(const Q4<F>& q) {
 // non-zero of x, y, z positive; -0 made +0.
 template <class F>
 Q4<F> canonical(const Q4<F>& q) {
-  using lanes::both, lanes::either, lanes::select;
+  using lanes::both, lanes::either, lanes::flipSign;
   const F zero(0);
   const auto flip =
       either(q.w < zero, both(q.w == zero, either(q.x < zero, both(q.x == zero, either(q.y < zero, both(q.y == zero, q.z < zero))))));
   // Adding +0 turns a -0 into +0 and leaves every other value alone.
-  return {select(flip, -q.w, q.w) + zero, select(flip, -q.x, q.x) + zero, select(flip, -q.y, q.y) + zero,
-          select(flip, -q.z, q.z) + zero};
+  return {flipSign(flip, q.w) + zero, flipSign(flip, q.x) + zero, flipSign(flip, q.y) + zero, flipSign(flip, q.z) + zero};
 }
 
 // The Hamilton product p q, in GLM's order of operations.
@@ -109,30 +108,38 @@ F twoOverSquaredNorm(const F& n) {
 
 // R(q) - I, row-major: s (...) with s = 2 / |q|^2, so q need not be unit and
 // is not normalised (that would only add a rounding to every component).
+// The diagonal is -diag[k] (diag[k] >= 0): the callers subtract diag from 1
+// (or 0) instead of adding its negation, the same numbers without the
+// negations (1 + -x is 1 - x exactly, and 0 - x is -x + 0).
+// s = twoOverSquaredNorm(sumSquares(q)), passed in by callers that have it.
 template <class F>
-void rotationMinusIdentity(const Q4<F>& q, F d[9]) {
-  const F s = twoOverSquaredNorm(sumSquares(q));
+void rotationMinusIdentity(const Q4<F>& q, const F& s, F d[9], F diag[3]) {
   const F xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const F xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const F wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  d[0] = -(s * (yy + zz));
+  diag[0] = s * (yy + zz);
   d[1] = s * (xy - wz);
   d[2] = s * (xz + wy);
   d[3] = s * (xy + wz);
-  d[4] = -(s * (xx + zz));
+  diag[1] = s * (xx + zz);
   d[5] = s * (yz - wx);
   d[6] = s * (xz - wy);
   d[7] = s * (yz + wx);
-  d[8] = -(s * (xx + yy));
+  diag[2] = s * (xx + yy);
 }
 
-// R(q) = I + (R(q) - I).
+// R(q) = I + (R(q) - I), with s as in rotationMinusIdentity.
+template <class F>
+void matrixFromQuat(const Q4<F>& q, const F& s, F m[9]) {
+  F diag[3];
+  rotationMinusIdentity(q, s, m, diag);
+  m[0] = F(1) - diag[0];
+  m[4] = F(1) - diag[1];
+  m[8] = F(1) - diag[2];
+}
 template <class F>
 void matrixFromQuat(const Q4<F>& q, F m[9]) {
-  rotationMinusIdentity(q, m);
-  m[0] = F(1) + m[0];
-  m[4] = F(1) + m[4];
-  m[8] = F(1) + m[8];
+  matrixFromQuat(q, twoOverSquaredNorm(sumSquares(q)), m);
 }
 
 // R(q) v. Within 90 degrees of the identity (w^2 >= |q|^2 / 2) as
@@ -141,19 +148,28 @@ void matrixFromQuat(const Q4<F>& q, F m[9]) {
 // ulp of 1 to each product (at 1e-5 rad: 1.0e-16 instead of 2.4e-16).
 // Farther out as R v, whose rows are accurate to an ulp or two (about half
 // the error of the nested cross products v + 2w (u x v) + 2 u x (u x v)).
-// Both are computed and one chosen, lane by lane.
+// Both are one product, chosen lane by lane: the diagonal is 0 + d_ii (near)
+// or 1 + d_ii (far), and v (near) or +0 (far) is added to the product. Each
+// lane thus does its own formula's operations, except that a -0 may come out
+// as +0 (x + 0 = x for every other x): a zero's sign, which every result
+// written to JavaScript or to a batch loses anyway (+ 0 there).
+// n = sumSquares(q) and s = twoOverSquaredNorm(n), passed in by callers that have them.
+template <class F>
+V3<F> rotate(const Q4<F>& q, const F& n, const F& s, const V3<F>& v) {
+  using lanes::onlyWhere;
+  F d[9], diag[3];
+  rotationMinusIdentity(q, s, d, diag);
+  const auto near = F(2) * (q.w * q.w) >= n;
+  const F one = onlyWhere(lanes::negate(near), F(1));
+  const F c0 = one - diag[0], c4 = one - diag[1], c8 = one - diag[2];
+  return {((c0 * v.x + d[1] * v.y) + d[2] * v.z) + onlyWhere(near, v.x),
+          ((d[3] * v.x + c4 * v.y) + d[5] * v.z) + onlyWhere(near, v.y),
+          ((d[6] * v.x + d[7] * v.y) + c8 * v.z) + onlyWhere(near, v.z)};
+}
 template <class F>
 V3<F> rotate(const Q4<F>& q, const V3<F>& v) {
-  F d[9];
-  rotationMinusIdentity(q, d);
-  const auto nearIdentity = F(2) * (q.w * q.w) >= sumSquares(q);
-  const F one(1);
-  const F dx = d[0] * v.x + d[1] * v.y + d[2] * v.z, dy = d[3] * v.x + d[4] * v.y + d[5] * v.z,
-          dz = d[6] * v.x + d[7] * v.y + d[8] * v.z;
-  const F rx = (one + d[0]) * v.x + d[1] * v.y + d[2] * v.z, ry = d[3] * v.x + (one + d[4]) * v.y + d[5] * v.z,
-          rz = d[6] * v.x + d[7] * v.y + (one + d[8]) * v.z;
-  return {lanes::select(nearIdentity, v.x + dx, rx), lanes::select(nearIdentity, v.y + dy, ry),
-          lanes::select(nearIdentity, v.z + dz, rz)};
+  const F n = sumSquares(q);
+  return rotate(q, n, twoOverSquaredNorm(n), v);
 }
 
 // Shepperd's method: the quaternion of a rotation matrix from its largest
@@ -192,8 +208,8 @@ Q4<F> pivotQuat(const F m[9]) {
   pivotCases(m00, m11, m22, cases);
   const auto c0 = cases[0], c1 = cases[1], c2 = cases[2], c3 = cases[3];
   // The pivot's signs of m00, m11, m22: c0 +++, c1 +--, c2 -+-, c3 --+.
-  const F p0 = select(either(c0, c1), m00, -m00), p1 = select(either(c0, c2), m11, -m11),
-          p2 = select(either(c0, c3), m22, -m22);
+  const F p0 = lanes::flipSign(either(c2, c3), m00), p1 = lanes::flipSign(either(c1, c3), m11),
+          p2 = lanes::flipSign(either(c1, c2), m22);
   // The signed diagonals summed first and the 1 last (as 1 + trace): with
   // the 1 first every term is rounded to an ulp of a number near 1 to 4
   // (random rotations: worst 2.8e-16 -> 2.1e-16, half turns 2.3e-16 -> 1.7e-16).
@@ -278,8 +294,8 @@ Mask<F> sincos(F x, F& s, F& c) {
   const auto odd = either(n == F(1), n == F(-1));
   const auto two = either(n == F(2), n == F(-2));
   const F sv = select(odd, cs, sn), cv = select(odd, sn, cs);
-  s = select(either(two, n == F(-1)), -sv, sv);
-  c = select(either(two, n == F(1)), -cv, cv);
+  s = lanes::flipSign(either(two, n == F(-1)), sv);
+  c = lanes::flipSign(either(two, n == F(1)), cv);
   return lanes::abs(x) <= F(1e5);
 }
 
@@ -289,7 +305,9 @@ template <class F>
 F atanUnit(F r) {
   using lanes::select;
   const auto id0 = r >= F(0.4375), id1 = r >= F(0.6875);
-  const F x = select(id1, (r - F(1)) / (r + F(1)), select(id0, (F(2) * r - F(1)) / (F(2) + r), r));
+  // One division for both reductions (the same quotient as either's own).
+  const F reduced = select(id1, r - F(1), F(2) * r - F(1)) / select(id1, r + F(1), F(2) + r);
+  const F x = select(id0, reduced, r);
   const F z = x * x, w = z * z;
   const F s1 = z * (F(3.33333333333329318027e-01) +
                     w * (F(1.42857142725034663711e-01) +
@@ -309,7 +327,7 @@ template <class F>
 Mask<F> atan2Quadrant1(F y, F x, F& out) {
   using lanes::both, lanes::select;
   const auto swap = y > x;
-  const F a = atanUnit(select(swap, x / y, y / x));
+  const F a = atanUnit(select(swap, x, y) / select(swap, y, x));  // one division for both
   // pi/2 - a, with pi/2 in two parts
   out = select(swap, F(1.57079632679489655800e+00) - (a - F(6.12323399573676603587e-17)), a);
   return both(both(y >= F(0), x > F(0)), both(y <= F(1.7976931348623157e308), x <= F(1.7976931348623157e308)));

@@ -119,6 +119,10 @@ module.exports = {
         zh: '一个含有以下键之一的对象：matrix、quat、euler、axisAngle、rotvec',
       },
       float64array: { en: 'a Float64Array or a buffer from rl.batch.alloc', zh: 'Float64Array 或 rl.batch.alloc 分配的缓冲区' },
+      'number-or-float64array': {
+        en: 'a number, a Float64Array or a buffer from rl.batch.alloc',
+        zh: '数、Float64Array 或 rl.batch.alloc 分配的缓冲区',
+      },
     },
     received: {
       null: { en: 'null', zh: 'null' },

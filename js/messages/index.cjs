@@ -10,6 +10,7 @@ const SUBJECTS = {
   analysis: require('./analysis.cjs'),
   playground: require('./playground.cjs'),
   text: require('./text.cjs'),
+  batch: require('./batch.cjs'),
 };
 
 const LANGUAGES = ['en', 'zh'];

@@ -26,6 +26,7 @@ module.exports = {
       'boolean',
       'input',
       'float64array',
+      'number-or-float64array',
     ],
     // What it was.
     received: ['null', 'undefined', 'array', 'typed-array', 'object', 'string', 'number', 'boolean', 'function', 'other'],
