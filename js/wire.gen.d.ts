@@ -164,6 +164,24 @@ export interface MessageParams {
   VELOCITY_HALF_TURN: { "tolerance": number };
   TWIST_UNDEFINED: {  };
   TWIST_NEAR_UNDEFINED: { "tolerance": number; "sensitivity": number };
+  ROTATION_EMPTY: { "function": string; "argument": string; "line": number; "column": number; "comments": boolean };
+  ROTATION_UNRECOGNISED: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_BAD_HEAD: { "function": string; "argument": string; "line": number; "column": number; "head": string };
+  ROTATION_MIXED_CASE: { "function": string; "argument": string; "line": number; "column": number; "sequence": string };
+  ROTATION_NOT_A_SEQUENCE: { "function": string; "argument": string; "line": number; "column": number; "sequence": string };
+  ROTATION_SCIPY_AXES: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_COUNT: { "function": string; "argument": string; "line": number; "column": number; "expected": number; "most": number; "count": number; "items": 'angles' | 'numbers' | 'entries' };
+  ROTATION_EXPECTED: { "function": string; "argument": string; "line": number; "column": number; "expected": 'number' | 'list' | 'string' | 'flag' | 'rotation' | 'axis' | 'axis-angle' | 'matrix' | 'statement-end' | 'argument-end'; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_UNCLOSED: { "function": string; "argument": string; "line": number; "column": number; "bracket": string; "openLine": number; "openColumn": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_UNTERMINATED: { "function": string; "argument": string; "line": number; "column": number; "what": 'string' | 'comment'; "closer": string };
+  ROTATION_ZERO_QUATERNION: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_ZERO_AXIS: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_FACTOR_NOT_ROTATION: { "function": string; "argument": string; "line": number; "column": number };
+  ROTATION_TOO_DEEP: { "function": string; "argument": string; "line": number; "column": number; "limit": number };
+  ROTATION_ARGUMENTS: { "function": string; "argument": string; "line": number; "column": number; "name": string; "least": number; "most": number; "count": number; "signature": string };
+  ROTATION_SCIPY_FORM: { "function": string; "argument": string; "line": number; "column": number; "name": string };
+  ROTATION_THREE_ORDER: { "function": string; "argument": string; "line": number; "column": number; "seen": 'end' | 'text' | 'other'; "found": string };
+  ROTATION_NUMBER: { "function": string; "argument": string; "line": number; "column": number; "detail": string };
   PARSE_FAILED: { "function": string; "argument": string; "detail": string };
 }
 export type MessageCode = keyof MessageParams;
@@ -213,6 +231,8 @@ export interface WireFunctions {
   parseMatrix(text: string, options?: { unit?: AngleUnit }): Mat3;
   /** unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians. */
   parseAngle(text: string, unit: AngleUnit): number;
+  /** The link notation (ZYX:72,45,60, quat:w,x,y,z, rotvec:, axis:x,y,z:angle, matrix:) or pasted scipy, three.js, GLM, Eigen, numpy or MATLAB code, as the input of analyze (angles in radians); unit is the unit of the link notation's angles, order its quaternion's; code follows its own language's. */
+  parseRotation(text: string, options?: { unit?: AngleUnit; order?: 'wxyz' | 'xyzw' }): AnalysisInput;
   /** options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2). */
   analyze(input: AnalysisInput, options?: { seq?: Seq; digits?: number }): WireAnalysis;
 }

@@ -226,7 +226,7 @@ function holdsList(kind) {
 // Numbers a result kind takes in io (warnings: only where they start; a
 // list: where its items are and how many).
 function resultSlots(kind) {
-  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0 };
+  const fixed = { num: 1, bool: 1, vec3: 3, quat: 4, mat3: 9, seq: 1, warnings: 0, rotationInput: 11 };
   if (kind in fixed) return fixed[kind];
   const item = listItem(kind);
   if (item) {
@@ -307,6 +307,8 @@ function jsRead(kind, at, r = 'r') {
       return `SEQUENCES[${r}[${at}]]`;
     case 'warnings':
       return `w.warnings(${at})`;
+    case 'rotationInput':
+      return `w.rotationInput(${at})`;
     default: {
       const item = listItem(kind);
       if (!item) return `read_${kind}(w, ${r}, ${at})`;
@@ -423,6 +425,7 @@ const pascal = (s) => s[0].toUpperCase() + s.slice(1);
 const tsStructName = (s) => `Wire${pascal(s)}`;
 function tsResult(kind) {
   if (kind === 'warnings') return 'Message[]';
+  if (kind === 'rotationInput') return 'AnalysisInput';
   if (listItem(kind)) return `${tsResult(listItem(kind))}[]`;
   return TS_ARG[kind] || tsStructName(kind);
 }

@@ -143,6 +143,9 @@ void put(Writer& w, const T& value) {
 }
 // A count, then each message: code, how many numbers, the numbers.
 void put(Writer& w, const std::vector<rotlab::Message>& messages);
+// parseRotation's result, in the layout of analyze's input (Reader::input):
+// the tag, 9 numbers, the Euler sequence's number.
+void put(Writer& w, const rotlab::RotationInput& in);
 // A list of any length (kind list:<item> in wire/schema.cjs), as a result
 // or a field of one: its items are stored apart, and io gets where they
 // start and how many there are.

@@ -59,7 +59,25 @@ enum class Code : std::uint16_t {
   VELOCITY_HALF_TURN = 46,
   TWIST_UNDEFINED = 47,
   TWIST_NEAR_UNDEFINED = 48,
-  PARSE_FAILED = 49,
+  ROTATION_EMPTY = 49,
+  ROTATION_UNRECOGNISED = 50,
+  ROTATION_BAD_HEAD = 51,
+  ROTATION_MIXED_CASE = 52,
+  ROTATION_NOT_A_SEQUENCE = 53,
+  ROTATION_SCIPY_AXES = 54,
+  ROTATION_COUNT = 55,
+  ROTATION_EXPECTED = 56,
+  ROTATION_UNCLOSED = 57,
+  ROTATION_UNTERMINATED = 58,
+  ROTATION_ZERO_QUATERNION = 59,
+  ROTATION_ZERO_AXIS = 60,
+  ROTATION_FACTOR_NOT_ROTATION = 61,
+  ROTATION_TOO_DEEP = 62,
+  ROTATION_ARGUMENTS = 63,
+  ROTATION_SCIPY_FORM = 64,
+  ROTATION_THREE_ORDER = 65,
+  ROTATION_NUMBER = 66,
+  PARSE_FAILED = 67,
 };
 
 // The code as wire/codes spells it (for tests and debugging; the wire
@@ -115,6 +133,24 @@ constexpr std::string_view codeName(Code c) {
     case Code::VELOCITY_HALF_TURN: return "VELOCITY_HALF_TURN";
     case Code::TWIST_UNDEFINED: return "TWIST_UNDEFINED";
     case Code::TWIST_NEAR_UNDEFINED: return "TWIST_NEAR_UNDEFINED";
+    case Code::ROTATION_EMPTY: return "ROTATION_EMPTY";
+    case Code::ROTATION_UNRECOGNISED: return "ROTATION_UNRECOGNISED";
+    case Code::ROTATION_BAD_HEAD: return "ROTATION_BAD_HEAD";
+    case Code::ROTATION_MIXED_CASE: return "ROTATION_MIXED_CASE";
+    case Code::ROTATION_NOT_A_SEQUENCE: return "ROTATION_NOT_A_SEQUENCE";
+    case Code::ROTATION_SCIPY_AXES: return "ROTATION_SCIPY_AXES";
+    case Code::ROTATION_COUNT: return "ROTATION_COUNT";
+    case Code::ROTATION_EXPECTED: return "ROTATION_EXPECTED";
+    case Code::ROTATION_UNCLOSED: return "ROTATION_UNCLOSED";
+    case Code::ROTATION_UNTERMINATED: return "ROTATION_UNTERMINATED";
+    case Code::ROTATION_ZERO_QUATERNION: return "ROTATION_ZERO_QUATERNION";
+    case Code::ROTATION_ZERO_AXIS: return "ROTATION_ZERO_AXIS";
+    case Code::ROTATION_FACTOR_NOT_ROTATION: return "ROTATION_FACTOR_NOT_ROTATION";
+    case Code::ROTATION_TOO_DEEP: return "ROTATION_TOO_DEEP";
+    case Code::ROTATION_ARGUMENTS: return "ROTATION_ARGUMENTS";
+    case Code::ROTATION_SCIPY_FORM: return "ROTATION_SCIPY_FORM";
+    case Code::ROTATION_THREE_ORDER: return "ROTATION_THREE_ORDER";
+    case Code::ROTATION_NUMBER: return "ROTATION_NUMBER";
     case Code::PARSE_FAILED: return "PARSE_FAILED";
   }
   return "?";
@@ -152,5 +188,39 @@ constexpr int kBoolean = 7;
 constexpr int kFunction = 8;
 constexpr int kOther = 9;
 }  // namespace token_received
+
+// tokens.rotationSeen
+namespace token_rotationSeen {
+constexpr int kEnd = 0;
+constexpr int kText = 1;
+constexpr int kOther = 2;
+}  // namespace token_rotationSeen
+
+// tokens.rotationExpected
+namespace token_rotationExpected {
+constexpr int kNumber = 0;
+constexpr int kList = 1;
+constexpr int kString = 2;
+constexpr int kFlag = 3;
+constexpr int kRotation = 4;
+constexpr int kAxis = 5;
+constexpr int kAxisAngle = 6;
+constexpr int kMatrix = 7;
+constexpr int kStatementEnd = 8;
+constexpr int kArgumentEnd = 9;
+}  // namespace token_rotationExpected
+
+// tokens.rotationItems
+namespace token_rotationItems {
+constexpr int kAngles = 0;
+constexpr int kNumbers = 1;
+constexpr int kEntries = 2;
+}  // namespace token_rotationItems
+
+// tokens.rotationUnterminated
+namespace token_rotationUnterminated {
+constexpr int kString = 0;
+constexpr int kComment = 1;
+}  // namespace token_rotationUnterminated
 
 }  // namespace rotlab
