@@ -7,7 +7,7 @@
 // links.
 import { errorText, h } from './dom.js';
 import { normalizeLang, registerZh, translator } from './i18n.js';
-import { readLink, writeLink } from './permalink.js';
+import { ignoredText, readLink, writeLink } from './permalink.js';
 import { WIDGETS } from './widgets.js';
 
 // The page's one rotation: the converter's keys, which the widgets that
@@ -24,7 +24,6 @@ registerZh({
   '{key} (no widget of that name)': '{key}（没有这个名字的组件）',
   'lang: "{value}" is not a language of RotLab (en, zh)': 'lang：“{value}” 不是 RotLab 支持的语言（en、zh）',
   'order: "{value}" is not a quaternion order (wxyz, xyzw)': 'order：“{value}” 不是四元数分量顺序（wxyz、xyzw）',
-  '{key}: {reason}': '{key}：{reason}',
   'and {n} more': '以及另外 {n} 项',
   '; ': '；',
   'There is no widget named "{name}". Use one of: {names}.': '没有名为 “{name}” 的组件。可用的名字：{names}。',
@@ -136,11 +135,7 @@ export function mountWidget(entry, root, rl, opts = {}) {
   if ([...rotation].length) {
     if (typeof mounted.show === 'function') {
       const r = readRotationKeys(rotation, rl, order);
-      // readLink names the key, then the core's (or its own) reason.
-      for (const text of r.ignored) {
-        const at = text.indexOf(': ');
-        ignored.push(prefix + (at < 0 ? errorText(text, t) : t('{key}: {reason}', { key: text.slice(0, at), reason: errorText(text.slice(at + 2), t) })));
-      }
+      for (const x of r.ignored) ignored.push(prefix + ignoredText(x, t));
       if (r.analysis) {
         mounted.show(r.analysis);
         rotationPairs = r.pairs;
@@ -167,7 +162,7 @@ export function mountWidget(entry, root, rl, opts = {}) {
 }
 
 // Why a widget failed, for the message in its place.
-export const failureText = (e, t) => t('This widget could not start: {reason}', { reason: short(errorText(e), 300) });
+export const failureText = (e, t) => t('This widget could not start: {reason}', { reason: short(errorText(e, t), 300) });
 
 const attr = (s) => String(s).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 // An element attribute must be a name HTML keeps as it is (it lowercases).

@@ -6,14 +6,13 @@
 // sketch only projects them onto the page.
 import { RAD_TO_DEG, componentRow, field, fmt, h, readFields, uniqueId } from './dom.js';
 import { registerZh } from './i18n.js';
-import { readRotation } from './permalink.js';
+import { readQuat } from './toolstate.js';
 import { WXYZ, XYZ, readSettings, splitList } from './settings.js';
 
 registerZh({
   Degrees: '角度制',
   'write a vector as three numbers x,y,z': '向量写成三个数 x,y,z',
   'write a matrix as three rows of three numbers: r;r;r': '矩阵写成三行、每行三个数：r;r;r',
-  'write the rotation as quat:w,x,y,z (or rotvec:x,y,z, ZYX:a,b,c, axis:x,y,z:angle)': '旋转写成 quat:w,x,y,z（或 rotvec:x,y,z、ZYX:a,b,c、axis:x,y,z:角度）',
   'the identity (no axis)': '单位旋转（没有转轴）',
   '{angle} about {axis}': '绕 {axis} 转 {angle}',
 });
@@ -40,21 +39,9 @@ export function vectorSetting(t, parse) {
   };
 }
 
-// A rotation setting as four field texts {w, x, y, z}: a quaternion as typed
-// (quat:…, in the host's order), any other form of lib/permalink.js
-// readRotation as the core's unit quaternion.
-export function quatSetting(rl, { t, degrees, order, comps }) {
-  return (text) => {
-    const s = String(text).trim();
-    if (s.startsWith('quat:')) {
-      const parts = splitList(s.slice(5), 4, t('write the rotation as quat:w,x,y,z (or rotvec:x,y,z, ZYX:a,b,c, axis:x,y,z:angle)'));
-      readRotation(s, rl, { degrees, order }); // throws the core's message
-      return Object.fromEntries(comps.map((c, i) => [c, parts[i]]));
-    }
-    const q = rl.analyze(readRotation(s, rl, { degrees, order })).quat;
-    return Object.fromEntries(WXYZ.map((c) => [c, num(q[c])]));
-  };
-}
+// A rotation setting as four field texts {w, x, y, z}: lib/toolstate.js
+// readQuat in the widget's unit and the host's order.
+export const quatSetting = (rl, { degrees, order }) => (text) => readQuat(text, rl, order, degrees);
 
 // Quaternion field texts {w, x, y, z} as a setting that does not depend on
 // the quaternion order (the host may remount with another): the rotation

@@ -6,52 +6,60 @@
 // A fragment is data, never markup: every value goes through the core's
 // parsers, and what cannot be read is ignored and named.
 
-const SEQ = /^([XYZ]{3}|[xyz]{3})$/;
+import { errorText } from './dom.js';
+import { registerZh } from './i18n.js';
+import { splitList } from './settings.js';
+
+registerZh({
+  '{key}: only one rotation per link': '{key}：一个链接只能有一个旋转',
+  '{key} (not a setting RotLab knows)': '{key}（不是 RotLab 的设置）',
+  '{key}: {why}': '{key}：{why}',
+});
+
+// A key's value in the notation of rl.parseRotation: euler= holds it whole
+// (ZYX:72,45,60), the other keys name the form (quat=1,0,0,0 is
+// quat:1,0,0,0; axis=0,0,1&angle=90 is axis:0,0,1:90).
+function rotationText(key, value, params) {
+  if (key === 'euler') return value;
+  if (key === 'axis') return `axis:${value}:${params.get('angle') || ''}`;
+  return `${key}:${value}`;
+}
 
 // {input, seq, degrees, order, ignored[]} where input is an analyze() input
-// (or null: keep the default rotation).
+// (or null: keep the default rotation) and each entry of ignored is
+// {key, why: 'one-rotation' | 'unknown' | 'error', error} (ignoredText
+// says it in a language).
 export function readLink(hash, rl) {
   const params = new URLSearchParams(String(hash || '').replace(/^#/, ''));
   const degrees = !params.has('rad');
-  const unit = degrees ? 'deg' : 'rad';
-  const out = { input: null, seq: null, degrees, order: params.get('order') === 'xyzw' ? 'xyzw' : 'wxyz', ignored: [] };
-  const list = (text, parse) => String(text).split(',').map((t) => parse(t));
-  const forms = {
-    euler: (v) => {
-      const [seq, angles] = v.split(':');
-      if (!SEQ.test(seq || '')) throw new Error('the sequence must be three axis letters such as ZYX or zyx');
-      const a = list(angles || '', (t) => rl.parseAngle(t, unit));
-      if (a.length !== 3) throw new Error('three angles are needed');
-      out.seq = seq;
-      return { euler: { seq, angles: a } };
-    },
-    quat: (v) => {
-      const q = list(v, (t) => rl.parseNumber(t));
-      if (q.length !== 4) throw new Error('four numbers w,x,y,z are needed');
-      return { quat: out.order === 'xyzw' ? { x: q[0], y: q[1], z: q[2], w: q[3] } : { w: q[0], x: q[1], y: q[2], z: q[3] } };
-    },
-    matrix: (v) => ({ matrix: rl.parseMatrix(v) }),
-    rotvec: (v) => ({ rotvec: list(v, (t) => rl.parseAngle(t, unit)) }),
-    axis: (v) => ({ axisAngle: { axis: rl.parseVector(v), angle: rl.parseAngle(params.get('angle') || '', unit) } }),
-  };
+  const order = params.get('order') === 'xyzw' ? 'xyzw' : 'wxyz';
+  const out = { input: null, seq: null, degrees, order, ignored: [] };
   for (const [key, value] of params) {
-    if (forms[key]) {
+    if (FORMS.includes(key)) {
       if (out.input) {
-        out.ignored.push(`${key} (only one rotation per link)`);
+        out.ignored.push({ key, why: 'one-rotation' });
         continue;
       }
       try {
-        out.input = forms[key](value);
-        rl.analyze(out.input); // a rotation the core accepts
-      } catch (e) {
+        out.input = readRotation(rotationText(key, value, params), rl, { degrees, order });
+        if (out.input.euler) out.seq = out.input.euler.seq;
+      } catch (error) {
         out.input = null;
-        out.ignored.push(`${key}: ${String(e.message).replace(/^[a-zA-Z]+: /, '')}`);
+        out.ignored.push({ key, why: 'error', error });
       }
     } else if (!['deg', 'rad', 'order', 'angle'].includes(key)) {
-      out.ignored.push(`${key} (not a setting RotLab knows)`);
+      out.ignored.push({ key, why: 'unknown' });
     }
   }
   return out;
+}
+const FORMS = ['euler', 'quat', 'matrix', 'rotvec', 'axis'];
+
+// An entry of readLink's ignored list, in the language of t.
+export function ignoredText({ key, why, error }, t) {
+  if (why === 'one-rotation') return t('{key}: only one rotation per link', { key });
+  if (why === 'unknown') return t('{key} (not a setting RotLab knows)', { key });
+  return t('{key}: {why}', { key, why: errorText(error, t) });
 }
 
 const num = (x) => String(Number(x.toPrecision(12)));
@@ -67,44 +75,20 @@ export function writeLink({ seq, angles, matrix, degrees, order }) {
 }
 
 // One rotation as the value of a widget's setting (a link key or an element
-// attribute such as from="…"), in the same notations as the converter's keys:
+// attribute such as from="…") or a field: any text rl.parseRotation reads,
+// in the same notations as the converter's keys
 //   ZYX:72,45,60          Euler angles (upper case intrinsic, lower extrinsic)
-//   quat:1,0,0,0          a quaternion, w,x,y,z (x,y,z,w with order xyzw)
-//   rotvec:0,0,90         a rotation vector
+//   quat:1,0,0,0          a quaternion, w,x,y,z (x,y,z,w with order xyzw;
+//                         wxyz:… and xyzw:… name the order)
+//   rotvec:0,0,90         a rotation vector (its components are angles)
 //   axis:0,0,1:90         an axis and an angle
 //   matrix:1,0,0;0,1,0;0,0,1
-// Angles in degrees unless `degrees` is false. Returns an analyze() input;
-// throws the core's message (or ours) when the text is not a rotation.
+// every number an expression, or code pasted from scipy, three.js, GLM or
+// Eigen. Angles in degrees unless `degrees` is false. Returns an analyze()
+// input; throws the core's Error (code and params) when the text is not a
+// rotation.
 export function readRotation(text, rl, { degrees = true, order = 'wxyz' } = {}) {
-  const s = String(text).trim();
-  const unit = degrees ? 'deg' : 'rad';
-  const colon = s.indexOf(':');
-  if (colon < 0) throw new Error('write a rotation as ZYX:a,b,c or quat:w,x,y,z (or rotvec:, axis:, matrix:)');
-  const head = s.slice(0, colon);
-  const rest = s.slice(colon + 1);
-  const list = (t, parse) => t.split(',').map((x) => parse(x));
-  let input;
-  if (SEQ.test(head)) {
-    const angles = list(rest, (t) => rl.parseAngle(t, unit));
-    if (angles.length !== 3) throw new Error('three angles are needed');
-    input = { euler: { seq: head, angles } };
-  } else if (head === 'quat') {
-    const q = list(rest, (t) => rl.parseNumber(t));
-    if (q.length !== 4) throw new Error('four numbers are needed');
-    input = { quat: order === 'xyzw' ? { x: q[0], y: q[1], z: q[2], w: q[3] } : { w: q[0], x: q[1], y: q[2], z: q[3] } };
-  } else if (head === 'rotvec') {
-    input = { rotvec: list(rest, (t) => rl.parseAngle(t, unit)) };
-    if (input.rotvec.length !== 3) throw new Error('three components are needed');
-  } else if (head === 'axis') {
-    const [axis, angle] = rest.split(':');
-    input = { axisAngle: { axis: rl.parseVector(axis || ''), angle: rl.parseAngle(angle || '', unit) } };
-  } else if (head === 'matrix') {
-    input = { matrix: rl.parseMatrix(rest) };
-  } else {
-    throw new Error(`"${head.slice(0, 20)}" is not a rotation form: use a sequence such as ZYX, or quat, rotvec, axis, matrix`);
-  }
-  rl.analyze(input); // throws the core's message for a non-rotation
-  return input;
+  return rl.parseRotation(String(text), { unit: degrees ? 'deg' : 'rad', order });
 }
 
 // The setting's text for a rotation: its Euler angles in `seq` (readable),
@@ -120,4 +104,34 @@ export function writeRotation(analysis, { degrees = true, seq = null, form = 'eu
   const e = analysis.euler;
   if (seq && e.seq !== seq) throw new Error('writeRotation: analyze the rotation with the sequence to write');
   return `${e.seq}:${e.angles.map((a) => num(degrees ? (a * 180) / Math.PI : a)).join(',')}`;
+}
+
+// readRotation of the text as typed or, when that does not read, of
+// `${head}:${text}`: a bare list in a field that expects one form (three
+// Euler angles in the field's sequence, four quaternion components in the
+// host's order). Throws the as-typed text's error when neither reads.
+// Returns {input, text}: the text that read.
+export function readRotationAs(head, typed, rl, opts) {
+  const text = String(typed).trim();
+  try {
+    return { input: readRotation(text, rl, opts), text };
+  } catch (e) {
+    try {
+      return { input: readRotation(`${head}:${text}`, rl, opts), text: `${head}:${text}` };
+    } catch {
+      throw e;
+    }
+  }
+}
+
+// The entries of a link-notation text `head:a,b,c` as typed (sqrt(2)/2
+// stays sqrt(2)/2), when its head is one of `heads` and it has n of them;
+// otherwise null (the caller takes the core's numbers). Only where the
+// entries are cut: what they mean is the core's (readRotation).
+export function typedEntries(text, heads, n) {
+  const s = String(text).trim();
+  const colon = s.indexOf(':');
+  if (colon < 0 || !heads.includes(s.slice(0, colon))) return null;
+  const parts = splitList(s.slice(colon + 1));
+  return parts.length === n && parts.every((p) => p !== '') ? parts : null;
 }

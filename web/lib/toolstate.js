@@ -8,16 +8,10 @@
 //   quaternions  wxyz:1,0,0,0  or  xyzw:0,0,0,1   (the order named: a link
 //                stays right when the host's order changes), or
 //                1,0,0,0 / quat:1,0,0,0 in the host's order, or any
-//                rotation of lib/permalink.js readRotation (ZYX:90,0,0, ...)
-import { fmt } from './dom.js';
-import { registerZh } from './i18n.js';
-import { readRotation } from './permalink.js';
-import { ownError, quatComps, readSettings, splitList } from './settings.js';
-
-registerZh({
-  'write three numbers x,y,z': '请写三个数 x,y,z',
-  'write four numbers {comps}, or {order}:{comps}': '请写四个数 {comps}，或 {order}:{comps}',
-});
+//                rotation of lib/permalink.js readRotation (ZYX:90,0,0,
+//                R.from_quat([...]), ...)
+import { readRotationAs, typedEntries } from './permalink.js';
+import { quatComps, readSettings, splitList } from './settings.js';
 
 // The texts of entries that each parse; throws the first problem.
 function entries(parts, parse) {
@@ -33,24 +27,18 @@ export function readVector(text, rl) {
   return rl.parseVector(String(text)).map((x) => String(x));
 }
 
-// A quaternion setting → its entries as texts {w, x, y, z}.
-export function readQuat(text, rl, order, t) {
-  const s = String(text).trim();
-  const tag = /^(wxyz|xyzw|quat):/.exec(s);
-  const listOrder = tag && tag[1] !== 'quat' ? tag[1] : order;
-  const body = tag ? s.slice(tag[0].length) : s;
-  const parts = splitList(body);
-  if (parts.length === 4 && parts.every((p) => p !== '')) {
-    entries(parts, rl.parseNumber);
-    return Object.fromEntries(quatComps(listOrder).map((c, i) => [c, parts[i]]));
-  }
-  if (!tag && s.includes(':')) {
-    // Another form of rotation: its unit quaternion, to 15 digits.
-    const q = rl.analyze(readRotation(s, rl, { order })).quat;
-    return Object.fromEntries(['w', 'x', 'y', 'z'].map((c) => [c, fmt(q[c], 15)]));
-  }
-  const comps = quatComps(listOrder).join(',');
-  throw ownError(t('write four numbers {comps}, or {order}:{comps}', { comps, order: listOrder }));
+// A quaternion setting → its entries as texts {w, x, y, z}: any text
+// lib/permalink.js readRotation reads, or four bare numbers in the host's
+// order. A quaternion written as wxyz:…, xyzw:… or quat:… keeps its entries
+// as typed; any other quaternion (code) gives its components as read, not
+// normalised; any other form its unit quaternion.
+export function readQuat(text, rl, order, degrees = true) {
+  const { input, text: read } = readRotationAs('quat', text, rl, { order, degrees });
+  const head = read.slice(0, read.indexOf(':'));
+  const parts = typedEntries(read, ['quat', 'wxyz', 'xyzw'], 4);
+  if (input.quat && parts) return Object.fromEntries(quatComps(head === 'quat' ? order : head).map((c, i) => [c, parts[i]]));
+  const q = input.quat || rl.analyze(input).quat;
+  return Object.fromEntries(['w', 'x', 'y', 'z'].map((c) => [c, String(q[c])]));
 }
 
 export const writeQuat = (texts, order) => `${order}:${quatComps(order).map((c) => String(texts[c]).trim()).join(',')}`;

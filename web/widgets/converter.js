@@ -8,7 +8,8 @@
 import { errorText, field, fmt, h, RAD_TO_DEG, readFields, uniqueId } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { translateWarning } from '../lib/messages.js';
-import { readLink, writeLink } from '../lib/permalink.js';
+import { ignoredText, readLink, writeLink } from '../lib/permalink.js';
+import { pasteField } from './paste-rotation.js';
 
 export const SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 // The link keys of the page's one rotation (the WIDGETS entry's keys).
@@ -55,7 +56,6 @@ registerZh({
     '内旋 {axes}：先绕物体自身的 {a} 轴转，再绕转动后的新 {b} 轴，最后绕新的 {c} 轴。R = {product}。',
   "Extrinsic {axes}: rotate about the world's {a}, then the world's {b}, then the world's {c}. R = {product}.":
     '外旋 {axes}：先绕世界坐标系的 {a} 轴转，再绕世界的 {b} 轴，最后绕世界的 {c} 轴。R = {product}。',
-  '{key}: only one rotation per link': '{key}：一个链接只能有一个旋转',
 });
 
 function card(title, ...children) {
@@ -83,11 +83,7 @@ function readState(params, rl, order, t) {
   const linkOrder = order === 'xyzw' ? 'xyzw' : 'wxyz';
   if (linkOrder === 'xyzw') mine.set('order', 'xyzw');
   const link = readLink(mine.toString(), rl);
-  // readLink names the key, then the core's (or its own) reason.
-  for (const text of link.ignored) {
-    const at = text.indexOf(': ');
-    ignored.push(at < 0 ? text : `${text.slice(0, at)}: ${errorText(text.slice(at + 2), t)}`);
-  }
+  ignored.push(...link.ignored.map((x) => ignoredText(x, t)));
   return { link: { ...link, order: linkOrder }, ignored };
 }
 
@@ -137,6 +133,15 @@ export function mountConverter(root, rl, opts = {}) {
   const warnings = h('div', { class: 'warnings', role: 'status', 'aria-live': 'polite' });
 
   const labelled = (text, f) => h('label', { class: 'labelled' }, h('span', { class: 'comp', text }), f.el);
+  // Pasted text in the converter's unit and quaternion order; Euler angles
+  // bring their sequence.
+  const paste = pasteField(rl, t, {
+    read: () => ({ unit: unit(), order: state.scipyOrder ? 'xyzw' : 'wxyz' }),
+    onRotation: (input) => {
+      if (input.euler) setSequence(input.euler.seq);
+      showInput(input);
+    },
+  });
 
   const el = h(
     'div',
@@ -150,6 +155,7 @@ export function mountConverter(root, rl, opts = {}) {
       h('span', { class: 'scipy-label' }, 'scipy: ', scipy),
       h('label', {}, t('Quaternion order '), order),
     ),
+    paste.el,
     h(
       'div',
       { class: 'cards' },
@@ -387,11 +393,16 @@ export function mountConverter(root, rl, opts = {}) {
     order.value = link.order;
     if (link.seq) setSequence(link.seq);
     refresh();
-    if (!link.input) return;
-    const a = rl.analyze(link.input, { seq: seq() });
-    if (link.input.matrix) {
-      link.input.matrix.forEach((row, i) => row.forEach((x, j) => (matrix[i][j].value = fmt(x, 12))));
-      show(a, 'matrix', link.input.matrix);
+    if (link.input) showInput(link.input);
+  }
+
+  // A rotation read from text (a link or the paste field); a matrix stays
+  // as given, even when it is not a rotation.
+  function showInput(input) {
+    const a = rl.analyze(input, { seq: seq() });
+    if (input.matrix) {
+      input.matrix.forEach((row, i) => row.forEach((x, j) => (matrix[i][j].value = fmt(x, 12))));
+      show(a, 'matrix', input.matrix);
     } else {
       show(a, null, null);
     }

@@ -18,7 +18,8 @@ import * as THREE from 'three';
 import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { lockWarning } from '../lib/gimballock.js';
-import { readSettings, splitList } from '../lib/settings.js';
+import { readRotation, typedEntries } from '../lib/permalink.js';
+import { readSettings } from '../lib/settings.js';
 import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
 
 const RADII = [1.2, 1.0, 0.8];
@@ -267,15 +268,16 @@ function ownControls(el, rl, opts, t, draw) {
   const unit = () => (state.degrees ? 'deg' : 'rad');
   const inUnit = (deg) => (state.degrees ? String(deg) : fmt(rl.parseAngle(String(deg), 'deg'), 6));
   const presetTexts = () => PRESET.angles.map(inUnit);
+  // euler=: any rotation the core reads (lib/permalink.js readRotation);
+  // ZYX:a,b,c keeps its angles as typed, other Euler angles (code) their
+  // values, any other form its Euler angles from the core in the preset's
+  // sequence.
   const start = cfg.read('euler', (v) => {
-    const colon = v.indexOf(':');
-    const seq = colon < 0 ? '' : v.slice(0, colon).trim();
-    // The core's words, which errorText translates (as lib/permalink.js readLink says it).
-    if (!kindOf(seq)) throw new Error('the sequence must be three axis letters such as ZYX or zyx');
-    const texts = splitList(v.slice(colon + 1));
-    if (texts.length !== 3 || texts.includes('')) throw new Error('three angles are needed');
-    for (const x of texts) rl.parseAngle(x, state.degrees ? 'deg' : 'rad');
-    return { seq, texts };
+    const input = readRotation(v, rl, { degrees: state.degrees, order: cfg.order });
+    const texts = input.euler && typedEntries(v, [input.euler.seq], 3);
+    if (texts) return { seq: input.euler.seq, texts };
+    const e = input.euler || rl.analyze(input, { seq: PRESET.seq }).euler;
+    return { seq: e.seq, texts: e.angles.map((x) => (state.degrees ? fmt(x * RAD_TO_DEG, 10) : String(x))) };
   });
   state.seq = start ? start.seq : PRESET.seq;
 

@@ -35,7 +35,7 @@ import {
 } from 'three';
 import { errorText, field, fmt, h, RAD_TO_DEG, uniqueId } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
-import { readRotation, writeRotation } from '../lib/permalink.js';
+import { readRotationAs, writeRotation } from '../lib/permalink.js';
 import { linePlot, paddedRange } from '../lib/plot.js';
 import { SEQUENCES } from './converter.js';
 
@@ -204,12 +204,12 @@ function readSettings(params, rl, t, order) {
   return { settings: out, ignored };
 }
 
-// One end as typed: readRotation notation, or three Euler angles in `seq`
-// (then written with the sequence, so a link does not depend on seq).
+// One end as typed: any text readRotation reads (link notation, pasted
+// code), or three Euler angles in `seq` (then written with the sequence, so
+// a link does not depend on seq).
 function readEnd(typed, rl, seq, order) {
-  const trimmed = String(typed).trim();
-  const text = trimmed.includes(':') ? trimmed : `${seq}:${trimmed}`;
-  return { text, q: rl.analyze(readRotation(text, rl, { order })).quat };
+  const { input, text } = readRotationAs(seq, typed, rl, { order });
+  return { text, q: rl.analyze(input).quat };
 }
 
 // Colours are CSS variables (web/css/interpolation.css), so the legend, the

@@ -64,8 +64,8 @@ export function mountQuatCalc(root, rl, opts = {}) {
   // Settings: each as typed, the preset where it does not read. A zero
   // quaternion reads, but has no inverse and is no rotation: the core says so.
   const start = {
-    q1: cfg.read('q1', (x) => readQuat(x, rl, cfg.order, t)) || PRESET.q1,
-    q2: cfg.read('q2', (x) => readQuat(x, rl, cfg.order, t)) || PRESET.q2,
+    q1: cfg.read('q1', (x) => readQuat(x, rl, cfg.order, cfg.degrees)) || PRESET.q1,
+    q2: cfg.read('q2', (x) => readQuat(x, rl, cfg.order, cfg.degrees)) || PRESET.q2,
     v: cfg.read('v', (x) => readVector(x, rl)) || PRESET.v,
   };
   for (const key of ['q1', 'q2']) {

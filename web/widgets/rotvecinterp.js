@@ -7,9 +7,9 @@
 // path); the page prints and draws them.
 import { RAD_TO_DEG, componentRow, errorText, fmt, h, readFields } from '../lib/dom.js';
 import { registerZh } from '../lib/i18n.js';
-import { readRotation } from '../lib/permalink.js';
+import { readRotationAs, typedEntries } from '../lib/permalink.js';
 import { angleText, angleVecText, card, groupLabel, lectureWidget, note, num, onEdit, outputs, pair, results, retypeOnToggle, rotationText, setup, sketch, sketchCard, unitToggle, vectorFields } from '../lib/lecture.js';
-import { XYZ, joinList, ownError, splitList } from '../lib/settings.js';
+import { XYZ, joinList, ownError } from '../lib/settings.js';
 
 registerZh({
   'Interpolating rotation vectors': '旋转向量的插值',
@@ -45,7 +45,6 @@ registerZh({
   'The path of a point': '一个点的路径',
   'Where R_t takes a unit vector p (perpendicular to the axis of R1 R0ᵀ) as t goes from 0 to 1: component-wise in orange, offset in blue; the large dots are the current t.':
     't 从 0 到 1 时 R_t 把单位向量 p（垂直于 R1 R0ᵀ 的转轴）带到哪里：分量插值为橙色，偏移插值为蓝色；大圆点是当前的 t。',
-  'write the rotation as rotvec:x,y,z (or ZYX:a,b,c, quat:w,x,y,z, axis:x,y,z:angle)': '旋转写成 rotvec:x,y,z（或 ZYX:a,b,c、quat:w,x,y,z、axis:x,y,z:角度）',
   't must be a number from 0 to 1': 't 必须是 0 到 1 之间的数',
 });
 
@@ -54,19 +53,14 @@ const SAMPLES = 128;
 
 export function mountRotvecInterp(root, rl, opts = {}) {
   const { t, degrees: startDegrees, order, ignored, read, notify } = setup(opts);
-  const unitName = startDegrees ? 'deg' : 'rad';
   const toDisplay = (x) => num(startDegrees ? x * RAD_TO_DEG : x);
-  // A rotation setting as three field texts: a rotation vector as typed, any
-  // other form as its rotation vector from the core.
+  // A rotation setting as three field texts: rotvec:x,y,z as typed, any
+  // other text the core reads (lib/permalink.js readRotation, three bare
+  // components too) as its rotation vector from the core.
   const readEnd = (text) => {
-    const s = String(text).trim();
-    if (s.startsWith('rotvec:')) {
-      const parts = splitList(s.slice(7), 3, t('write the rotation as rotvec:x,y,z (or ZYX:a,b,c, quat:w,x,y,z, axis:x,y,z:angle)'));
-      parts.forEach((p) => rl.parseAngle(p, unitName));
-      return parts;
-    }
-    const input = readRotation(s, rl, { degrees: startDegrees, order });
-    return rl.analyze(input).rotvec.map(toDisplay);
+    const { input, text: read } = readRotationAs('rotvec', text, rl, { degrees: startDegrees, order });
+    const parts = input.rotvec && typedEntries(read, ['rotvec'], 3);
+    return parts || rl.analyze(input).rotvec.map(toDisplay);
   };
   const readT = (text) => {
     const v = rl.parseNumber(text);

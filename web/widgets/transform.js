@@ -52,7 +52,7 @@ export function mountTransform(root, rl, opts = {}) {
   // Settings: each as typed, the preset where it does not read. A zero
   // quaternion reads, but is no rotation: the core says so.
   const start = {
-    rotation: cfg.read('rotation', (x) => readQuat(x, rl, cfg.order, tr)) || PRESET.rotation,
+    rotation: cfg.read('rotation', (x) => readQuat(x, rl, cfg.order, cfg.degrees)) || PRESET.rotation,
     translation: cfg.read('translation', (x) => readVector(x, rl)) || PRESET.translation,
     point: cfg.read('point', (x) => readVector(x, rl)),
     world: cfg.read('world', (x) => readVector(x, rl)),
