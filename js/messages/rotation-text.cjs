@@ -27,11 +27,17 @@ function placed(lang, text, when = null) {
       ]
     : [[null, '']];
   for (const [atLine, place] of places)
-    for (const [shown, found] of founds)
-      cases.push([
-        (p) => (!when || when(p)) && (!atLine || atLine(p)) && (!shown || shown(p)),
-        text.replace('{place}', place).replace('{found}', found),
-      ]);
+    for (const [shown, found] of founds) {
+      const parts = [when, atLine, shown].filter(Boolean);
+      let condition = null; // the last case, which always applies
+      if (parts.length) {
+        condition = (p) => parts.every((part) => part(p));
+        // Its parts, each a condition that reads its params by name, for
+        // tests/js/messages.test.js (which cannot read this one).
+        condition.parts = parts;
+      }
+      cases.push([condition, text.replace('{place}', place).replace('{found}', found)]);
+    }
   return cases;
 }
 
@@ -147,8 +153,13 @@ module.exports = {
       "{function}: {argument}: expected one of three.js's Euler orders XYZ, YXZ, ZXY, ZYX, YZX, XZY (all intrinsic) {place}, found {found}",
       '{function}：{argument}：{place}应当是 three.js 的欧拉角顺序 XYZ、YXZ、ZXY、ZYX、YZX、XZY 之一（都是内旋），遇到的是 {found}',
     ),
-    // Transitional: the parser's sentence is English until its errors are codes.
-    ROTATION_NUMBER: both('{function}: {argument} {place}: {detail}', '{function}：{argument} {place}：{detail}'),
+    // Transitional: the parser's sentence (detail) is English until its
+    // errors are codes, so the Chinese one says only where and what is
+    // expected there.
+    ROTATION_NUMBER: both(
+      '{function}: {argument} {place}: {detail}',
+      '{function}：{argument} {place}：这里读不出数或表达式（应当是 1、-0.5、pi/2、sqrt(2)/2、90° 这样的写法）',
+    ),
   },
   phrases: {
     comments: {

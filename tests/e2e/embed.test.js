@@ -110,7 +110,9 @@ test('an unknown or hostile widget name opens nothing and says which names exist
 
 test('what a link had that the widget does not use is named in its language', async () => {
   const page = await site.open('embed.html#widget=gimbal&lang=zh&euler=ABC:1,2,3&zz=1');
-  expect(await page.textContent('.link-note')).toBe('链接中已忽略：euler：轴顺序必须是三个轴字母，例如 ZYX 或 zyx；zz（不是这个组件的设置）。');
+  expect(await page.textContent('.link-note')).toBe(
+    "链接中已忽略：euler：输入在第 1 列：'ABC' 不是旋转的写法；':' 前面应当是欧拉角顺序（例如 ZYX 或 zyx），或者 quat、wxyz、xyzw、rotvec、axis、matrix；zz（不是这个组件的设置）。",
+  );
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
   await page.close();
 });

@@ -54,12 +54,15 @@ test('the gimbal alone in Chinese, and bad euler= is named and the preset stays'
   const page = await site.open('embed.html#widget=gimbal&lang=zh&euler=<img src=x onerror=alert(1)>:1,2,3');
   expect(await page.getByLabel('万向节欧拉角顺序', { exact: true }).inputValue()).toBe('ZYX');
   expect(await page.getByLabel('万向节角 2', { exact: true }).inputValue()).toBe('45');
-  expect(await page.textContent('.link-note')).toMatch(/链接中已忽略：euler：轴顺序必须是三个轴字母/);
+  // The core's reader names where reading stopped, in Chinese only.
+  const note = await page.textContent('.link-note');
+  expect(note).toMatch(/^链接中已忽略：euler：输入在第 1 列：这里读不出数或表达式/);
+  expect(note).not.toMatch(/expected|found/);
   expect(await page.textContent('.gimbal-status')).toMatch(/^内旋 ZYX/);
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
   await screenshot(page, 'gaps-i-gimbal-alone-zh', { fullPage: true });
   const three = await site.open('embed.html#widget=gimbal&euler=ZYX:1,2');
-  expect(await three.textContent('.link-note')).toMatch(/euler: three angles are needed/);
+  expect(await three.textContent('.link-note')).toMatch(/euler: the input: expected 3 angles, found 2: the list ends at column 8/);
   await three.close();
   expect(site.errors).toEqual([]);
   await page.close();

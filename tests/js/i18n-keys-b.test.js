@@ -19,7 +19,9 @@ test('every t() literal of the tool widgets, and their titles and blurbs, have C
   const { translator, missing } = load();
   const zh = translator('zh');
   const all = [...FILES.flatMap(translated), ...NAMES.flatMap(entryTexts)];
-  expect(all.length).toBeGreaterThan(100);
+  // (toolstate's own "write four numbers" sentences went: the core's
+  // parseRotation says what is wrong.)
+  expect(all.length).toBeGreaterThan(90);
   missing.clear();
   for (const text of all) zh(text, {});
   expect([...missing]).toEqual([]);

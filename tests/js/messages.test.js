@@ -41,8 +41,11 @@ beforeAll(async () => {
 const casesOf = (t) => (typeof t === 'string' ? [[null, t]] : t);
 
 // The params a condition reads: `p.name` for its first parameter `p`, as
-// the conditions are written ((p) => p.angle === 0, (p) => p.a && p.b).
+// the conditions are written ((p) => p.angle === 0, (p) => p.a && p.b); a
+// condition made of others (js/messages/rotation-text.cjs) names them as
+// its parts.
 function conditionParams(fn) {
+  if (Array.isArray(fn.parts)) return new Set(fn.parts.flatMap((part) => [...conditionParams(part)]));
   const src = String(fn);
   const m = /^\s*(?:function\s*\w*\s*)?\(?\s*(\w+)/.exec(src);
   expect(m).not.toBeNull();
@@ -75,10 +78,12 @@ function usedParams(code, lang) {
 }
 
 // Params a template may leave out, with the reason.
+// Transitional: the parser's own English sentence (params.detail) starts
+// with nothing but the function; its codes with column etc. replace it. The
+// Chinese sentences leave the English detail out.
 const UNUSED_OK = {
-  // Transitional: the parser's own English sentence (params.detail) starts
-  // with nothing but the function; its codes with column etc. replace it.
-  PARSE_FAILED: ['argument'],
+  PARSE_FAILED: { en: ['argument'], zh: ['argument', 'detail'] },
+  ROTATION_NUMBER: { en: [], zh: ['detail'] },
 };
 
 describe('(a) the catalogue has every code of wire/codes, in English and Chinese', () => {
@@ -95,7 +100,7 @@ describe('(a) the catalogue has every code of wire/codes, in English and Chinese
       const template = CATALOGUE[code].template[lang];
       expect([lang, typeof template === 'string' || Array.isArray(template)]).toEqual([lang, true]);
       const used = usedParams(code, lang);
-      const missing = params.filter((p) => !used.has(p) && !(UNUSED_OK[code] || []).includes(p));
+      const missing = params.filter((p) => !used.has(p) && !((UNUSED_OK[code] || {})[lang] || []).includes(p));
       const unknown = [...used].filter((p) => !params.includes(p));
       expect({ code, lang, missing, unknown }).toEqual({ code, lang, missing: [], unknown: [] });
       // A list of cases ends with one that always applies.
@@ -225,6 +230,8 @@ const KINDS = {
   analyzeOptions: [{}, [null, 5, { seq: 'abc' }, { seq: 7 }, { seq: '\uD800' }, { digits: 0 }, { digits: 2.5 }, { digits: 18 }, { digits: NaN }, { digits: '3' }]],
   rotvec: [[0.1, 0.2, 0.3], [...BAD_VECTOR, [1.7e308, 1.7e308, 0]]],
   dt: [0.1, [...NOT_A_NUMBER, 0, -0.5]],
+  rotationOptions: [{}, [null, 5, { unit: 'grad' }, { unit: 5 }, { order: 'zyxw' }, { order: 5 }]],
+  pathOptions: [{}, [5, { samples: 1 }, { samples: 1.5 }, { samples: NaN }, { samples: 1e6 }, { samples: 'many' }]],
 };
 
 // Every function of rl and rl.playground (wire/schema.cjs): its arguments' kinds.
@@ -259,6 +266,7 @@ const FUNCTIONS = {
   parseVector: ['text', 'parseOptions'],
   parseMatrix: ['text', 'parseOptions'],
   parseAngle: ['text', 'unit'],
+  parseRotation: ['text', 'rotationOptions'],
   'playground.interpolationCurve': ['method', 'quat', 'quat', 'curveOptions'],
   'playground.rodriguesSteps': ['dir', 'num', 'vec'],
   'playground.objectToWorld': ['quat', 'vec', 'vec'],
@@ -272,6 +280,8 @@ const FUNCTIONS = {
   'playground.angularVelocity': ['quat', 'quat', 'dt'],
   'playground.swingTwist': ['quat', 'dir'],
   'playground.rotvecLerp': ['rotvec', 'rotvec', 'num'],
+  'playground.rotvecPaths': ['rotvec', 'rotvec', 'pathOptions'],
+  'playground.eulerSequences': [],
 };
 
 // Text typed by a person: a case for every kind of parser message.
@@ -285,6 +295,14 @@ const TEXTS = {
   ],
   parseAngle: ['', '90 deg deg', 'pi/2 rad rad', 'x', '1/0 deg'],
   parseVector: ['', '1, 2', '1 2 3 4', '1; 2; 3', '1 0 0; 0 1 0', '[1 2 3', '(1 2 3]', 'np.array([1, 2, 3)', '1,, 2, 3', '1 2 x', '1\n2\n3\n4'],
+  // A case for every code of wire/codes/rotation-text.cjs.
+  parseRotation: [
+    '', '# only a comment', 'import numpy as np\nprint(1)', 'euler:1,2,3', ' XY:1,2', ':1,2,3', 'xYz:1,2,3', 'XXY:1,2,3',
+    "R.from_euler('zYx', [1, 2, 3])", "R.from_euler('zyx', [1, 2])", 'ZYX:72,45,60,1', 'ZYX:1,,3', 'axis:0,0,1:',
+    "x = 1\nr = R.from_euler('zyx', [1, 2, 3]", "a = 1\nr = R.from_euler('zyx, [1, 2, 3])", '/* one\ntwo', 'quat:0,0,0,0',
+    'axis:0,0,0:90', "R.from_euler('z', 1) * R.from_matrix([[2,0,0],[0,2,0],[0,0,2]])", `R.from_euler('z', [${'('.repeat(70)}1${')'.repeat(70)}])`,
+    'glm::eulerAngleXYZ(0.1, 0.2)', 'R.from_mrp([0, 0, 1])', "new THREE.Euler(0, 0, 0, 'zxy')", 'XYZ:<b>,0,0', 'x\nZYX:1,2,x',
+  ],
   parseMatrix: ['', '1 0 0; 0 1 0', '1 0 0; 0 1 0; 0 0 1; 1 1 1', '1 0; 0 1 0; 0 0 1', '[[1,0,0],[0,1,0],[0,0,1]', '[[1,0,0],[0,1,0],[0,0,1]]]', '1 0 0\n0 1\n0 0 1', '1 0 0; 0 1 0; 0 0 x'],
 };
 
@@ -445,7 +463,9 @@ function identifiers() {
   addArgs(schema.functions);
   addArgs(schema.playground);
   for (const s of schema.sequences) words.add(s);
-  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log sin cos tan sqrt buffer out array items scratch'.split(' ')) words.add(w);
+  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log pi sin cos tan sqrt buffer out array items scratch'.split(' ')) words.add(w);
+  // The code a parseRotation sentence names (js/messages/rotation-text.cjs).
+  for (const w of 'scipy R from_euler from_quat from_matrix from_rotvec new THREE Quaternion three js glm angleAxis Eigen AngleAxisd wxyz xyzw'.split(' ')) words.add(w);
   return words;
 }
 
@@ -462,16 +482,9 @@ function englishWords(text, ids) {
 // Text a person typed is kept as typed: the params that hold it.
 function withoutTyped(text, m) {
   let out = text;
-  for (const k of ['key', 'value', 'detail']) if (typeof m.params[k] === 'string' && m.params[k]) out = out.split(m.params[k]).join(' ');
+  for (const k of ['key', 'value']) if (typeof m.params[k] === 'string' && m.params[k]) out = out.split(m.params[k]).join(' ');
   return out;
 }
-
-// English words in the Chinese rendering that are allowed, with the reason.
-const ENGLISH_OK = {
-  // Transitional: params.detail is the parser's own English sentence, until
-  // the parser's errors are codes with params (wire/codes/text.cjs).
-  PARSE_FAILED: 'the parser still writes its sentence in English',
-};
 
 let collected;
 beforeAll(() => {
@@ -514,7 +527,6 @@ describe('(b) every message the core produced renders in each language', () => {
       const text = render(m.code, m.params, 'zh');
       if (seen.has(text)) continue;
       seen.add(text);
-      if (ENGLISH_OK[m.code]) continue;
       if (!/[\u4e00-\u9fff]/.test(text)) bad.push(`${how}: no Chinese: ${text}`);
       const words = englishWords(withoutTyped(text, m), ids);
       if (words.length) bad.push(`${how}: ${text}\n  English left: ${words.join(', ')}`);

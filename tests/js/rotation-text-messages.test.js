@@ -15,10 +15,17 @@ function sample(type, name) {
   return { text: name === 'found' ? 'foo' : `<${name}>`, int: 3, bool: true }[type];
 }
 
+// Transitional: ROTATION_NUMBER's detail is the parser's English sentence,
+// which the Chinese one leaves out (until the parser's errors are codes).
+const LEFT_OUT = { ROTATION_NUMBER: { zh: ['detail'] } };
+
 test.each(codes)('%s has English and Chinese sentences that use all its params', (code, { params }) => {
   const t = sentences.templates[code];
   expect(t).toBeDefined();
-  for (const lang of ['en', 'zh']) expect([...placeholders(t[lang])].sort()).toEqual(Object.keys(params).sort());
+  for (const lang of ['en', 'zh']) {
+    const left = (LEFT_OUT[code] || {})[lang] || [];
+    expect([...placeholders(t[lang])].sort()).toEqual(Object.keys(params).filter((p) => !left.includes(p)).sort());
+  }
 });
 
 test.each(codes)('%s renders every case without a placeholder left', (code, { params }) => {
