@@ -147,7 +147,7 @@ test('keys nobody has are named: unknown settings, unknown widgets, bad lang and
   expect(await settledHash(page)).toMatch(/^(#euler=ZYX:72,45,60(&deg)?)?$/);
   await page.close();
   const zh = await site.open('#foo=1&lang=zh&order=1&nope.a=1&between.zz=1');
-  expect(await zh.textContent('.link-note')).toMatch(/^链接中已忽略：order：“1” 不是四元数分量顺序.*foo（RotLab \S+这个设置）/);
+  expect(await zh.textContent('.link-note')).toMatch(/^链接中已忽略：order：“1” 不是四元数分量顺序.*foo（不是 RotLab 的设置）/);
   expect(await zh.evaluate(() => [...window.rotlabMissing])).toEqual([]);
   await zh.close();
 });

@@ -238,10 +238,10 @@ test.each([
 
 test('a warning of the core in Chinese: a quaternion that is not unit', async () => {
   await open('widget=quatcalc&lang=zh&q1=wxyz:2,0,0,0');
-  expect(await text()).toMatch(/这个四元数的长度为 2，不是 1。/);
+  expect(await text()).toMatch(/这个四元数的长度为 2，不是 1（相差超过 1e-9）。/);
   await page.close();
   await open('widget=transform&lang=zh&rotation=wxyz:0,0,0,3');
-  expect(await text()).toMatch(/这个四元数的长度为 3，不是 1。/);
+  expect(await text()).toMatch(/这个四元数的长度为 3，不是 1（相差超过 1e-9）。/);
   await page.close();
   await open('widget=between&lang=zh&b=-1,0,0');
   expect(await text()).toMatch(/a 和 b 方向相反/);

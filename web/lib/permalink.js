@@ -109,19 +109,39 @@ export function writeRotation(analysis, { degrees = true, seq = null, form = 'eu
 // readRotation of the text as typed or, when that does not read, of
 // `${head}:${text}`: a bare list in a field that expects one form (three
 // Euler angles in the field's sequence, four quaternion components in the
-// host's order). Throws the as-typed text's error when neither reads.
+// host's order). When neither reads, the error is the bare list's (0,0,0,0:
+// a zero quaternion, with its column in the text as typed), unless that
+// reading could not start (the text is no list of that form: code, or
+// another form), where the text's error as typed says why.
 // Returns {input, text}: the text that read.
 export function readRotationAs(head, typed, rl, opts) {
   const text = String(typed).trim();
   try {
     return { input: readRotation(text, rl, opts), text };
-  } catch (e) {
+  } catch (asTyped) {
     try {
       return { input: readRotation(`${head}:${text}`, rl, opts), text: `${head}:${text}` };
-    } catch {
-      throw e;
+    } catch (asList) {
+      const inTyped = withoutHead(asList, head.length + 1);
+      const noList = !inTyped || (NOT_READ.includes(asList.code) && inTyped.params.line === 1 && inTyped.params.column === 1);
+      throw noList ? asTyped : inTyped;
     }
   }
+}
+
+// Codes of a reading that could not go on where it stopped.
+const NOT_READ = ['ROTATION_NUMBER', 'ROTATION_EXPECTED', 'ROTATION_UNRECOGNISED'];
+
+// An error of the core about `${head}:${text}` with its columns on the
+// first line moved onto the text (shift: the head and its colon); null for
+// an error without a place.
+function withoutHead(e, shift) {
+  const p = e && e.params;
+  if (!p || typeof p.line !== 'number' || typeof p.column !== 'number') return null;
+  const move = (line, column) => (line === 1 ? Math.max(1, column - shift) : column);
+  const params = { ...p, column: move(p.line, p.column) };
+  if (typeof p.openColumn === 'number') params.openColumn = move(p.openLine, p.openColumn);
+  return Object.assign(new Error(e.message), { code: e.code, params });
 }
 
 // The entries of a link-notation text `head:a,b,c` as typed (sqrt(2)/2
