@@ -199,7 +199,7 @@ test('values that read but are no direction or no rotation are named too', async
   expect(await values(labels('Between b'))).toEqual(['0', '2', '0']);
   await page.close();
   await open('widget=quatcalc&q2=0,0,0,0');
-  expect(await note()).toMatch(/q2: .*zero quaternion/);
+  expect(await note()).toMatch(/q2: .*the quaternion at column 1 is zero, which is not a rotation/);
   await page.close();
   await open('widget=rodrigues&axis=0,0,0&angle=zzz');
   expect(await note()).toMatch(/axis: axis is the zero vector/);

@@ -61,6 +61,12 @@ registerZh({
 function card(title, ...children) {
   return h('section', { class: 'card' }, h('h3', { text: title }), ...children);
 }
+// The quaternion's card, which css/converter.css widens.
+function quatCard(title, ...children) {
+  const el = card(title, ...children);
+  el.classList.add('quat-card');
+  return el;
+}
 
 // The rotation keys of `params` as readLink reads them, quaternions in the
 // host's order, and what could not be read, translated. Other keys are the
@@ -173,7 +179,7 @@ export function mountConverter(root, rl, opts = {}) {
         h('div', { class: 'grid3' }, labelled(t('angle θ'), angle), unitLabel()),
       ),
       card(t('Rotation vector θu'), h('div', { class: 'grid3' }, rotvec.map((f, i) => labelled('xyz'[i], f)), unitLabel())),
-      card(t('Quaternion q'), quatRow, quatNote),
+      quatCard(t('Quaternion q'), quatRow, quatNote),
     ),
     warnings,
   );
