@@ -165,6 +165,11 @@ const BAD_PARSE_OPTIONS = [
   ['unit a number', { unit: 1 }, ...wrong('string', 'number', 0, '.unit')],
   ["unit 'degrees'", { unit: 'degrees' }, 'UNKNOWN_UNIT', { value: 'degrees' }, '.unit'],
 ];
+const BAD_ROTATION_OPTIONS = [
+  ...BAD_PARSE_OPTIONS,
+  ['order a number', { order: 1 }, ...wrong('string', 'number', 0, '.order')],
+  ["order 'zyxw'", { order: 'zyxw' }, 'UNKNOWN_ORDER', { value: 'zyxw' }, '.order'],
+];
 const BAD_INTERPOLATE_OPTIONS = [
   ['null', null, ...wrong('options', 'null')],
   ["the string 'longer'", 'longer', ...wrong('options', 'string')],
@@ -194,10 +199,11 @@ const KINDS = {
   text: BAD_TEXT,
   unit: BAD_UNIT,
   parseOptions: BAD_PARSE_OPTIONS,
+  rotationOptions: BAD_ROTATION_OPTIONS,
   interpolateOptions: BAD_INTERPOLATE_OPTIONS,
   dt: BAD_DT,
 };
-const OPTIONAL = new Set(['seqWithDefault', 'parseOptions', 'interpolateOptions']);
+const OPTIONAL = new Set(['seqWithDefault', 'parseOptions', 'rotationOptions', 'interpolateOptions']);
 
 // name: [[argument, kind, valid value]...]. Kinds follow the contract: a
 // quaternion used as a rotation (and quatInverse, quatNormalize) rejects
@@ -290,6 +296,10 @@ const FUNCTIONS = {
   parseAngle: [
     ['text', 'text', '90'],
     ['unit', 'unit', 'deg'],
+  ],
+  parseRotation: [
+    ['text', 'text', 'ZYX:72,45,60'],
+    ['options', 'rotationOptions', { unit: 'deg', order: 'xyzw' }],
   ],
   'playground.rodriguesSteps': [
     ['axis', 'dir', [0, 0, 1]],
