@@ -91,6 +91,27 @@ export interface WireSwingTwist {
 export interface WireRotvecLerp {
   componentWise: Vec3;
   offset: Vec3;
+  apart: number;
+}
+export interface WireRotvecPath {
+  turned: number;
+  speedMin: number;
+  speedMax: number;
+  points: Vec3[];
+}
+export interface WireRotvecPaths {
+  probe: Vec3;
+  componentWise: WireRotvecPath;
+  offset: WireRotvecPath;
+}
+export interface WireSequenceInfo {
+  seq: Seq;
+  intrinsic: boolean;
+  properEuler: boolean;
+  lockAngle: number;
+  otherLock: number;
+  secondMin: number;
+  secondMax: number;
 }
 
 /** Every message code, with its params (angles in radians). */
@@ -258,5 +279,10 @@ export interface WirePlayground {
   so3Log(m: Mat3): WireSo3Log;
   angularVelocity(q0: Quat, q1: Quat, dt: number): WireAngularVelocity;
   swingTwist(q: Quat, axis: Vec3): WireSwingTwist;
+  /** The lecture's two ways of interpolating rotation vectors at t, and apart, the angle between their rotations (in [0, π]). */
   rotvecLerp(r0: Vec3, r1: Vec3, t: number): WireRotvecLerp;
+  /** Both ways of rotvecLerp over the whole path, at samples evenly spaced t in [0, 1] (default 129, an integer from 2 to 100000): for each the angle turned in total, the least and greatest angular speed (angle per unit t), and the path of probe, a unit vector perpendicular to the axis of R1 R0ᵀ. */
+  rotvecPaths(r0: Vec3, r1: Vec3, options?: { samples?: number }): WireRotvecPaths;
+  /** The 24 sequences, intrinsic XYZ … ZYZ then extrinsic xyz … zyz, with their kinds: lockAngle (π/2 or 0) and otherLock (−π/2 or π) are where the second angle locks, [secondMin, secondMax] the range the core returns it in. */
+  eulerSequences(): WireSequenceInfo[];
 }

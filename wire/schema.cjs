@@ -26,10 +26,12 @@
 // kind is an object is an options object ({} when left out) whose fields
 // are [kind, default] (no default: optional, the core gets its own default).
 //
-// Result kinds: num, bool, vec3, quat, mat3, rotationInput (what analyze
-// takes, as parseRotation returns it), a struct of `structs` (C++
+// Result kinds: num, bool, vec3, quat, mat3, seq, rotationInput (what
+// analyze takes, as parseRotation returns it), a struct of `structs` (C++
 // members of the same names unless `cpp` says how to write one), `warnings`
-// (a list of messages, see wire/codes), `curve` (a list of `curveSample`).
+// (a list of messages, see wire/codes, last in a struct), `list:<kind>` (a
+// std::vector of any length of one of these kinds, as a result or a field;
+// an item holds no list itself).
 // A field kind ending in '?' is left out of the object when the core says
 // it is absent; ending in '|null' it is null then.
 
@@ -124,8 +126,21 @@ module.exports = {
       cpp: 'SwingTwist',
       fields: { swing: 'quat', twist: 'quat', twistAngle: 'num', swingAngle: 'num', warnings: 'warnings' },
     },
-    rotvecLerp: {
-      doc: "The lecture's two ways of interpolating rotation vectors, at t.", cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3' } },
+    rotvecLerp: { cpp: 'RotvecLerp', fields: { componentWise: 'vec3', offset: 'vec3', apart: 'num' } },
+    rotvecPath: { cpp: 'RotvecPath', fields: { turned: 'num', speedMin: 'num', speedMax: 'num', points: 'list:vec3' } },
+    rotvecPaths: { cpp: 'RotvecPaths', fields: { probe: 'vec3', componentWise: 'rotvecPath', offset: 'rotvecPath' } },
+    sequenceInfo: {
+      cpp: 'SequenceInfo',
+      fields: {
+        seq: 'seq',
+        intrinsic: 'bool',
+        properEuler: 'bool',
+        lockAngle: 'num',
+        otherLock: 'num',
+        secondMin: 'num',
+        secondMax: 'num',
+      },
+    },
   },
 
   // Contract v1.2, in the order of ../shared/api.md.
@@ -196,7 +211,7 @@ module.exports = {
         ['q1', 'quat'],
         ['options', { samples: ['num', 121], seq: ['seq', 'XYZ'], longerArc: ['bool', false], point: ['vec3', [1, 0, 0]] }],
       ],
-      result: 'curve',
+      result: 'list:curveSample',
     },
     rodriguesSteps: { args: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3']], result: 'steps' },
     objectToWorld: { args: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3']], result: 'vec3' },
@@ -212,6 +227,20 @@ module.exports = {
     so3Log: { args: [['m', 'mat3']], result: 'so3Log' },
     angularVelocity: { args: [['q0', 'quat'], ['q1', 'quat'], ['dt', 'num']], result: 'angularVelocity' },
     swingTwist: { args: [['q', 'quat'], ['axis', 'vec3']], result: 'swingTwist' },
-    rotvecLerp: { args: [['r0', 'vec3'], ['r1', 'vec3'], ['t', 'num']], result: 'rotvecLerp' },
+    rotvecLerp: {
+      doc: "The lecture's two ways of interpolating rotation vectors at t, and apart, the angle between their rotations (in [0, π]).",
+      args: [['r0', 'vec3'], ['r1', 'vec3'], ['t', 'num']],
+      result: 'rotvecLerp',
+    },
+    rotvecPaths: {
+      doc: 'Both ways of rotvecLerp over the whole path, at samples evenly spaced t in [0, 1] (default 129, an integer from 2 to 100000): for each the angle turned in total, the least and greatest angular speed (angle per unit t), and the path of probe, a unit vector perpendicular to the axis of R1 R0ᵀ.',
+      args: [['r0', 'vec3'], ['r1', 'vec3'], ['options', { samples: ['num', 129] }]],
+      result: 'rotvecPaths',
+    },
+    eulerSequences: {
+      doc: 'The 24 sequences, intrinsic XYZ … ZYZ then extrinsic xyz … zyz, with their kinds: lockAngle (π/2 or 0) and otherLock (−π/2 or π) are where the second angle locks, [secondMin, secondMax] the range the core returns it in.',
+      args: [],
+      result: 'list:sequenceInfo',
+    },
   },
 };

@@ -199,7 +199,7 @@ test('values that read but are no direction or no rotation are named too', async
   expect(await values(labels('Between b'))).toEqual(['0', '2', '0']);
   await page.close();
   await open('widget=quatcalc&q2=0,0,0,0');
-  expect(await note()).toMatch(/q2: .*zero quaternion/);
+  expect(await note()).toMatch(/q2: .*the quaternion at column 1 is zero, which is not a rotation/);
   await page.close();
   await open('widget=rodrigues&axis=0,0,0&angle=zzz');
   expect(await note()).toMatch(/axis: axis is the zero vector/);
@@ -238,10 +238,10 @@ test.each([
 
 test('a warning of the core in Chinese: a quaternion that is not unit', async () => {
   await open('widget=quatcalc&lang=zh&q1=wxyz:2,0,0,0');
-  expect(await text()).toMatch(/这个四元数的长度为 2，不是 1。/);
+  expect(await text()).toMatch(/这个四元数的长度为 2，不是 1（相差超过 1e-9）。/);
   await page.close();
   await open('widget=transform&lang=zh&rotation=wxyz:0,0,0,3');
-  expect(await text()).toMatch(/这个四元数的长度为 3，不是 1。/);
+  expect(await text()).toMatch(/这个四元数的长度为 3，不是 1（相差超过 1e-9）。/);
   await page.close();
   await open('widget=between&lang=zh&b=-1,0,0');
   expect(await text()).toMatch(/a 和 b 方向相反/);
