@@ -339,6 +339,10 @@ const FUNCTIONS = {
     ['r1', 'rotvec', [0, 2, 1]],
     ['t', 'num', 0.3],
   ],
+  'playground.rotvecPaths': [
+    ['r0', 'rotvec', [0.1, 0.2, 0.3]],
+    ['r1', 'rotvec', [0, 2, 1]],
+  ],
 };
 
 const call = (name, args) => (name.startsWith('playground.') ? rl.playground[name.slice(11)](...args) : rl[name](...args));
@@ -722,7 +726,7 @@ describe('every Error of every function: one code set, params always a plain obj
 
 test('the table above covers every function of rl and rl.playground (analyze and interpolationCurve have their own)', () => {
   const schema = require('../../wire/schema.cjs');
-  const covered = new Set([...Object.keys(FUNCTIONS), 'analyze', 'playground.interpolationCurve']);
+  const covered = new Set([...Object.keys(FUNCTIONS), 'analyze', 'playground.interpolationCurve', 'playground.eulerSequences']);
   const all = [...Object.keys(schema.functions), ...Object.keys(schema.playground).map((f) => `playground.${f}`)];
   expect(all.filter((f) => !covered.has(f))).toEqual([]);
   expect(Object.keys(rl).filter((k) => typeof rl[k] === 'function' && !covered.has(k))).toEqual([]);

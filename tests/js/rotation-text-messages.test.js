@@ -16,8 +16,8 @@ function sample(type, name) {
 }
 
 // Transitional: ROTATION_NUMBER's detail is the parser's English sentence,
-// which the Chinese one leaves out (until the parser's errors are codes).
-const LEFT_OUT = { ROTATION_NUMBER: { zh: ['detail'] } };
+// (an empty entry carries none now that the parser's errors are codes).
+const LEFT_OUT = {};
 
 test.each(codes)('%s has English and Chinese sentences that use all its params', (code, { params }) => {
   const t = sentences.templates[code];
