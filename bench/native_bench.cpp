@@ -70,9 +70,9 @@ Time timeNs(F&& f, std::size_t n) {
   return {(c1 - c0) / n, std::chrono::duration<double, std::nano>(t1 - t0).count() / n};
 }
 
-void check(const std::string& e) {
-  if (!e.empty()) {
-    std::fprintf(stderr, "native_bench: %s\n", e.c_str());
+void check(const rotlab::Message& e) {
+  if (e) {
+    std::fprintf(stderr, "native_bench: %s\n", std::string(rotlab::codeName(e.code)).c_str());
     std::exit(1);
   }
 }
