@@ -56,7 +56,8 @@ test('the gimbal alone in Chinese, and bad euler= is named and the preset stays'
   expect(await page.getByLabel('万向节角 2', { exact: true }).inputValue()).toBe('45');
   // The core's reader names where reading stopped, in Chinese only.
   const note = await page.textContent('.link-note');
-  expect(note).toMatch(/^链接中已忽略：euler：输入在第 1 列：这里读不出数或表达式/);
+  // The parser's own code (PARSE_UNEXPECTED): the column, what was expected and what was found.
+  expect(note).toMatch(/^链接中已忽略：euler：第 1 列应为数、名字或 '\('，实际是'<'/);
   expect(note).not.toMatch(/expected|found/);
   expect(await page.textContent('.gimbal-status')).toMatch(/^内旋 ZYX/);
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
