@@ -1,5 +1,7 @@
 #include "rotation_text.hpp"
 
+#include "text_chars.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -41,60 +43,12 @@ Result<Mat3> plainMatrix(std::string_view text, AngleUnit unit) {
 
 // ---------------------------------------------------------------- positions
 
-// The code point at s[i] and its length, decoded exactly as the parser does
-// (parse.cpp decodeUtf8), so that columns agree with the parser's: a byte that
-// does not start a valid shortest-form sequence is one character of its own.
-constexpr char32_t kNotUtf8 = 0xFFFFFFFF;
-
-size_t decode(std::string_view s, size_t i, char32_t& cp) {
-  const unsigned char b0 = static_cast<unsigned char>(s[i]);
-  cp = kNotUtf8;
-  if (b0 < 0x80) {
-    cp = b0;
-    return 1;
-  }
-  size_t length = 0;
-  char32_t value = 0;
-  unsigned char low = 0x80, high = 0xBF;
-  if (b0 >= 0xC2 && b0 <= 0xDF) {
-    length = 2;
-    value = b0 & 0x1F;
-  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
-    length = 3;
-    value = b0 & 0x0F;
-    if (b0 == 0xE0) low = 0xA0;
-    if (b0 == 0xED) high = 0x9F;
-  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
-    length = 4;
-    value = b0 & 0x07;
-    if (b0 == 0xF0) low = 0x90;
-    if (b0 == 0xF4) high = 0x8F;
-  } else {
-    return 1;
-  }
-  if (i + length > s.size()) return 1;
-  for (size_t k = 1; k < length; ++k) {
-    const unsigned char b = static_cast<unsigned char>(s[i + k]);
-    if (b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) return 1;
-    value = (value << 6) | (b & 0x3F);
-  }
-  cp = value;
-  return length;
-}
-
-// The white space the parser skips (pasted text brings no-break and thin
-// spaces and a byte order mark).
-bool isSpace(char32_t c) {
-  return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == 0xA0 ||
-         (c >= 0x2000 && c <= 0x200B) || c == 0x202F || c == 0x205F ||
-         c == 0x3000 || c == 0xFEFF;
-}
-
-size_t lineBreakAt(std::string_view s, size_t i) {
-  if (i >= s.size()) return 0;
-  if (s[i] == '\r') return i + 1 < s.size() && s[i + 1] == '\n' ? 2 : 1;
-  return s[i] == '\n' ? 1 : 0;
-}
+// Characters as the parser reads them (text_chars.hpp), so that columns
+// agree with the parser's.
+using text::kNotUtf8;
+using text::isSpace;
+using text::lineBreakAt;
+inline size_t decode(std::string_view s, size_t i, char32_t& cp) { return text::decodeUtf8(s, i, cp); }
 
 // The length of the white space or line break at s[i], or 0.
 size_t blankAt(std::string_view s, size_t i) {

@@ -1,4 +1,4 @@
-// Fixes of helper H, in the browser:
+// Accessible names and link rotations, in the browser:
 //  - on the full page (every widget mounted), no two interactive elements
 //    share an accessible name, in English and in Chinese;
 //  - a rotation written by lib/permalink.js writeRotation reads back by
@@ -91,5 +91,5 @@ test.each([
   expect(duplicates(named)).toEqual([]);
   await cdp.detach();
   await page.locator('#interpolation').scrollIntoViewIfNeeded();
-  await screenshot(page, `fixes-h-interpolation-${lang}`, { fullPage: false });
+  await screenshot(page, `link-rotations-interpolation-${lang}`, { fullPage: false });
 });

@@ -1,5 +1,5 @@
 'use strict';
-// For roundtrip-j.test.js: one non-default value per widget of
+// For state-roundtrip.test.js: one non-default value per widget of
 // web/lib/widgets.js, where the widget shows it, and what it shows.
 //   key/value: the state key and its text (as a link or an attribute has it);
 //   pageKey: the key in the full page's link when it is not "<name>.<key>"

@@ -18,7 +18,7 @@
 // iframes, one course page of elements; the tests then check each widget.
 const { useSite, screenshot } = require('./site.cjs');
 const { openHtml, coursePage, widgetsSettled, escapeAttr } = require('./hosts.cjs');
-const { SPECS, readWidget } = require('./roundtrip-j-specs.cjs');
+const { SPECS, readWidget } = require('./state-roundtrip-specs.cjs');
 
 jest.setTimeout(300000);
 const site = useSite();
@@ -69,7 +69,7 @@ async function loadPage() {
   got.page.first = {};
   for (const s of SPECS) got.page.first[s.name] = await read(first, s);
   got.page.link = await settledHash(first);
-  await screenshot(first, 'roundtrip-j-page', { fullPage: true });
+  await screenshot(first, 'state-roundtrip-page', { fullPage: true });
   const again = await site.open(got.page.link);
   const againErrors = site.errors;
   got.page.again = {};
@@ -114,7 +114,7 @@ async function loadEmbed() {
     cases[i].first = await read(first.frames[i], cases[i].spec);
   }
   for (let i = 0; i < cases.length; i++) cases[i].link = await settledHash(first.frames[i]);
-  await screenshot(first.page, 'roundtrip-j-frames', { fullPage: true });
+  await screenshot(first.page, 'state-roundtrip-frames', { fullPage: true });
   // A fragment written back exactly as it was opened has been opened
   // already: only the others load again.
   const changed = cases.filter((c) => `embed.html${c.link}` !== c.src);
@@ -169,7 +169,7 @@ async function loadComponents() {
   );
   await widgetsSettled(page, count + SPECS.length);
   for (const s of SPECS) got.component[s.name].again = await read(page, s, `#again-${s.name}`);
-  await screenshot(page, 'roundtrip-j-components', { fullPage: true });
+  await screenshot(page, 'state-roundtrip-components', { fullPage: true });
   got.component.errors = errors;
   await page.close();
 }

@@ -1,4 +1,4 @@
-// The gaps of issue 5 closed by helper I: the gimbal and the 3D view alone
+// Widgets alone and their hosts' details: the gimbal and the 3D view alone
 // show the lecture's example and the gimbal has its own controls; the
 // converter's preset is the lecture's example; embed.html follows an edited
 // fragment and has "Copy link"; the snippets' comments and the BVH formula in
@@ -18,7 +18,7 @@ test('the gimbal alone shows the lecture example ZYX 72, 45, 60 with its own con
   expect(await page.textContent('.gimbal-status')).toMatch(/Intrinsic ZYX: outer ring Z θ1 = 72°/);
   expect(await page.getAttribute('.widget.gimbal', 'data-lock')).toBe('free');
   expect(await hash(page)).toBe('#widget=gimbal');
-  await screenshot(page, 'gaps-i-gimbal-alone-en', { fullPage: true });
+  await screenshot(page, 'widgets-alone-gimbal-alone-en', { fullPage: true });
 
   await page.getByRole('button', { name: 'Gimbal lock', exact: true }).click();
   expect(await page.getByLabel('Gimbal angle 2', { exact: true }).inputValue()).toBe('90');
@@ -61,7 +61,7 @@ test('the gimbal alone in Chinese, and bad euler= is named and the preset stays'
   expect(note).not.toMatch(/expected|found/);
   expect(await page.textContent('.gimbal-status')).toMatch(/^内旋 ZYX/);
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
-  await screenshot(page, 'gaps-i-gimbal-alone-zh', { fullPage: true });
+  await screenshot(page, 'widgets-alone-gimbal-alone-zh', { fullPage: true });
   const three = await site.open('embed.html#widget=gimbal&euler=ZYX:1,2');
   expect(await three.textContent('.link-note')).toMatch(/euler: the input: expected 3 angles, found 2: the list ends at column 8/);
   await three.close();
@@ -119,7 +119,7 @@ test('the converter opens on the lecture example, intrinsic ZYX (72°, 45°, 60�
   expect(await page.getByLabel('Euler sequence', { exact: true }).inputValue()).toBe('ZYX');
   expect(Number(await page.getByLabel('Angle', { exact: true }).inputValue())).toBeCloseTo(81.1131, 3);
   expect(await page.evaluate(() => window.rotlabWidgets.converter.getState())).toEqual([]);
-  await screenshot(page, 'gaps-i-converter-preset', { clip: { x: 0, y: 0, width: 1280, height: 900 } });
+  await screenshot(page, 'widgets-alone-converter-preset', { clip: { x: 0, y: 0, width: 1280, height: 900 } });
   expect(site.errors).toEqual([]);
   await page.close();
 });
@@ -141,7 +141,7 @@ test('embed.html follows an edited fragment, and Copy link copies the embed link
   await copy.getByRole('button', { name: 'Copy link', exact: true }).click();
   await copy.waitForFunction(() => document.querySelector('.copy-note').textContent !== '');
   expect(await copy.evaluate(() => navigator.clipboard.readText())).toBe(`${site.url}embed.html#widget=gimbal&euler=XYZ:10,20,30`);
-  await screenshot(copy, 'gaps-i-embed-copy-link', { fullPage: true });
+  await screenshot(copy, 'widgets-alone-embed-copy-link', { fullPage: true });
   await copy.context().clearPermissions();
   await copy.evaluate(() => {
     navigator.clipboard.writeText = () => Promise.reject(new Error('denied'));
@@ -188,7 +188,7 @@ test('quatcalc fields show sqrt(2)/2 whole at 400 px, alone and on the page', as
     const clipped = await page.$$eval('.tool-quatcalc input[type="text"]', (inputs) => inputs.filter((i) => i.scrollWidth > i.clientWidth).map((i) => [i.getAttribute('aria-label'), i.value]));
     expect(clipped).toEqual([]);
     await page.locator('.tool-quatcalc').scrollIntoViewIfNeeded();
-    await screenshot(page, `gaps-i-quatcalc-400${path.startsWith('#') ? '-page' : ''}`);
+    await screenshot(page, `widgets-alone-quatcalc-400${path.startsWith('#') ? '-page' : ''}`);
     await page.close();
   }
 });
