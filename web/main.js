@@ -5,12 +5,14 @@
 //
 // The link: the converter's keys unprefixed (#euler=ZYX:72,45,60&deg), every
 // other widget's keys prefixed with its name (&between.a=1,0,0), and the
-// page's settings (&lang=zh&order=xyzw). Read on load and on hashchange,
-// rewritten on every change.
+// page's settings (&lang=zh&order=xyzw), and the section a link of the
+// table of contents went to (#section=quatcalc&…, lib/toc.js). Read on load
+// and on hashchange, rewritten on every change.
 import { loadRotLab } from './rotlab.js';
 import { h, uniqueId } from './lib/dom.js';
 import { missing, registerZh, translator } from './lib/i18n.js';
 import { WIDGETS } from './lib/widgets.js';
+import { SECTION_KEY, mountToc, pageOrder } from './lib/toc.js';
 import {
   HOST_KEYS,
   ROTATION_KEYS,
@@ -48,6 +50,7 @@ registerZh({
   'The iframe tells the page its height; embed-resize.js, included once, applies it. The attributes of <rotlab-widget> are the same keys as the link: see':
     'iframe 会把自己的高度告诉所在的网页，只需引入一次 embed-resize.js 就会自动调整高度。<rotlab-widget> 的属性和链接中的键相同，详见',
   'every widget with its embed code': '所有组件及其嵌入代码',
+  'section: "{value}" is not a section of the page': 'section：“{value}” 不是本页的章节',
 });
 
 const CONVERTER = findWidget('converter') || WIDGETS[0];
@@ -56,7 +59,7 @@ const bar = document.getElementById('page-bar');
 
 // The page: its settings, the mounted widgets (handles of lib/host.js) and
 // the link last written.
-const page = { rl: null, lang: 'en', order: 'wxyz', handles: [], written: '', note: null, t: translator('en') };
+const page = { rl: null, lang: 'en', order: 'wxyz', handles: [], written: '', note: null, t: translator('en'), section: null, toc: null };
 
 function setupTheme() {
   const button = document.getElementById('theme');
@@ -107,18 +110,25 @@ function translateChrome(t) {
   document.getElementById('theme').setAttribute('aria-label', t('Switch light or dark'));
   document.getElementById('lang').value = t.lang;
   document.getElementById('order').value = page.order;
+  if (page.toc) page.toc.translate(t);
 }
 
 // A link's keys by widget: unprefixed ones are the converter's, "name.key"
-// another widget's (aliases work), lang and order the page's.
+// another widget's (aliases work), lang and order the page's, section= (or
+// a widget's name alone, #…&gimbal) the section to go to.
 function splitLink(hash) {
   const per = new Map(WIDGETS.map((w) => [w.name, new URLSearchParams()]));
   const host = new URLSearchParams();
   const unknown = [];
   let anchor = null;
+  let badSection = null;
   for (const [k, v] of pairsOf(hash)) {
     const dot = k.indexOf('.');
     if (HOST_KEYS.includes(k)) host.append(k, v);
+    else if (k === SECTION_KEY) {
+      if (findWidget(v)) anchor = findWidget(v).name;
+      else badSection = v;
+    }
     else if (v === '' && k !== CONVERTER.name && findWidget(k)) anchor = findWidget(k).name; // #gimbal: go to that section
     else if (dot < 0) per.get(CONVERTER.name).append(k, v);
     else {
@@ -127,12 +137,12 @@ function splitLink(hash) {
       else unknown.push(k);
     }
   }
-  return { host, per, unknown, anchor };
+  return { host, per, unknown, anchor, badSection };
 }
 
-// The link of the page as it is now.
-function currentLink() {
-  const pairs = [];
+// The link of the page as it is now, going to section `to`.
+function currentLink(to = page.section) {
+  const pairs = to ? [[SECTION_KEY, to]] : [];
   for (const handle of page.handles) {
     const prefix = handle.entry === CONVERTER ? '' : `${handle.entry.name}.`;
     for (const [k, v] of handle.state()) pairs.push([prefix + k, v]);
@@ -256,7 +266,7 @@ function render(states) {
   const common = { lang: page.lang, order: page.order, onState: linkChanged, onOrder: (order) => changeSettings({ order }) };
 
   let converter = null;
-  for (const entry of [CONVERTER, ...WIDGETS.filter((w) => w !== CONVERTER)]) {
+  for (const entry of pageOrder(WIDGETS)) {
     const s = section(entry, t);
     app.append(s.el);
     const isConverter = entry === CONVERTER;
@@ -318,7 +328,7 @@ function changeSettings({ lang = page.lang, order = page.order }) {
 // Opens the page as the link says; what the link had that nothing uses is
 // named under the header.
 function load(hash) {
-  const { host, per, unknown, anchor } = splitLink(hash);
+  const { host, per, unknown, anchor, badSection } = splitLink(hash);
   const browserLang = /^zh\b/i.test(navigator.language || '') ? 'zh' : 'en';
   const first = readHostSettings((k) => host.get(k), (s) => s, { lang: browserLang });
   const t = translator(first.lang);
@@ -328,10 +338,12 @@ function load(hash) {
   translateChrome(t);
   page.copy.textContent = t('Copy link');
   const ignored = [...settings.ignored, ...unknown.map((k) => t('{key} (no widget of that name)', { key: short(k) }))];
+  if (badSection !== null) ignored.push(t('section: "{value}" is not a section of the page', { value: short(badSection, 20) }));
   ignored.push(...render(per));
   page.note.textContent = ignored.length ? t('Ignored from the link: {list}.', { list: listText(ignored, t) }) : '';
+  page.section = anchor;
   writeLinkNow();
-  if (anchor) document.getElementById(anchor).scrollIntoView();
+  if (anchor) page.toc.goTo(anchor);
 }
 
 // For the browser tests and the console: the widgets' names, aliases, keys.
@@ -342,6 +354,11 @@ window.rotlabMissing = missing;
 async function main() {
   setupTheme();
   setupBar();
+  const onGo = (name) => {
+    page.section = name;
+    writeLinkNow();
+  };
+  page.toc = mountToc(document.getElementById('toc'), { entries: WIDGETS, onGo, hrefFor: currentLink });
   translateChrome(translator(page.lang));
   page.rl = await loadRotLab();
   document.getElementById('lang').addEventListener('change', (e) => changeSettings({ lang: e.target.value }));
