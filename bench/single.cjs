@@ -51,20 +51,20 @@ function cpuNs() {
 }
 
 // CPU time of this process (see docs/benchmarks.md, "Machine and noise"), ns per call.
-function timeOnce(run, count) {
+function timeOnce(loop, count) {
   const c0 = cpuNs();
   const t0 = process.hrtime.bigint();
-  run(count);
+  loop(count);
   const wall = Number(process.hrtime.bigint() - t0) / count;
   return { cpu: (cpuNs() - c0) / count, wall };
 }
 
 // The number of calls that takes about ms milliseconds (after a warm-up).
-function calibrate(run, ms) {
+function calibrate(loop, ms) {
   let count = 256;
   for (;;) {
     const t0 = process.hrtime.bigint();
-    run(count);
+    loop(count);
     const el = Number(process.hrtime.bigint() - t0) / 1e6;
     if (el >= ms / 4 || count > 1e8) return Math.max(256, Math.round((count * ms) / Math.max(el, 1e-3)));
     count *= 4;

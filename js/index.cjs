@@ -16,7 +16,7 @@ function loadRotLab() {
       // path (which fails in Emscripten 3.1.6).
       wasmBinary = fs.readFileSync(file.replace(/\.js$/, '.wasm'));
     } catch (e) {
-      return Promise.reject(new Error(`rotlab: the wasm module is not built (${file}); run npm run build`));
+      return Promise.reject(new Error(`rotlab: the wasm module is not built (${file}); run npm run build`, { cause: e }));
     }
     loading = createRotLabCore({ wasmBinary }).then(makeApi);
     loading.catch(() => {

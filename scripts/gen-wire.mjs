@@ -483,7 +483,9 @@ for (const [file, text] of Object.entries(outputs)) {
   let old = null;
   try {
     old = readFileSync(full, 'utf8');
-  } catch {}
+  } catch {
+    // not written yet
+  }
   if (old === text) continue;
   if (check) {
     console.error(`gen-wire: ${file} is out of date; run npm run gen`);

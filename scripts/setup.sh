@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make libgtest-dev libglm-dev emscripten clang libclang-rt-14-dev)
+packages=(cmake g++ make libgtest-dev libglm-dev emscripten clang libclang-rt-14-dev clang-format)
 for extra in "$@"; do
   if [[ $extra == browser ]]; then packages+=(chromium python3-scipy libeigen3-dev fonts-wqy-zenhei); else packages+=("$extra"); fi
 done

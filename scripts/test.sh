@@ -5,6 +5,8 @@ cd "$(dirname "$0")/.."
 echo "== generated wire files up to date (wire/ -> scripts/gen-wire.mjs)"
 node scripts/gen-wire.mjs --check
 bash scripts/setup.sh browser
+echo "== lint and format (ESLint, Prettier, clang-format; npm run format fixes the formatting)"
+bash scripts/lint.sh
 echo "== native build and GoogleTest (ctest)"
 bash scripts/build.sh native
 ctest --test-dir build/native --output-on-failure -j"$(nproc)"

@@ -46,7 +46,7 @@ let current = null; // the mounted widget of the fragment shown
 
 // "Copy link": the embed link itself, which reopens exactly what is shown.
 // Where the clipboard is denied, the link is shown selected, to copy by hand.
-function copyLink(t) {
+function copyLink() {
   const note = h('span', { class: 'copy-note', role: 'status' });
   const text = h('input', { type: 'text', class: 'copy-text', readonly: true, hidden: true, 'aria-label': t('The link to this widget') });
   const button = h('button', { type: 'button', class: 'copy-link', text: t('Copy link') });
@@ -95,7 +95,7 @@ async function open(hash) {
 
   const note = h('p', { class: 'link-note', role: 'status' });
   const holder = h('div', { class: 'embed-widget' });
-  app.append(holder, copyLink(t), note);
+  app.append(holder, copyLink(), note);
   let handle = null;
   let order = settings.order;
 

@@ -78,10 +78,10 @@ function defineElement() {
       this._queued = true;
       queueMicrotask(() => {
         this._queued = false;
-        const why = this._why;
+        const reasons = this._why;
         this._why = new Set();
         import('./component.js')
-          .then((m) => m.update(this, why))
+          .then((m) => m.update(this, reasons))
           .catch((e) => {
             const root = this.shadowRoot || this.attachShadow({ mode: 'open' });
             const p = document.createElement('p');

@@ -19,14 +19,14 @@ const OPEN_AT = {
 };
 
 function placed(en, zh) {
-  const cases = (text, lang) => {
+  const both = (text, lang) => {
     const put = (which) => text.replaceAll('{at}', AT[lang][which]).replaceAll('{openAt}', OPEN_AT[lang][which]);
     return [
       [(p) => Boolean(p.multiline), put('many')],
       [null, put('one')],
     ];
   };
-  return { en: cases(en, 'en'), zh: cases(zh, 'zh') };
+  return { en: both(en, 'en'), zh: both(zh, 'zh') };
 }
 
 // Sentences that differ by their params: [when, en, zh] (when null: the

@@ -6,6 +6,8 @@
 // They are mounted by a bare host (harness.js, bundled into a copy of the
 // built site by harness-site.cjs), so the contract is tested apart from the page's and the
 // embed page's hosts; the embed page is tested too, at the end.
+const { loadRotLab } = require('../..');
+const messages = require('../../js/messages/index.cjs');
 const { harnessSite, closePage } = require('./harness-site.cjs');
 const { installTrap, openHtml, coursePage, widgetsSettled } = require('./hosts.cjs');
 
@@ -143,6 +145,23 @@ describe('interpolation: from, to, t, arc, seq, example', () => {
     expect(await getState()).toEqual(state);
     expect([await endSummary(0), await endSummary(1)]).toEqual(summaries);
     expect(await ignored()).toEqual([]);
+  });
+
+  // showT once hid the translator t under the number t, so this message came
+  // out in English on a Chinese page.
+  test.each(['en', 'zh'])('when the core refuses the matrices at t, the status says why in %s', async (lang) => {
+    const rl = await loadRotLab();
+    let refusal;
+    try {
+      rl.interpolate('slerp', { w: 0, x: 0, y: 0, z: 0 }, { w: 1, x: 0, y: 0, z: 0 }, 0.5);
+    } catch (e) {
+      refusal = e;
+    }
+    expect(refusal.code).toBe('ZERO_QUATERNION');
+    await open(`widget=interpolation&lang=${lang}&fault=interpolate`);
+    const status = await page.locator('.interp-status').innerText();
+    expect(status).toBe(messages.render(refusal.code, refusal.params, lang, { withFunction: false }));
+    expect(await missing()).toEqual([]);
   });
 });
 

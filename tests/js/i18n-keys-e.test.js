@@ -22,9 +22,9 @@ describe.each(FILES)('%s', (file) => {
     expect(keys.length).toBeGreaterThan(0);
     for (const key of keys) {
       missing.clear();
-      const text = zh(key);
+      const chinese = zh(key);
       expect([key, [...missing]]).toEqual([key, []]);
-      expect([key, placeholders(text)]).toEqual([key, placeholders(key)]);
+      expect([key, placeholders(chinese)]).toEqual([key, placeholders(key)]);
     }
   });
 });

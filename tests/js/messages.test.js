@@ -361,7 +361,7 @@ function collect() {
     try {
       fn();
     } catch (e) {
-      if (!(e instanceof Error)) throw new Error(`${how} threw ${String(e)}, not an Error`);
+      if (!(e instanceof Error)) throw new Error(`${how} threw ${String(e)}, not an Error`, { cause: e });
       if (typeof e.code === 'string') out.push([how, { code: e.code, params: e.params, message: e.message }]);
       else errorsWithoutCode.push(`${how}: ${e.message}`);
     }

@@ -186,8 +186,8 @@ export function mountConverter(root, rl, opts = {}) {
   root.append(el);
 
   const read = (fields, parse) => readFields(fields, parse, t);
-  const number = (t) => rl.parseNumber(t);
-  const angleOf = (t) => rl.parseAngle(t, unit());
+  const number = (text) => rl.parseNumber(text);
+  const angleOf = (text) => rl.parseAngle(text, unit());
 
   const inputs = {
     matrix: () => {
@@ -200,8 +200,8 @@ export function mountConverter(root, rl, opts = {}) {
     },
     axisAngle: () => {
       const a = read(axis, number);
-      const t = read([angle], angleOf);
-      return a && t && { axisAngle: { axis: a, angle: t[0] } };
+      const theta = read([angle], angleOf);
+      return a && theta && { axisAngle: { axis: a, angle: theta[0] } };
     },
     rotvec: () => {
       const v = read(rotvec, angleOf);
@@ -430,9 +430,9 @@ export function mountConverter(root, rl, opts = {}) {
   setEuler('ZYX', [72, 45, 60].map((d) => rl.parseAngle(String(d), 'deg')));
   let ignored = [];
   if (opts.state) {
-    const read = readState(opts.state, rl, opts.order, t);
-    ignored = read.ignored;
-    applyLink(read.link);
+    const fromLink = readState(opts.state, rl, opts.order, t);
+    ignored = fromLink.ignored;
+    applyLink(fromLink.link);
   }
   mounted = true;
   return {

@@ -194,14 +194,14 @@ export function mountGimbal(root, rl, opts = {}) {
     const lock = lockWarning(a);
     if (state === 'locked') {
       const sum = !lock || lock.params.sum;
-      const rings = { outer, middle, inner, tolerance: lock ? lock.params.tolerance.toExponential(0) : '' };
+      const placed = { outer, middle, inner, tolerance: lock ? lock.params.tolerance.toExponential(0) : '' };
       if (lock && !lock.params.exact)
         return sum
-          ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', rings)
-          : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', rings);
+          ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', placed)
+          : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', placed);
       return sum
-        ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings)
-        : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings);
+        ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', placed)
+        : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', placed);
     }
     return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', {
       outer,
@@ -227,11 +227,11 @@ export function mountGimbal(root, rl, opts = {}) {
     lockNote.hidden = state === 'free';
     lockNote.textContent = state === 'free' ? '' : describeLock(state, angles, a);
     const [outer, middle, inner] = plan.map((ring) => `${ring.axis} θ${ring.index + 1} = ${degrees(angles[ring.index])}`);
-    const rings = { seq, outer, middle, inner };
+    const named = { seq, outer, middle, inner };
     status.textContent =
       seq === seq.toUpperCase()
-        ? t('Intrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.', rings)
-        : t('Extrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.', rings);
+        ? t('Intrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.', named)
+        : t('Extrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.', named);
     stage.render();
   }
 
@@ -285,7 +285,7 @@ function ownControls(el, rl, opts, t, draw) {
   const kind = h('select', { 'aria-label': t('Gimbal intrinsic or extrinsic') }, [h('option', { value: 'intrinsic', text: t('Intrinsic') }), h('option', { value: 'extrinsic', text: t('Extrinsic') })]);
   const fields = [1, 2, 3].map((n, i) => field(t('Gimbal angle {n}', { n }), { value: (start ? start.texts : presetTexts())[i], size: 7 }));
   const unitLabels = fields.map(() => h('span', { class: 'gimbal-unit', text: state.degrees ? '°' : 'rad' }));
-  const degrees = h('input', { type: 'checkbox', checked: state.degrees, 'aria-label': t('Gimbal angles in degrees') });
+  const degreesBox = h('input', { type: 'checkbox', checked: state.degrees, 'aria-label': t('Gimbal angles in degrees') });
   const lockButton = h('button', { type: 'button', class: 'gimbal-lock-button', title: t('Set the middle angle to where the outer and inner axes line up'), text: t('Gimbal lock') });
   const controls = h(
     'div',
@@ -293,7 +293,7 @@ function ownControls(el, rl, opts, t, draw) {
     h('label', { class: 'gimbal-setting' }, h('span', { text: t('Sequence') }), seqSelect),
     kind,
     h('span', { class: 'gimbal-angles' }, fields.map((f, i) => h('label', { class: 'gimbal-angle' }, h('span', { class: 'comp', text: `θ${i + 1}` }), f.el, unitLabels[i]))),
-    h('label', { class: 'gimbal-setting' }, degrees, h('span', { text: t('Degrees') })),
+    h('label', { class: 'gimbal-setting' }, degreesBox, h('span', { text: t('Degrees') })),
     lockButton,
   );
   el.prepend(controls);
@@ -346,15 +346,15 @@ function ownControls(el, rl, opts, t, draw) {
   for (const f of fields) f.input.addEventListener('input', update);
   seqSelect.addEventListener('change', update);
   kind.addEventListener('change', update);
-  degrees.addEventListener('change', () => {
-    let angles = null;
+  degreesBox.addEventListener('change', () => {
+    let angles;
     try {
       angles = fields.map((f) => rl.parseAngle(f.value, unit()));
     } catch {
-      degrees.checked = state.degrees; // a field says what is wrong; fix it first
+      degreesBox.checked = state.degrees; // a field says what is wrong; fix it first
       return;
     }
-    state.degrees = degrees.checked;
+    state.degrees = degreesBox.checked;
     unitLabels.forEach((l) => (l.textContent = state.degrees ? '°' : 'rad'));
     angles.forEach((x, i) => (fields[i].value = fmt(state.degrees ? x * RAD_TO_DEG : x, state.degrees ? 4 : 6)));
     update();

@@ -617,10 +617,10 @@ export function mountInterpolation(root, rl, opts = {}) {
 
   // The matrices at the current t, on the arc chosen (interpolate's arc
   // option: the quaternion methods and rotvec-offset turn the long way).
-  function matricesAt(t) {
+  function matricesAt(at) {
     const arc = { arc: state.longerArc ? 'longer' : 'shorter' };
     return METHODS.map((m, i) => {
-      const r = rl.interpolate(m.id, state.q0, state.q1, t, state.seq, arc);
+      const r = rl.interpolate(m.id, state.q0, state.q1, at, state.seq, arc);
       return i === MATRIX_LERP ? { ...r, ...rl.checkMatrix(r.matrix) } : r;
     });
   }
@@ -822,10 +822,10 @@ export function mountInterpolation(root, rl, opts = {}) {
     // one short step rather than a jump.
     const dt = state.last === null ? 0 : Math.min(100, Math.max(0, time - state.last));
     state.last = time;
-    let t = state.t + (state.direction * state.speed * dt) / SWEEP_MS;
-    if (t >= 1) [t, state.direction] = [1, -1];
-    if (t <= 0) [t, state.direction] = [0, 1];
-    state.t = t;
+    let at = state.t + (state.direction * state.speed * dt) / SWEEP_MS;
+    if (at >= 1) [at, state.direction] = [1, -1];
+    if (at <= 0) [at, state.direction] = [0, 1];
+    state.t = at;
     showT();
     state.rafId = requestAnimationFrame(tick);
   }

@@ -58,8 +58,8 @@ export function mountRotvecInterp(root, rl, opts = {}) {
   // other text the core reads (lib/permalink.js readRotation, three bare
   // components too) as its rotation vector from the core.
   const readEnd = (text) => {
-    const { input, text: read } = readRotationAs('rotvec', text, rl, { degrees: startDegrees, order });
-    const parts = input.rotvec && typedEntries(read, ['rotvec'], 3);
+    const { input, text: typed } = readRotationAs('rotvec', text, rl, { degrees: startDegrees, order });
+    const parts = input.rotvec && typedEntries(typed, ['rotvec'], 3);
     return parts || rl.analyze(input).rotvec.map(toDisplay);
   };
   const readT = (text) => {

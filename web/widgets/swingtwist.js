@@ -126,7 +126,7 @@ export function mountSwingTwist(root, rl, opts = {}) {
     const ue = unit(e);
     const qd = rl.rotateVector(qn, ud);
     const se = rl.rotateVector(s.swing, ue);
-    const arc = (axis, angle, from, r) => Array.from({ length: 25 }, (_, i) => rl.rodrigues(axis, (angle * i) / 24, from).map((x) => x * r));
+    const arc = (about, angle, from, r) => Array.from({ length: 25 }, (_, i) => rl.rodrigues(about, (angle * i) / 24, from).map((x) => x * r));
     const items = [
       { kind: 'arrow', to: ud, cls: 'g', label: 'd' },
       { kind: 'arrow', to: qd, cls: 'i', label: 'q d' },
