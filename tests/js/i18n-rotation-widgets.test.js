@@ -5,7 +5,7 @@
 // esbuild into CommonJS and loaded, so the entries are the ones they register.
 const { read, loadPage, literals, literalsAfter, placeholders } = require('./i18n-check.cjs');
 
-const FILES = ['web/widgets/converter.js', 'web/widgets/viewer.js', 'web/widgets/gimbal.js', 'web/widgets/interpolation.js', 'web/lib/scene.js'];
+const FILES = ['web/widgets/converter.js', 'web/widgets/viewer.js', 'web/widgets/gimbal.js', 'web/widgets/interpolation.js', 'web/kit/stage.js'];
 const NAMES = ['converter', 'view3d', 'gimbal', 'interpolation'];
 
 const api = loadPage([], "export { WIDGETS } from './web/lib/widgets.js';");

@@ -8,7 +8,7 @@
 
 const { read, loadPage, literals, entryTexts } = require('./i18n-check.cjs');
 
-const FILES = ['web/widgets/between.js', 'web/widgets/rodrigues.js', 'web/widgets/quatcalc.js', 'web/widgets/transform.js', 'web/lib/toolstate.js', 'web/lib/settings.js'];
+const FILES = ['web/widgets/between/view.js', 'web/widgets/rodrigues/view.js', 'web/widgets/rodrigues/plane.js', 'web/widgets/quatcalc.js', 'web/widgets/transform.js', 'web/kit/state.js'];
 const NAMES = ['between', 'rodrigues', 'quatcalc', 'transform'];
 
 const load = () => loadPage(FILES);

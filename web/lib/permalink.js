@@ -8,7 +8,8 @@
 
 import { errorText } from './dom.js';
 import { registerZh } from './i18n.js';
-import { splitList } from './settings.js';
+import { settingText as num } from '../kit/format.js';
+import { splitList } from '../kit/list.js';
 
 registerZh({
   '{key}: only one rotation per link': '{key}：一个链接只能有一个旋转',
@@ -62,7 +63,6 @@ export function ignoredText({ key, why, error }, t) {
   return t('{key}: {why}', { key, why: errorText(error, t) });
 }
 
-const num = (x) => String(Number(x.toPrecision(12)));
 
 // The fragment for the converter's current state.
 export function writeLink({ seq, angles, matrix, degrees, order }) {

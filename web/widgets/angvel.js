@@ -3,10 +3,16 @@
 // in the object's own axes (q1 = q0 exp(ω_b dt / 2), ω_b = R0ᵀ ω). Every
 // number comes from the core (rl.playground.angularVelocity, rl.quatMultiply,
 // rl.rotateVector); the page prints and sketches them.
-import { RAD_TO_DEG, errorText, field, fmt, fmtVec, h, readFields } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { card, groupLabel, note, outputs, pair, results, widgetLayout as lectureWidget } from '../kit/cards.js';
+import { WXYZ } from '../kit/constants.js';
+import { redrawOnToggle, unitToggle } from '../kit/controls.js';
+import { onEdit, quatRow, readTextFields as readFields, textField as field, textQuatFields as quatFields } from '../kit/fields.js';
+import { formatAngle as angleText, formatNumber as fmt, formatQuat as quatText, formatVector as fmtVec, RAD_TO_DEG } from '../kit/format.js';
+import { ownError } from '../kit/list.js';
+import { sketch, sketchCard } from '../kit/sketch.js';
+import { quatSetting, rotvecText, widgetState as setup } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
-import { angleText, card, groupLabel, lectureWidget, note, onEdit, outputs, pair, quatFields, quatRow, quatSetting, quatText, redrawOnToggle, results, rotvecText, setup, sketch, sketchCard, unitToggle } from '../lib/lecture.js';
-import { WXYZ, ownError } from '../lib/settings.js';
 
 registerZh({
   'Angular velocity from two orientations': '由两个朝向求角速度',

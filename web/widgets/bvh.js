@@ -3,7 +3,9 @@
 // the text, the core builds and analyses the rotation), and on the full page
 // it can be sent to the converter.
 import { BvhError, jointRotation } from '../lib/bvh.js';
-import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
 import { degreesText } from '../lib/codegen.js';
 import { combination, lockWarning } from '../lib/gimballock.js';
 import { registerZh, translator } from '../lib/i18n.js';

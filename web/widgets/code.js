@@ -3,7 +3,8 @@
 // snippet. It follows the converter (show(analysis)); the Euler angles for
 // another sequence come from the core (rl.analyze), never from this module.
 import { LIBRARIES, snippets } from '../lib/codegen.js';
-import { fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { h } from '../lib/dom.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
 import { registerZh, translator } from '../lib/i18n.js';
 
 const AXES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];

@@ -5,13 +5,15 @@
 // Its state is the page's rotation (lib/permalink.js readLink/writeLink):
 // euler, quat, matrix, rotvec, axis + angle, deg | rad. The quaternion order
 // is the host's setting (opts.order, opts.onOrder).
-import { errorText, field, fmt, h, RAD_TO_DEG, readFields, uniqueId } from '../lib/dom.js';
+import { errorText, h, uniqueId } from '../lib/dom.js';
+import { SEQUENCES } from '../kit/constants.js';
+import { readTextFields as readFields, textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { translateWarning } from '../lib/messages.js';
 import { ignoredText, readLink, writeLink } from '../lib/permalink.js';
 import { pasteField } from './paste-rotation.js';
 
-export const SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 // The link keys of the page's one rotation (the WIDGETS entry's keys).
 const KEYS = ['euler', 'quat', 'matrix', 'rotvec', 'axis', 'angle', 'deg', 'rad'];
 const FORM_KEYS = ['euler', 'quat', 'matrix', 'rotvec', 'axis'];

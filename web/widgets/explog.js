@@ -5,10 +5,15 @@
 // two-valued: r and −r are the same half turn. Every exp and log comes from
 // the core (rl.playground.so3Exp, so3Log, quatExp, quatLog); the page lays
 // out [r]×, halves r and prints.
-import { componentRow, errorText, fmt, fmtVec, h, readFields } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { card, matBlock, note, outputs, pair, results, widgetLayout as lectureWidget } from '../kit/cards.js';
+import { XYZ } from '../kit/constants.js';
+import { retypeOnToggle, unitToggle } from '../kit/controls.js';
+import { componentRow, onEdit, readTextFields as readFields, textVectorFields as vectorFields } from '../kit/fields.js';
+import { formatAngle as angleText, formatAngles as angleVecText, formatNumber as fmt, formatQuat as quatText, formatVector as fmtVec } from '../kit/format.js';
+import { joinList } from '../kit/list.js';
+import { vectorSetting, widgetState as setup } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
-import { angleText, angleVecText, card, lectureWidget, matBlock, note, onEdit, outputs, pair, quatText, results, retypeOnToggle, setup, unitToggle, vectorFields, vectorSetting } from '../lib/lecture.js';
-import { XYZ, joinList } from '../lib/settings.js';
 
 registerZh({
   'Exp and log maps': '指数映射与对数映射',

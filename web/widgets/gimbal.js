@@ -15,12 +15,14 @@
 // <rotlab-widget name="gimbal">) it has its own sequence and angles, the
 // lecture's example as preset, state keys euler=ZYX:72,45,60 and deg/rad.
 import * as THREE from 'three';
-import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
+import { readSettings } from '../kit/state.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { lockWarning } from '../lib/gimballock.js';
 import { readRotation, typedEntries } from '../lib/permalink.js';
-import { readSettings } from '../lib/settings.js';
-import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
+import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../kit/stage.js';
 
 const RADII = [1.2, 1.0, 0.8];
 const TUBE = 0.03;
@@ -140,7 +142,7 @@ export function mountGimbal(root, rl, opts = {}) {
     stage.scene.add(f);
     return f;
   });
-  const object = airplane(rl, objectMaterials);
+  const object = airplane(objectMaterials);
   object.scale.setScalar(0.6);
   frames[2].add(object);
   const tags = RADII.map(() => label('', 'ring'));

@@ -9,12 +9,9 @@
 // notation, or three Euler angles in the Euler-lerp sequence), t, arc
 // (shorter | longer), seq (the Euler-lerp sequence) and example (a preset).
 import {
-  BoxGeometry,
   BufferGeometry,
-  ConeGeometry,
   DirectionalLight,
   DoubleSide,
-  EdgesGeometry,
   EllipseCurve,
   Float32BufferAttribute,
   Group,
@@ -22,7 +19,6 @@ import {
   Line,
   LineBasicMaterial,
   LineLoop,
-  LineSegments,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -33,11 +29,14 @@ import {
   SphereGeometry,
   WebGLRenderer,
 } from 'three';
-import { errorText, field, fmt, h, RAD_TO_DEG, uniqueId } from '../lib/dom.js';
+import { errorText, h, uniqueId } from '../lib/dom.js';
+import { textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { readRotationAs, writeRotation } from '../lib/permalink.js';
-import { linePlot, paddedRange } from '../lib/plot.js';
-import { SEQUENCES } from './converter.js';
+import { linePlot, paddedRange } from '../kit/plot.js';
+import { airplane as kitAirplane } from '../kit/stage.js';
+import { SEQUENCES } from '../kit/constants.js';
 
 // 241 samples: steps of 1/240 in t, fine enough that the plots and the
 // sphere paths look smooth and an animation frame rarely skips a sample.
@@ -253,24 +252,13 @@ function worldAxes(mats, length) {
   return g;
 }
 
-// The object: nose along +x (tip exactly at [1, 0, 0], the traced point),
-// wings along y with the +y one coloured, a fin up +z. Edges are drawn too,
-// so a matrix that flattens the object still shows it as lines.
+// The page's airplane (kit/stage.js) with its nose tip exactly at [1, 0, 0],
+// the traced point; its +y wing in the y colour, and its edges drawn, so a
+// matrix that flattens it still shows it as lines. Its matrix is set per
+// cell (setMatrix).
 function airplane(mats) {
-  const g = new Group();
+  const g = kitAirplane({ body: mats.body, nose: mats.nose, wing: mats.body, leftWing: mats.wingY, tail: mats.body, fin: mats.fin, edges: mats.edge }, { noseTip: 1 });
   g.matrixAutoUpdate = false;
-  const part = (geometry, material, [x, y, z]) => {
-    for (const obj of [new Mesh(geometry, material), new LineSegments(new EdgesGeometry(geometry), mats.edge)]) {
-      obj.position.set(x, y, z);
-      obj.frustumCulled = false;
-      g.add(obj);
-    }
-  };
-  part(new BoxGeometry(1.3, 0.2, 0.2), mats.body, [-0.05, 0, 0]);
-  part(new ConeGeometry(0.14, 0.4, 8).rotateZ(-Math.PI / 2), mats.nose, [0.8, 0, 0]);
-  part(new BoxGeometry(0.4, 0.75, 0.04), mats.wingY, [0.05, 0.475, 0]);
-  part(new BoxGeometry(0.4, 0.75, 0.04), mats.body, [0.05, -0.475, 0]);
-  part(new BoxGeometry(0.3, 0.04, 0.38), mats.fin, [-0.55, 0, 0.29]);
   return g;
 }
 

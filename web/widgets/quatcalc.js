@@ -2,14 +2,16 @@
 // and norm are, and what a product means as rotations (q2 q1: q1 first, then
 // q2). Every number comes from the core; the page only compares what it
 // prints.
-// Settings (lib/toolstate.js): q1, q2 (quaternions), v (a vector), rad.
-import { RAD_TO_DEG, componentRow, errorText, field, fmt, fmtVec, h, readFields } from '../lib/dom.js';
+// Settings (kit/state.js): q1, q2 (quaternions), v (a vector), rad.
+import { errorText, h } from '../lib/dom.js';
+import { WXYZ, XYZ } from '../kit/constants.js';
+import { componentRow, readTextFields as readFields, textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, formatVector as fmtVec, RAD_TO_DEG } from '../kit/format.js';
+import { joinList as writeVector } from '../kit/list.js';
+import { readQuat, readVector, widgetState as settings, writeQuat } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
 import { translateWarning } from '../lib/messages.js';
-import { XYZ, joinList as writeVector } from '../lib/settings.js';
-import { readQuat, readVector, settings, writeQuat } from '../lib/toolstate.js';
 
-const WXYZ = ['w', 'x', 'y', 'z'];
 const HALF = 'sqrt(2)/2';
 const PRESET = { q1: { w: HALF, x: HALF, y: '0', z: '0' }, q2: { w: HALF, x: '0', y: HALF, z: '0' }, v: ['0', '1', '0'] };
 

@@ -5,11 +5,17 @@
 // shorter arc at a constant rate. Every number comes from the core
 // (rl.playground.rotvecLerp at t, rl.playground.rotvecPaths for the whole
 // path); the page prints and draws them.
-import { RAD_TO_DEG, componentRow, errorText, fmt, h, readFields } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { card, groupLabel, note, outputs, pair, results, widgetLayout as lectureWidget } from '../kit/cards.js';
+import { XYZ } from '../kit/constants.js';
+import { retypeOnToggle, unitToggle } from '../kit/controls.js';
+import { componentRow, onEdit, readTextFields as readFields, textVectorFields as vectorFields } from '../kit/fields.js';
+import { formatAngle as angleText, formatAngles as angleVecText, formatNumber as fmt, RAD_TO_DEG, rotationText, settingText as num } from '../kit/format.js';
+import { joinList, ownError } from '../kit/list.js';
+import { sketch, sketchCard } from '../kit/sketch.js';
+import { widgetState as setup } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
 import { readRotationAs, typedEntries } from '../lib/permalink.js';
-import { angleText, angleVecText, card, groupLabel, lectureWidget, note, num, onEdit, outputs, pair, results, retypeOnToggle, rotationText, setup, sketch, sketchCard, unitToggle, vectorFields } from '../lib/lecture.js';
-import { XYZ, joinList, ownError } from '../lib/settings.js';
 
 registerZh({
   'Interpolating rotation vectors': '旋转向量的插值',

@@ -4,10 +4,16 @@
 // bone points). Singular when the swing is a half turn: then every twist
 // fits. Every number comes from the core (rl.playground.swingTwist,
 // rl.quatMultiply, rl.rotateVector); the page prints and sketches them.
-import { componentRow, errorText, fmt, h, readFields } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { card, groupLabel, note, outputs, pair, results, widgetLayout as lectureWidget } from '../kit/cards.js';
+import { WXYZ, XYZ } from '../kit/constants.js';
+import { redrawOnToggle, unitToggle } from '../kit/controls.js';
+import { componentRow, onEdit, quatRow, readTextFields as readFields, textQuatFields as quatFields, textVectorFields as vectorFields } from '../kit/fields.js';
+import { formatAngle as angleText, formatNumber as fmt, formatQuat as quatText, rotationText } from '../kit/format.js';
+import { joinList } from '../kit/list.js';
+import { sketch, sketchCard } from '../kit/sketch.js';
+import { quatSetting, rotvecText, vectorSetting, widgetState as setup } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
-import { angleText, card, groupLabel, lectureWidget, note, onEdit, outputs, pair, quatFields, quatRow, quatSetting, quatText, redrawOnToggle, results, rotationText, rotvecText, setup, sketch, sketchCard, unitToggle, vectorFields, vectorSetting } from '../lib/lecture.js';
-import { WXYZ, XYZ, joinList } from '../lib/settings.js';
 
 registerZh({
   'Swing–twist decomposition': '摆动–扭转分解',

@@ -2,16 +2,18 @@
 // and a translation t, and one point written in both frames. Typing either
 // form of the point updates the other, p_w = R p_o + t one way and
 // p_o = Rᵀ (p_w − t) the other; every number comes from the core.
-// Settings (lib/toolstate.js): rotation (a quaternion, or any rotation
+// Settings (kit/state.js): rotation (a quaternion, or any rotation
 // readRotation reads), translation, and the point typed: point (object
 // coordinates) or world (world coordinates).
-import { componentRow, errorText, field, fmt, fmtVec, h, readFields } from '../lib/dom.js';
+import { errorText, h } from '../lib/dom.js';
+import { WXYZ, XYZ } from '../kit/constants.js';
+import { componentRow, readTextFields as readFields, textField as field } from '../kit/fields.js';
+import { formatNumber as fmt, formatVector as fmtVec } from '../kit/format.js';
+import { joinList as writeVector } from '../kit/list.js';
+import { readQuat, readVector, widgetState as settings, writeQuat } from '../kit/state.js';
 import { registerZh } from '../lib/i18n.js';
 import { translateWarning } from '../lib/messages.js';
-import { XYZ, joinList as writeVector } from '../lib/settings.js';
-import { readQuat, readVector, settings, writeQuat } from '../lib/toolstate.js';
 
-const WXYZ = ['w', 'x', 'y', 'z'];
 const HALF = 'sqrt(2)/2';
 const PRESET = { rotation: { w: HALF, x: '0', y: '0', z: HALF }, translation: ['1', '2', '0'], point: ['1', '0', '0'] };
 

@@ -3,9 +3,10 @@
 // an arc for the angle. The orientation is the core's matrix as it is; the
 // arrow and the arc are turned by matrices the core computes.
 import * as THREE from 'three';
-import { fmt, h, RAD_TO_DEG } from '../lib/dom.js';
+import { h } from '../lib/dom.js';
+import { formatNumber as fmt, RAD_TO_DEG } from '../kit/format.js';
 import { registerZh, translator } from '../lib/i18n.js';
-import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../lib/scene.js';
+import { airplane, airplaneMaterials, arrow, axes, createStage, label, setOrientation, turning } from '../kit/stage.js';
 
 const ARC_RADIUS = 0.5;
 const ARC_HEIGHT = 0.9; // along the axis, clear of the airplane
@@ -63,7 +64,7 @@ export function mountViewer(root, rl, opts = {}) {
 
   // The object and its body axes share one orientation: the core's matrix.
   const body = new THREE.Group();
-  body.add(airplane(rl, airplaneColors), axes(rl, bodyMaterials, { length: 1.0, radius: 0.016, names: ['x′', 'y′', 'z′'], className: 'body' }));
+  body.add(airplane(airplaneColors), axes(rl, bodyMaterials, { length: 1.0, radius: 0.016, names: ['x′', 'y′', 'z′'], className: 'body' }));
   stage.scene.add(body);
 
   // The rotation axis, built along +z and turned by the core onto the axis.

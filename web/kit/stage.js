@@ -1,14 +1,15 @@
-// three.js helpers shared by the 3D widgets: a stage (renderer, camera, orbit
-// controls, labels) that draws on demand, and the parts every view shows (an
-// asymmetric object, axes, arrows). three.js only draws here: every rotation
+// The 3D stage of the widgets that draw 3D (only they load this module, and
+// three.js with it): a stage (renderer, camera, orbit controls, labels) that
+// draws on demand, and the parts every view shows (the airplane, axes,
+// arrows). three.js only draws here: every rotation
 // is a row-major matrix from the core, put into an object's matrix as it is,
 // and every part that must point somewhere is turned by a matrix the core
 // computed (rl.rotationBetween, then rl.matrixFromQuat).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { h } from './dom.js';
-import { registerZh, translator } from './i18n.js';
+import { h } from '../lib/dom.js';
+import { registerZh, translator } from '../lib/i18n.js';
 
 registerZh({ 'Reset view': '重置视角', 'This view needs WebGL, which this browser does not provide.': '这个视图需要 WebGL，但此浏览器不支持。' });
 
@@ -69,22 +70,41 @@ export function axes(rl, materials, { length = 1, radius = 0.01, head = 0.1, hea
   return group;
 }
 
-// The object the rotation turns: a small airplane, nose along +x, left wing
-// along +y, fin up along +z, so that every orientation reads at a glance.
-// Boxes are axis-aligned; only the nose cone is turned (by the core) to +x.
-export function airplane(rl, materials) {
+// The object a rotation turns, the one airplane of the page: nose along +x
+// (its tip at noseTip on the x axis: the point the interpolation traces),
+// wings along y (the left one, +y, in materials.leftWing when given), a fin
+// up along +z, so that every orientation reads at a glance. materials: body,
+// nose, wing, fin, and optional leftWing, tail (the tailplane; else wing)
+// and edges (a line material: the edges are drawn too, so that a matrix
+// that flattens the airplane, as matrix lerp does, still shows it).
+export function airplane(materials, { noseTip = 0.8 } = {}) {
   const group = new THREE.Group();
-  const box = (sx, sy, sz, x, y, z, material) => new THREE.Mesh(new THREE.BoxGeometry(sx, sy, sz).translate(x, y, z), material);
-  const nose = new THREE.ConeGeometry(0.09, 0.3, 20).translate(0, 0.15, 0).applyMatrix4(turning(rl, UP, [1, 0, 0])).translate(0.5, 0, 0);
-  group.add(
-    box(1.0, 0.16, 0.16, 0, 0, 0, materials.body),
-    new THREE.Mesh(nose, materials.nose),
-    box(0.34, 1.3, 0.035, 0.06, 0, 0, materials.wing),
-    box(0.16, 0.5, 0.03, -0.42, 0, 0, materials.wing),
-    box(0.22, 0.03, 0.34, -0.4, 0, 0.24, materials.fin),
-  );
+  const k = noseTip / 0.8; // the parts below are sized for a tip at 0.8
+  const m = { leftWing: materials.wing, tail: materials.wing, ...materials };
+  for (const [geometry, material] of [
+    [box(1.0, 0.16, 0.16, 0, 0, 0), m.body],
+    [noseCone(), m.nose],
+    [box(0.34, 0.65, 0.035, 0.06, 0.325, 0), m.leftWing],
+    [box(0.34, 0.65, 0.035, 0.06, -0.325, 0), m.wing],
+    [box(0.16, 0.5, 0.03, -0.42, 0, 0), m.tail],
+    [box(0.22, 0.03, 0.34, -0.4, 0, 0.24), m.fin],
+  ]) {
+    geometry.scale(k, k, k);
+    const parts = [new THREE.Mesh(geometry, material)];
+    if (m.edges) parts.push(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), m.edges));
+    for (const part of parts) part.frustumCulled = false; // a flattening matrix confuses the culling
+    group.add(...parts);
+  }
   return group;
 }
+
+const box = (sx, sy, sz, x, y, z) => new THREE.BoxGeometry(sx, sy, sz).translate(x, y, z);
+
+// The nose cone, from x = 0.5 to its tip at x = 0.8. three.js builds a cone
+// along y; renaming the axes (x ← y, y ← −x, z ← z) points it along x: a
+// fixed relabelling of coordinates, no angle computed.
+const Y_TO_X = new THREE.Matrix4().set(0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
+const noseCone = () => new THREE.ConeGeometry(0.09, 0.3, 20).translate(0, 0.15, 0).applyMatrix4(Y_TO_X).translate(0.5, 0, 0);
 
 // The airplane's colours: distinct from each other and from the axis colours.
 export function airplaneMaterials() {
@@ -136,36 +156,89 @@ export function createStage(parent, { ariaLabel, resetLabel, colors: names = [],
   const el = h('div', { class: 'stage3d' }, canvas, reset);
   parent.append(el);
   const scene = new THREE.Scene();
-
-  let renderer;
-  try {
-    renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-  } catch {
+  const renderer = webGL(canvas);
+  if (!renderer) {
     // Without WebGL the widget keeps its text; the stage says why it is empty.
     el.replaceChildren(h('p', { class: 'stage-fallback', text: t('This view needs WebGL, which this browser does not provide.') }));
     return { el, scene, render() {}, start() {}, destroy: () => el.remove() };
   }
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const labels = new CSS2DRenderer();
   labels.domElement.classList.add('stage-labels');
   el.append(labels.domElement);
+  const { camera, controls } = orbitCamera(canvas, cameraAt);
+  addLights(scene);
+  const frames = frameLoop(el, { renderer, labels, scene, camera });
+  const applyTheme = () => {
+    const colors = cssColors(el, ['panel', 'ink', 'muted', 'line', 'x', 'y', 'z', ...names]);
+    renderer.setClearColor(colors.panel);
+    onTheme(colors);
+    frames.render();
+  };
+  const unwatchTheme = watchTheme(applyTheme);
+  controls.addEventListener('change', frames.render);
+  const onReset = () => controls.reset();
+  reset.addEventListener('click', onReset);
+  return {
+    el,
+    scene,
+    render: frames.render,
+    // Call once the scene is built: the first colours and the first frame.
+    start: applyTheme,
+    destroy() {
+      frames.stop();
+      unwatchTheme();
+      reset.removeEventListener('click', onReset);
+      controls.removeEventListener('change', frames.render);
+      controls.dispose();
+      disposeTree(scene);
+      renderer.dispose();
+      // Free the WebGL context now rather than when the browser runs out of them.
+      const lose = renderer.getContext().getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();
+      el.remove();
+    },
+  };
+}
 
+// A WebGL renderer on the canvas, or null where the browser has no WebGL.
+function webGL(canvas) {
+  try {
+    const renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    return renderer;
+  } catch {
+    return null;
+  }
+}
+
+// A z-up camera at cameraAt looking at the origin, turned by dragging (no
+// pan, no zoom: the wheel scrolls the page).
+function orbitCamera(canvas, cameraAt) {
   const camera = new THREE.PerspectiveCamera(34, 1.5, 0.1, 100);
   camera.up.set(0, 0, 1); // before the controls read it
   camera.position.set(...cameraAt);
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
-  controls.enableZoom = false; // the wheel scrolls the page
+  controls.enableZoom = false;
   controls.target.set(0, 0, 0);
   controls.update();
   controls.saveState();
+  return { camera, controls };
+}
 
+function addLights(scene) {
   const sky = new THREE.HemisphereLight(0xffffff, 0x667080, 1.6);
   sky.position.set(0, 0, 1);
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(3, 1.5, 5);
   scene.add(sky, sun);
+}
 
+// Drawing on demand: render() asks for a frame, drawn at the next animation
+// frame while the stage is on screen (or when it comes back). The stage's
+// size is the stylesheet's (.stage3d); the canvas follows it, out of the
+// layout, so resizing it does not resize the stage.
+function frameLoop(el, { renderer, labels, scene, camera }) {
   let visible = true;
   let dirty = true;
   let frame = 0;
@@ -181,12 +254,8 @@ export function createStage(parent, { ariaLabel, resetLabel, colors: names = [],
     dirty = true;
     if (!frame && visible) frame = requestAnimationFrame(draw);
   };
-
-  // The stage's size is the stylesheet's (.stage3d); the canvas follows it.
-  // The canvas is out of the layout, so resizing it does not resize the stage.
-  const resize = () => {
-    const width = el.clientWidth;
-    const height = el.clientHeight;
+  const resizer = new ResizeObserver(() => {
+    const [width, height] = [el.clientWidth, el.clientHeight];
     if (!width || !height || (width === size[0] && height === size[1])) return;
     size = [width, height];
     renderer.setSize(width, height);
@@ -194,46 +263,17 @@ export function createStage(parent, { ariaLabel, resetLabel, colors: names = [],
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
     render();
-  };
-  const resizer = new ResizeObserver(resize);
+  });
   resizer.observe(el);
   const watcher = new IntersectionObserver((entries) => {
     visible = entries[entries.length - 1].isIntersecting;
     if (visible && dirty) render();
   });
   watcher.observe(el);
-
-  const applyTheme = () => {
-    const colors = cssColors(el, ['panel', 'ink', 'muted', 'line', 'x', 'y', 'z', ...names]);
-    renderer.setClearColor(colors.panel);
-    onTheme(colors);
-    render();
+  const stop = () => {
+    if (frame) cancelAnimationFrame(frame);
+    resizer.disconnect();
+    watcher.disconnect();
   };
-  const unwatchTheme = watchTheme(applyTheme);
-  controls.addEventListener('change', render);
-  const onReset = () => controls.reset();
-  reset.addEventListener('click', onReset);
-
-  return {
-    el,
-    scene,
-    render,
-    // Call once the scene is built: the first colours and the first frame.
-    start: applyTheme,
-    destroy() {
-      if (frame) cancelAnimationFrame(frame);
-      resizer.disconnect();
-      watcher.disconnect();
-      unwatchTheme();
-      reset.removeEventListener('click', onReset);
-      controls.removeEventListener('change', render);
-      controls.dispose();
-      disposeTree(scene);
-      renderer.dispose();
-      // Free the WebGL context now rather than when the browser runs out of them.
-      const lose = renderer.getContext().getExtension('WEBGL_lose_context');
-      if (lose) lose.loseContext();
-      el.remove();
-    },
-  };
+  return { render, stop };
 }

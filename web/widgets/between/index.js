@@ -1,0 +1,1 @@
+export { mountBetween, mountBetween as mount } from './view.js';

@@ -1,0 +1,1 @@
+export { mountMatrixCheck, mountMatrixCheck as mount } from './view.js';

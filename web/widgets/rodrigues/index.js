@@ -1,0 +1,1 @@
+export { mountRodrigues, mountRodrigues as mount } from './view.js';

@@ -1,0 +1,1 @@
+export { mountVectors, mountVectors as mount } from './view.js';
