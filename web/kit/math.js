@@ -2,7 +2,8 @@
 // draw natively. A formula is written in a small notation, close to how it
 // reads, as a tagged template:
 //
-//   math`θ = atan2(‖a × b‖, a · b)`       one formula (an inline <math>)
+//   math`θ = atan2(‖a × b‖, a · b)`       one formula (an inline <math>;
+//                                         displayMath: on a line of its own)
 //   formula`u = frac{a × b}{‖a × b‖}       a block of them, one per line
 //           q = (cos frac{θ}{2}, u sin frac{θ}{2})`
 //
@@ -134,6 +135,13 @@ export function math(strings, ...values) {
   return el;
 }
 
+// One formula on a line of its own: a display <math>.
+export function displayMath(strings, ...values) {
+  const el = math(strings, ...values);
+  el.setAttribute('display', 'block');
+  return el;
+}
+
 // A block of formulas, one per line of the template, each a display <math>
 // (css/kit.css .formula).
 export function formula(strings, ...values) {
@@ -145,11 +153,7 @@ export function formula(strings, ...values) {
     });
     if (i < values.length) lines[lines.length - 1][1].push(values[i]);
   });
-  const blocks = lines.filter(([ss]) => ss.join('').trim() !== '').map(([ss, vs]) => {
-    const el = math(ss, ...vs);
-    el.setAttribute('display', 'block');
-    return el;
-  });
+  const blocks = lines.filter(([ss]) => ss.join('').trim() !== '').map(([ss, vs]) => displayMath(ss, ...vs));
   const box = document.createElement('div');
   box.className = 'formula';
   box.append(...blocks);

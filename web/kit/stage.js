@@ -91,7 +91,7 @@ export function airplane(materials, { noseTip = 0.8 } = {}) {
   ]) {
     geometry.scale(k, k, k);
     const parts = [new THREE.Mesh(geometry, material)];
-    if (m.edges) parts.push(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), m.edges));
+    if (m.edges) parts.push(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 30), m.edges)); // not the cone's facets
     for (const part of parts) part.frustumCulled = false; // a flattening matrix confuses the culling
     group.add(...parts);
   }

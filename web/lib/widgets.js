@@ -39,7 +39,7 @@ import { mountCode } from '../widgets/code.js';
 import { mountBvh } from '../widgets/bvh.js';
 import { mountVectors } from '../widgets/vectors/index.js';
 import { mountMatrixCheck } from '../widgets/matrixcheck/index.js';
-import { mountRotvecInterp } from '../widgets/rotvecinterp.js';
+import { mountRotvecInterp } from '../widgets/rotvecinterp/index.js';
 import { mountExpLog } from '../widgets/explog.js';
 import { mountAngVel } from '../widgets/angvel.js';
 import { mountSwingTwist } from '../widgets/swingtwist.js';

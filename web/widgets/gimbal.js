@@ -94,87 +94,48 @@ const lockState = (a) => {
 
 const degrees = (x) => `${fmt(x * RAD_TO_DEG, 1)}°`;
 
-export function mountGimbal(root, rl, opts = {}) {
-  const t = translator(opts.lang);
-  const status = h('p', { class: 'gimbal-status', role: 'status', 'aria-live': 'polite' });
-  const lockNote = h('p', { class: 'gimbal-lock', hidden: true });
-  const el = h('div', { class: 'widget gimbal', 'data-lock': 'free' });
-  root.append(el);
-
-  const ringMaterials = RADII.map(() => new THREE.MeshStandardMaterial({ roughness: 0.4, metalness: 0.15 }));
-  const pinMaterial = new THREE.MeshStandardMaterial({ roughness: 0.5, metalness: 0.3 });
-  const worldMaterials = Object.fromEntries(['x', 'y', 'z'].map((c) => [c, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.6 })]));
-  const objectMaterials = airplaneMaterials();
-  let colors = null;
-  let lit = [false, false, false];
-  let plan = null;
-
-  const paint = () => {
+// The gimbal's materials, and paint(colors, plan, lit): each ring in its
+// axis colour, or lit in the lock colour.
+function gimbalMaterials() {
+  const rings = RADII.map(() => new THREE.MeshStandardMaterial({ roughness: 0.4, metalness: 0.15 }));
+  const paint = (colors, plan, lit) => {
     if (!colors) return;
-    ringMaterials.forEach((m, k) => {
+    rings.forEach((m, k) => {
       const axisColor = plan ? colors[plan[k].axis.toLowerCase()] : colors.muted;
       m.color.set(lit[k] ? colors.lock : axisColor);
       m.emissive.set(lit[k] ? colors.lock : 0x000000);
       m.emissiveIntensity = lit[k] ? 0.45 : 0;
     });
   };
+  return {
+    rings,
+    pin: new THREE.MeshStandardMaterial({ roughness: 0.5, metalness: 0.3 }),
+    world: Object.fromEntries(['x', 'y', 'z'].map((c) => [c, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.6 })])),
+    object: airplaneMaterials(),
+    paint,
+  };
+}
 
-  const stage = createStage(el, {
-    ariaLabel: t('A gimbal: three nested rings for the Euler angles, the airplane in the inner ring'),
-    resetLabel: t('Reset view (gimbal)'),
-    t,
-    colors: ['lock'],
-    onTheme(c) {
-      colors = c;
-      pinMaterial.color.set(c.muted);
-      for (const k of ['x', 'y', 'z']) worldMaterials[k].color.set(c[k]);
-      paint();
-    },
-  });
-  el.append(lockNote, status);
-
-  stage.scene.add(axes(rl, worldMaterials, { length: 1.6, radius: 0.005, head: 0.07, headRadius: 0.02, className: 'world' }));
-
-  // One frame per ring, each with the absolute orientation from the core.
+// The rings in their frames (one per ring, each with the absolute
+// orientation from the core), the airplane in the inner one, and a label per
+// ring: {frames, tags, rebuild(seq) → the ring plan}, which builds the rings
+// of a sequence again when it changes.
+function ringFrames(rl, scene, materials) {
   const frames = RADII.map(() => {
     const f = new THREE.Group();
     f.matrixAutoUpdate = false;
-    stage.scene.add(f);
+    scene.add(f);
     return f;
   });
-  const object = airplane(objectMaterials);
+  const object = airplane(materials.object);
   object.scale.setScalar(0.6);
   frames[2].add(object);
   const tags = RADII.map(() => label('', 'ring'));
-
-  // A ring, its two pivots (reaching out to the ring around it, or to the
-  // fixed frame for the outer ring) and its label, in its own frame.
-  function buildRing(ring, k) {
-    const group = new THREE.Group();
-    const r = RADII[k];
-    const torus = new THREE.TorusGeometry(r, TUBE, 16, 96).applyMatrix4(turning(rl, [0, 0, 1], UNIT[ring.normal]));
-    group.add(new THREE.Mesh(torus, ringMaterials[k]));
-    const reach = (k === 0 ? r + STAND : RADII[k - 1]) - r + TUBE;
-    for (const sign of [1, -1]) {
-      const dir = UNIT[ring.axis].map((d) => sign * d);
-      const pin = arrow(rl, dir, { length: reach, radius: 0.019, head: 0, material: pinMaterial });
-      const at = dir.map((d) => d * (r - TUBE));
-      pin.matrix.setPosition(...at);
-      group.add(pin);
-    }
-    // The label sits by the ring's pivot on the + side of its axis, in the gap
-    // to the ring outside it; in gimbal lock the inner label lines up with the
-    // outer one.
-    tags[k].position.set(...UNIT[ring.axis].map((d) => d * (r + 0.12)));
-    tags[k].element.className = `label3d ring axis-${ring.axis.toLowerCase()}`;
-    group.add(tags[k]);
-    return group;
-  }
-
   let built = '';
+  let plan = null;
   const rings = [null, null, null];
-  function rebuild(seq) {
-    if (seq === built) return;
+  const rebuild = (seq) => {
+    if (seq === built) return plan;
     built = seq;
     plan = ringPlan(seq);
     plan.forEach((ring, k) => {
@@ -182,40 +143,92 @@ export function mountGimbal(root, rl, opts = {}) {
         frames[k].remove(rings[k]);
         rings[k].traverse((o) => o.geometry && o.geometry.dispose());
       }
-      rings[k] = buildRing(ring, k);
+      rings[k] = buildRing(rl, ring, k, materials, tags[k]);
       frames[k].add(rings[k]);
     });
-    paint();
-  }
+    return plan;
+  };
+  return { frames, tags, rebuild };
+}
 
-  // At exact lock the split of θ1 and θ3 is not unique; inside the band it is
-  // unique but ill-conditioned (lib/gimballock.js). The core says which, and
-  // whether the sum or the difference is what stays.
-  function describeLock(state, angles, a) {
-    const [outer, middle, inner] = plan.map((ring) => ring.axis);
-    const lock = lockWarning(a);
-    if (state === 'locked') {
-      const sum = !lock || lock.params.sum;
-      const rings = { outer, middle, inner, tolerance: lock ? lock.params.tolerance.toExponential(0) : '' };
-      if (lock && !lock.params.exact)
-        return sum
-          ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', rings)
-          : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', rings);
-      return sum
-        ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings)
-        : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings);
-    }
-    return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', {
-      outer,
-      middle,
-      angle: degrees(angles[1]),
-    });
+// A ring, its two pivots (reaching out to the ring around it, or to the
+// fixed frame for the outer ring) and its label, in its own frame.
+function buildRing(rl, ring, k, materials, tag) {
+  const group = new THREE.Group();
+  const r = RADII[k];
+  const torus = new THREE.TorusGeometry(r, TUBE, 16, 96).applyMatrix4(turning(rl, [0, 0, 1], UNIT[ring.normal]));
+  group.add(new THREE.Mesh(torus, materials.rings[k]));
+  const reach = (k === 0 ? r + STAND : RADII[k - 1]) - r + TUBE;
+  for (const sign of [1, -1]) {
+    const dir = UNIT[ring.axis].map((d) => sign * d);
+    const pin = arrow(rl, dir, { length: reach, radius: 0.019, head: 0, material: materials.pin });
+    const at = dir.map((d) => d * (r - TUBE));
+    pin.matrix.setPosition(...at);
+    group.add(pin);
   }
+  // The label sits by the ring's pivot on the + side of its axis, in the gap
+  // to the ring outside it; in gimbal lock the inner label lines up with the
+  // outer one.
+  tag.position.set(...UNIT[ring.axis].map((d) => d * (r + 0.12)));
+  tag.element.className = `label3d ring axis-${ring.axis.toLowerCase()}`;
+  group.add(tag);
+  return group;
+}
+
+// At exact lock the split of θ1 and θ3 is not unique; inside the band it is
+// unique but ill-conditioned (lib/gimballock.js). The core says which, and
+// whether the sum or the difference is what stays.
+function describeLock(t, plan, state, angles, a) {
+  const [outer, middle, inner] = plan.map((ring) => ring.axis);
+  const lock = lockWarning(a);
+  if (state === 'locked') {
+    const sum = !lock || lock.params.sum;
+    const rings = { outer, middle, inner, tolerance: lock ? lock.params.tolerance.toExponential(0) : '' };
+    if (lock && !lock.params.exact)
+      return sum
+        ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', rings)
+        : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', rings);
+    return sum
+      ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings)
+      : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings);
+  }
+  return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', {
+    outer,
+    middle,
+    angle: degrees(angles[1]),
+  });
+}
+
+export function mountGimbal(root, rl, opts = {}) {
+  const t = translator(opts.lang);
+  const status = h('p', { class: 'gimbal-status', role: 'status', 'aria-live': 'polite' });
+  const lockNote = h('p', { class: 'gimbal-lock', hidden: true });
+  const el = h('div', { class: 'widget gimbal', 'data-lock': 'free' });
+  root.append(el);
+  const materials = gimbalMaterials();
+  let colors = null;
+  let lit = [false, false, false];
+  let plan = null;
+  const stage = createStage(el, {
+    ariaLabel: t('A gimbal: three nested rings for the Euler angles, the airplane in the inner ring'),
+    resetLabel: t('Reset view (gimbal)'),
+    t,
+    colors: ['lock'],
+    onTheme(c) {
+      colors = c;
+      materials.pin.color.set(c.muted);
+      for (const k of ['x', 'y', 'z']) materials.world[k].color.set(c[k]);
+      materials.paint(colors, plan, lit);
+    },
+  });
+  el.append(lockNote, status);
+  stage.scene.add(axes(rl, materials.world, { length: 1.6, radius: 0.005, head: 0.07, headRadius: 0.02, className: 'world' }));
+  const { frames, tags, rebuild } = ringFrames(rl, stage.scene, materials);
 
   function show(a) {
     if (!a) return;
     const seq = a.euler.seq;
-    rebuild(seq);
+    plan = rebuild(seq);
     const angles = a.euler.angles;
     plan.forEach((ring, k) => {
       const turned = [0, 1, 2].map((i) => (ring.applied.includes(i) ? angles[i] : 0));
@@ -225,9 +238,9 @@ export function mountGimbal(root, rl, opts = {}) {
     const state = lockState(a);
     el.dataset.lock = state;
     lit = state === 'free' ? [false, false, false] : [true, true, false];
-    paint();
+    materials.paint(colors, plan, lit);
     lockNote.hidden = state === 'free';
-    lockNote.textContent = state === 'free' ? '' : describeLock(state, angles, a);
+    lockNote.textContent = state === 'free' ? '' : describeLock(t, plan, state, angles, a);
     const [outer, middle, inner] = plan.map((ring) => `${ring.axis} θ${ring.index + 1} = ${degrees(angles[ring.index])}`);
     const rings = { seq, outer, middle, inner };
     status.textContent =
@@ -243,16 +256,7 @@ export function mountGimbal(root, rl, opts = {}) {
     return { el, show, ignored, destroy: () => (stage.destroy(), el.remove()) };
   }
   const own = ownControls(el, rl, opts, t, show);
-  return {
-    el,
-    show: own.show,
-    getState: own.getState,
-    ignored: own.ignored,
-    destroy() {
-      stage.destroy();
-      el.remove();
-    },
-  };
+  return { el, show: own.show, getState: own.getState, ignored: own.ignored, destroy: () => (stage.destroy(), el.remove()) };
 }
 
 // The gimbal's own controls when it is alone: the sequence, intrinsic or

@@ -27,6 +27,38 @@ registerZh({
   'Reset view (3D view)': '重置视角（三维视图）',
 });
 
+// The rotation axis, built along +z and turned by the core onto the axis,
+// with the arc of the angle around it: {group, drawArc(angle)}.
+function rotationAxis(rl, axisMaterial, backMaterial) {
+  const group = new THREE.Group();
+  group.matrixAutoUpdate = false;
+  group.add(
+    arrow(rl, [0, 0, 1], { length: 1.6, radius: 0.02, head: 0.16, headRadius: 0.055, material: axisMaterial }),
+    arrow(rl, [0, 0, -1], { length: 1.3, radius: 0.009, head: 0, material: backMaterial }),
+  );
+  const arc = new THREE.Mesh(new THREE.BufferGeometry(), axisMaterial);
+  const arcHead = new THREE.Mesh(new THREE.ConeGeometry(0.05, 0.13, 16), axisMaterial);
+  arcHead.matrixAutoUpdate = false;
+  const angleTag = label('', 'angle');
+  group.add(arc, arcHead, angleTag);
+
+  // The arc from 0 to the angle in the plane z = ARC_HEIGHT, counter-clockwise
+  // seen from the arrow's tip (right-hand rule); its head is placed and turned
+  // along the arc's end by the core's rodrigues.
+  function drawArc(angle) {
+    arc.geometry.dispose();
+    arc.geometry = new THREE.TorusGeometry(ARC_RADIUS, ARC_TUBE, 8, Math.max(8, Math.ceil(angle * 24)), angle).translate(0, 0, ARC_HEIGHT);
+    const end = rl.rodrigues([0, 0, 1], angle, [ARC_RADIUS, 0, 0]);
+    const along = rl.rodrigues([0, 0, 1], angle, [0, 1, 0]);
+    arcHead.matrix.copy(turning(rl, [0, 1, 0], along)).setPosition(end[0], end[1], ARC_HEIGHT);
+    arcHead.matrixWorldNeedsUpdate = true;
+    const mid = rl.rodrigues([0, 0, 1], angle / 2, [ARC_RADIUS + 0.17, 0, 0]);
+    angleTag.position.set(mid[0], mid[1], ARC_HEIGHT);
+    angleTag.element.textContent = `${fmt(angle * RAD_TO_DEG, 1)}°`;
+  }
+  return { group, drawArc };
+}
+
 export function mountViewer(root, rl, opts = {}) {
   const t = translator(opts.lang);
   const caption = h('p', { class: 'viewer-caption', 'aria-live': 'polite' });
@@ -67,34 +99,9 @@ export function mountViewer(root, rl, opts = {}) {
   body.add(airplane(airplaneColors), axes(rl, bodyMaterials, { length: 1.0, radius: 0.016, names: ['x′', 'y′', 'z′'], className: 'body' }));
   stage.scene.add(body);
 
-  // The rotation axis, built along +z and turned by the core onto the axis.
-  const axisGroup = new THREE.Group();
-  axisGroup.matrixAutoUpdate = false;
-  axisGroup.add(
-    arrow(rl, [0, 0, 1], { length: 1.6, radius: 0.02, head: 0.16, headRadius: 0.055, material: axisMaterial }),
-    arrow(rl, [0, 0, -1], { length: 1.3, radius: 0.009, head: 0, material: backMaterial }),
-  );
-  const arc = new THREE.Mesh(new THREE.BufferGeometry(), axisMaterial);
-  const arcHead = new THREE.Mesh(new THREE.ConeGeometry(0.05, 0.13, 16), axisMaterial);
-  arcHead.matrixAutoUpdate = false;
-  const angleTag = label('', 'angle');
-  axisGroup.add(arc, arcHead, angleTag);
+  const rotation = rotationAxis(rl, axisMaterial, backMaterial);
+  const axisGroup = rotation.group;
   stage.scene.add(axisGroup);
-
-  // The arc from 0 to the angle in the plane z = ARC_HEIGHT, counter-clockwise
-  // seen from the arrow's tip (right-hand rule); its head is placed and turned
-  // along the arc's end by the core's rodrigues.
-  function drawArc(angle) {
-    arc.geometry.dispose();
-    arc.geometry = new THREE.TorusGeometry(ARC_RADIUS, ARC_TUBE, 8, Math.max(8, Math.ceil(angle * 24)), angle).translate(0, 0, ARC_HEIGHT);
-    const end = rl.rodrigues([0, 0, 1], angle, [ARC_RADIUS, 0, 0]);
-    const along = rl.rodrigues([0, 0, 1], angle, [0, 1, 0]);
-    arcHead.matrix.copy(turning(rl, [0, 1, 0], along)).setPosition(end[0], end[1], ARC_HEIGHT);
-    arcHead.matrixWorldNeedsUpdate = true;
-    const mid = rl.rodrigues([0, 0, 1], angle / 2, [ARC_RADIUS + 0.17, 0, 0]);
-    angleTag.position.set(mid[0], mid[1], ARC_HEIGHT);
-    angleTag.element.textContent = `${fmt(angle * RAD_TO_DEG, 1)}°`;
-  }
 
   function show(a) {
     if (!a) return;
@@ -105,7 +112,7 @@ export function mountViewer(root, rl, opts = {}) {
     if (defined) {
       axisGroup.matrix.copy(turning(rl, [0, 0, 1], axis));
       axisGroup.matrixWorldNeedsUpdate = true;
-      drawArc(angle);
+      rotation.drawArc(angle);
       caption.textContent = t('axis ({axis}), angle {deg}° ({rad} rad)', {
         axis: axis.map((x) => fmt(x, 3)).join(', '),
         deg: fmt(angle * RAD_TO_DEG, 2),

@@ -7,7 +7,7 @@ import { card, matBlock, mounted, note, outputs, pair, results, showCase, verdic
 import { follow, unitToggle } from '../../kit/controls.js';
 import { field, readFields, showError } from '../../kit/fields.js';
 import { formatAngle, formatNumber, formatPower, formatVector, PRECISION } from '../../kit/format.js';
-import { math } from '../../kit/math.js';
+import { displayMath } from '../../kit/math.js';
 import { sketch, sketchCard } from '../../kit/sketch.js';
 import { widgetState } from '../../kit/state.js';
 import { compute, startState, stateOf } from './model.js';
@@ -61,7 +61,7 @@ function layout(rl, t, cells, unit) {
     ),
     card(
       t('The axis from R − Rᵀ'),
-      h('h4', {}, math`frac{R − R^"T"}{2} = sin θ [u]_×`),
+      h('h4', {}, displayMath`frac{R − R^"T"}{2} = sin θ [u]_×`),
       parts.skew,
       results(
         pair(t('its vector ½ (r₃₂ − r₂₃, r₁₃ − r₃₁, r₂₁ − r₁₂) = sin θ u'), out.vector),

@@ -1,0 +1,1 @@
+export { mountRotvecInterp, mountRotvecInterp as mount } from './view.js';
