@@ -11,7 +11,8 @@
 // is upright (sin, atan2, rotationBetween), and a known function name is
 // followed by the invisible function application; a number is a number;
 // x_i and x^2 are scripts, {…} groups, frac{a}{b} and sqrt{x} are what they
-// say, "text" is upright text, (…), […], ‖…‖ and |…| are fenced groups; anything else (= + − × ·
+// say, "text" is upright text, (…), […], ‖…‖ and |…| are fenced groups,
+// a prime ′ or a transpose ᵀ follows what it marks (Rᵀ, R_0ᵀ, v′); anything else (= + − × ·
 // ( ) ‖ [ ] ,) is an operator. Values put in with ${…} are data, never
 // notation: a number becomes <mn> (kit/format.js), a string <mtext>.
 import { formatNumber } from './format.js';
@@ -22,13 +23,18 @@ const FUNCTIONS = new Set(['sin', 'cos', 'tan', 'atan2', 'arccos', 'arcsin', 'ex
 // (not every engine gives it one).
 const APPLY = '\u2061';
 const TIGHT = { lspace: '0', rspace: '0' };
+// Marks that follow what they mark, raised already by the font: the prime
+// and the transpose ᵀ (the modifier letter sits where a superscript T
+// should, also in the fonts of systems without a math font, where an
+// <msup> goes too high).
+const RAISED = ['′', 'ᵀ'];
 
 // The tokens of a template: its strings cut into {kind, text}, its values
 // as {kind: 'value', value}.
 export function tokens(strings, values = []) {
   const out = [];
   strings.forEach((s, i) => {
-    const re = /(\s+)|"([^"]*)"|(\d+(?:\.\d+)?)|([\p{L}][\p{L}\p{N}]*)|(.)/gsu;
+    const re = /(\s+)|"([^"]*)"|(\d+(?:\.\d+)?)|([^\P{L}ᵀ](?:[^\P{L}ᵀ]|\p{N})*)|(.)/gsu;
     for (const m of s.matchAll(re)) {
       if (m[1] !== undefined) out.push({ kind: 'space' });
       else if (m[2] !== undefined) out.push({ kind: 'text', text: m[2] });
@@ -91,16 +97,23 @@ export function parse(list) {
     let b = base();
     let sub = null;
     let sup = null;
+    const attach = () => {
+      if (sub && sup) b = { tag: 'msubsup', children: [b, sub, sup] };
+      else if (sub || sup) b = { tag: sub ? 'msub' : 'msup', children: [b, sub || sup] };
+      sub = sup = null;
+    };
     for (;;) {
-      const mark = ['_', '^', '′'].find(peek);
+      const mark = ['_', '^', ...RAISED].find(peek);
       if (!mark) break;
       i += 1;
       if (mark === '_') sub = base();
       else if (mark === '^') sup = base();
-      else b = { tag: 'mrow', children: [b, { tag: 'mo', text: '′', attrs: TIGHT }] }; // ′ is raised already
+      else {
+        attach(); // R_0ᵀ: the transpose of R_0
+        b = { tag: 'mrow', children: [b, { tag: 'mo', text: mark, attrs: TIGHT }] };
+      }
     }
-    if (sub && sup) b = { tag: 'msubsup', children: [b, sub, sup] };
-    else if (sub || sup) b = { tag: sub ? 'msub' : 'msup', children: [b, sub || sup] };
+    attach();
     const applies = b.tag === 'mi' && FUNCTIONS.has(b.text);
     return applies ? [b, { tag: 'mo', text: APPLY, attrs: { lspace: '0', rspace: '0.1667em' } }] : [b];
   };

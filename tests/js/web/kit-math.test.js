@@ -32,6 +32,8 @@ test('scripts, fractions, roots, text and primes', () => {
   expect(mathml('frac{a}{2}')).toBe('<mfrac><mi>a</mi><mn>2</mn></mfrac>');
   expect(mathml('sqrt{2}')).toBe('<msqrt><mn>2</mn></msqrt>');
   expect(mathml('v′')).toBe('<mrow><mi>v</mi><mo lspace="0" rspace="0">′</mo></mrow>');
+  expect(mathml('R_0ᵀ')).toBe('<mrow><msub><mi>R</mi><mn>0</mn></msub><mo lspace="0" rspace="0">ᵀ</mo></mrow>');
+  expect(mathml('Rᵀ')).toBe('<mrow><mi>R</mi><mo lspace="0" rspace="0">ᵀ</mo></mrow>');
 });
 
 test('a space typed between two operands is a thin space; around operators it is MathML\'s', () => {

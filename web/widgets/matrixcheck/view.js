@@ -61,7 +61,7 @@ function layout(rl, t, cells, unit) {
     ),
     card(
       t('The axis from R − Rᵀ'),
-      h('h4', {}, displayMath`frac{R − R^"T"}{2} = sin θ [u]_×`),
+      h('h4', {}, displayMath`frac{R − Rᵀ}{2} = sin θ [u]_×`),
       parts.skew,
       results(
         pair(t('its vector ½ (r₃₂ − r₂₃, r₁₃ − r₃₁, r₂₁ − r₁₂) = sin θ u'), out.vector),

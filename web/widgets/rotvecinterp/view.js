@@ -73,8 +73,8 @@ function layout(rl, t, fields, controls) {
         pair(t('as a rotation'), out.offRot),
         pair(t('angle between the two results'), out.apart),
       ),
-      formula`R(δ) = R_1 R_0^"T"
-              δ = log(R_1 R_0^"T")
+      formula`R(δ) = R_1 R_0ᵀ
+              δ = log(R_1 R_0ᵀ)
               R_t = exp(t δ) R_0`,
     ),
     card(
