@@ -291,7 +291,7 @@ function ownControls(el, rl, opts, t, draw) {
   const kind = h('select', { 'aria-label': t('Gimbal intrinsic or extrinsic') }, [h('option', { value: 'intrinsic', text: t('Intrinsic') }), h('option', { value: 'extrinsic', text: t('Extrinsic') })]);
   const fields = [1, 2, 3].map((n, i) => field(t('Gimbal angle {n}', { n }), { value: (start ? start.texts : presetTexts())[i], size: 7 }));
   const unitLabels = fields.map(() => h('span', { class: 'gimbal-unit', text: state.degrees ? '°' : 'rad' }));
-  const degrees = h('input', { type: 'checkbox', checked: state.degrees, 'aria-label': t('Gimbal angles in degrees') });
+  const degreesBox = h('input', { type: 'checkbox', checked: state.degrees, 'aria-label': t('Gimbal angles in degrees') });
   const lockButton = h('button', { type: 'button', class: 'gimbal-lock-button', title: t('Set the middle angle to where the outer and inner axes line up'), text: t('Gimbal lock') });
   const controls = h(
     'div',
@@ -299,7 +299,7 @@ function ownControls(el, rl, opts, t, draw) {
     h('label', { class: 'gimbal-setting' }, h('span', { text: t('Sequence') }), seqSelect),
     kind,
     h('span', { class: 'gimbal-angles' }, fields.map((f, i) => h('label', { class: 'gimbal-angle' }, h('span', { class: 'comp', text: `θ${i + 1}` }), f.el, unitLabels[i]))),
-    h('label', { class: 'gimbal-setting' }, degrees, h('span', { text: t('Degrees') })),
+    h('label', { class: 'gimbal-setting' }, degreesBox, h('span', { text: t('Degrees') })),
     lockButton,
   );
   el.prepend(controls);
@@ -352,15 +352,15 @@ function ownControls(el, rl, opts, t, draw) {
   for (const f of fields) f.input.addEventListener('input', update);
   seqSelect.addEventListener('change', update);
   kind.addEventListener('change', update);
-  degrees.addEventListener('change', () => {
-    let angles = null;
+  degreesBox.addEventListener('change', () => {
+    let angles;
     try {
       angles = fields.map((f) => rl.parseAngle(f.value, unit()));
     } catch {
-      degrees.checked = state.degrees; // a field says what is wrong; fix it first
+      degreesBox.checked = state.degrees; // a field says what is wrong; fix it first
       return;
     }
-    state.degrees = degrees.checked;
+    state.degrees = degreesBox.checked;
     unitLabels.forEach((l) => (l.textContent = state.degrees ? '°' : 'rad'));
     angles.forEach((x, i) => (fields[i].value = fmt(state.degrees ? x * RAD_TO_DEG : x, state.degrees ? 4 : 6)));
     update();
