@@ -31,7 +31,7 @@ const TOPICS = {
     '旋转向量及其插值',
     '四元数',
     '旋转的插值',
-    '指数与对数、角速度、摆动–扭转',
+    '指数与对数、角速度、摆动\u2060–\u2060扭转',
     'BVH',
     '复制为代码',
   ],
@@ -150,36 +150,35 @@ describe.each(['en', 'zh'])('in %s', (lang) => {
     await waitMarked(page, 'interpolation');
     expect((await linkParams(page))[0]).toEqual(['section', 'interpolation']);
     expect(await page.evaluate(() => document.documentElement.lang)).toBe(lang === 'zh' ? 'zh-CN' : 'en');
-    await page.close();
 
-    // An alias names its widget's section; a widget's name alone (the older
-    // anchor) is written back as section=.
-    const alias = await open(`#section=slerp${langKey(lang)}`);
-    await alias.waitForFunction(() => Math.abs(document.getElementById('interpolation').getBoundingClientRect().top) < 5);
-    expect((await linkParams(alias))[0]).toEqual(['section', 'interpolation']);
-    await alias.close();
-    const bare = await open(`#euler=ZYX:72,45,60&between${langKey(lang)}`);
-    expect(Math.abs(await top(bare, 'between'))).toBeLessThan(5);
-    expect((await linkParams(bare))[0]).toEqual(['section', 'between']);
-    await bare.close();
+    // The same, from the address bar: an alias names its widget's section;
+    // a widget's name alone (the older anchor) is written back as section=.
+    const follow = async (fragment, id) => {
+      await page.evaluate((f) => (location.hash = f), fragment);
+      await page.waitForFunction((x) => Math.abs(document.getElementById(x).getBoundingClientRect().top) < 5, id);
+      expect((await linkParams(page))[0]).toEqual(['section', id]);
+    };
+    await follow(`#section=slerp${langKey(lang)}`, 'interpolation');
+    await follow(`#euler=ZYX:72,45,60&between${langKey(lang)}`, 'between');
 
-    // A section nobody has is named, and the page opens at its top.
-    const bad = await open(`#section=nowhere&euler=ZYX:72,45,60${langKey(lang)}`);
-    expect(await bad.textContent('.link-note')).toContain(
-      lang === 'zh' ? 'section：“nowhere” 不是本页的章节' : 'section: "nowhere" is not a section of the page',
-    );
-    expect(await bad.evaluate(() => scrollY)).toBe(0);
-    expect((await linkParams(bad)).map(([k]) => k)).not.toContain('section');
-    expect(await bad.evaluate(() => [...window.rotlabMissing])).toEqual([]);
+    // A section nobody has is named, and the page stays where it is.
+    await page.evaluate(() => scrollTo(0, 0));
+    await page.evaluate((f) => (location.hash = f), `#section=nowhere&euler=ZYX:72,45,60${langKey(lang)}`);
+    const note = lang === 'zh' ? 'section：“nowhere” 不是本页的章节' : 'section: "nowhere" is not a section of the page';
+    await page.waitForFunction((x) => document.querySelector('.link-note').textContent.includes(x), note);
+    expect(await page.evaluate(() => scrollY)).toBe(0);
+    expect((await linkParams(page)).map(([k]) => k)).not.toContain('section');
+    expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
     expect(site.errors).toEqual([]);
-    await bad.close();
+    await page.close();
   });
 
   test('at 400 px the menu opens and closes by keyboard, and an entry chosen by keyboard goes to its section', async () => {
     const page = await open(`#euler=ZYX:72,45,60${langKey(lang)}`, 400, 800);
     const toggle = page.locator('#toc .toc-toggle');
     const panel = page.locator('#toc-panel');
-    expect(await toggle.textContent()).toContain(CONTENTS[lang]);
+    // Its name is the word alone (the ☰ is not read out).
+    expect(await page.getByRole('button', { name: CONTENTS[lang], exact: true }).getAttribute('aria-controls')).toBe('toc-panel');
     expect(await toggle.getAttribute('aria-expanded')).toBe('false');
     expect(await toggle.getAttribute('aria-controls')).toBe('toc-panel');
     expect(await panel.isVisible()).toBe(false);

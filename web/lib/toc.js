@@ -30,7 +30,8 @@ registerZh({
   'Rotation vectors and their interpolation': '旋转向量及其插值',
   Quaternions: '四元数',
   'Interpolation of rotations': '旋转的插值',
-  'Exp and log, angular velocity, swing–twist': '指数与对数、角速度、摆动–扭转',
+  // A word joiner on each side of the dash: no line break after it (toc.css keeps 摆动 and 扭转 whole).
+  'Exp and log, angular velocity, swing–twist': '指数与对数、角速度、摆动\u2060–\u2060扭转',
   BVH: 'BVH',
   'Copy as code': '复制为代码',
   Converter: '旋转表示转换',
@@ -220,7 +221,7 @@ export function mountToc(nav, { entries, onGo, hrefFor }) {
     translate(t) {
       state.t = t;
       nav.setAttribute('aria-label', t('Table of contents'));
-      toggle.textContent = `☰ ${t('Contents')}`;
+      toggle.replaceChildren(h('span', { 'aria-hidden': 'true', text: '☰ ' }), t('Contents'));
       title.textContent = t('Contents');
       for (const { a, key } of links) a.textContent = t(key);
       state.here = undefined;

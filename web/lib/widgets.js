@@ -1,5 +1,6 @@
-// Every widget of the playground, in page order: the page (main.js) mounts
-// them all, the embed page (embed.js) and <rotlab-widget> one of them.
+// Every widget of the playground: the page (main.js) mounts them all, in
+// the lecture's order (lib/toc.js), the embed page (embed.js) and
+// <rotlab-widget> one of them.
 //
 // The widget contract (every widget follows it):
 //   entry: { name, mount, title, blurb, keys: [...], aliases?: [...] }
