@@ -265,8 +265,8 @@ function render(states) {
           ...common,
           state: states.get(entry.name),
           unknownText: '{key} (not a setting RotLab knows)',
-          onChange: (a) => {
-            for (const f of followers) f(a);
+          onChange: (a, typedEuler) => {
+            for (const f of followers) f(a, typedEuler);
             linkChanged();
           },
         }
@@ -284,8 +284,8 @@ function render(states) {
     if (isConverter) converter = handle.mounted;
     else if (typeof handle.mounted.show === 'function' && converter && converter.analysis) {
       const w = handle.mounted;
-      followers.push((a) => w.show(a));
-      w.show(converter.analysis);
+      followers.push((a, typedEuler) => w.show(a, typedEuler));
+      w.show(converter.analysis, converter.typedEuler);
     }
   }
   return ignored;

@@ -2,29 +2,49 @@
 // The sentences of analyze's warnings (wire/codes/analysis.cjs), for a
 // student: what happened and why.
 
-const exact = (p) => p.exact;
-
 module.exports = {
   templates: {
+    // At lock the second rotation brings the first and third axes onto one
+    // line (in world axes: the third carried by the first two rotations for
+    // an intrinsic sequence, the first carried by the last two for an
+    // extrinsic one). Pointing the same way, a turn by the first angle is a
+    // turn by the third, so only the sum is determined; pointing opposite
+    // ways, only the difference. params.sum says which.
     GIMBAL_LOCK: {
       en: [
         [
-          exact,
-          'Gimbal lock: the second angle is {second|deg4}, so the first axis ({seq|axis1}) and the third axis ({seq|axis3}) lie along one line and turn the object about the same line. Only the {sum|phrase} of the first and third angles is determined; how it is split between them is not unique (the second angle is {distance|g3} rad from the lock), so RotLab sets the third angle to 0. For example {angles|degs4} and {other|degs4} are the same rotation.',
+          (p) => p.exact && p.sum,
+          'Gimbal lock: the second angle is {second|deg4}, so the second rotation brings the first axis ({seq|axis1}) and the third axis ({seq|axis3}) onto one line, pointing the same way: the first and the third angle turn the object about that line in the same sense. Only the {sum|phrase} of the first and third angles is determined; how it is split between them is not unique (the second angle is {distance|g3} rad from the lock), so RotLab sets the third angle to 0. For example {angles|degs4} and {other|degs4} are the same rotation.',
+        ],
+        [
+          (p) => p.exact,
+          'Gimbal lock: the second angle is {second|deg4}, so the second rotation brings the first axis ({seq|axis1}) and the third axis ({seq|axis3}) onto one line, pointing opposite ways: the first and the third angle turn the object about that line in opposite senses. Only the {sum|phrase} of the first and third angles is determined; how it is split between them is not unique (the second angle is {distance|g3} rad from the lock), so RotLab sets the third angle to 0. For example {angles|degs4} and {other|degs4} are the same rotation.',
+        ],
+        [
+          (p) => p.sum,
+          'Gimbal lock: the second angle is {second|deg4}, within {tolerance|e} rad of the lock ({distance|g3} rad from it), so the second rotation brings the first axis ({seq|axis1}) and the third axis ({seq|axis3}) almost onto one line, pointing the same way. The angles shown reproduce the rotation, and they are the only ones that do, but they are ill-conditioned: a tiny change of the rotation moves the first and the third angle a lot, while their {sum|phrase} hardly changes. For example {angles|degs4} and {other|degs4} are almost the same rotation.',
         ],
         [
           null,
-          'Gimbal lock: the second angle is {second|deg4}, within {tolerance|e} rad of the lock ({distance|g3} rad from it), so the first axis ({seq|axis1}) and the third axis ({seq|axis3}) almost lie along one line. The angles shown reproduce the rotation, and they are the only ones that do, but they are ill-conditioned: a tiny change of the rotation moves the first and the third angle a lot, while their {sum|phrase} hardly changes. For example {angles|degs4} and {other|degs4} are almost the same rotation.',
+          'Gimbal lock: the second angle is {second|deg4}, within {tolerance|e} rad of the lock ({distance|g3} rad from it), so the second rotation brings the first axis ({seq|axis1}) and the third axis ({seq|axis3}) almost onto one line, pointing opposite ways. The angles shown reproduce the rotation, and they are the only ones that do, but they are ill-conditioned: a tiny change of the rotation moves the first and the third angle a lot, while their {sum|phrase} hardly changes. For example {angles|degs4} and {other|degs4} are almost the same rotation.',
         ],
       ],
       zh: [
         [
-          exact,
-          '万向节死锁：第二个角为 {second|deg4}，所以第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）落在同一条直线上，绕同一条直线转动物体。只有第一个角与第三个角之{sum|phrase}是确定的，它在两个角之间怎样分配并不唯一（第二个角离死锁位置 {distance|g3} rad），所以 RotLab 把第三个角设为 0。例如 {angles|degs4} 和 {other|degs4} 是同一个旋转。',
+          (p) => p.exact && p.sum,
+          '万向节死锁：第二个角为 {second|deg4}，所以第二次转动使第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）落在同一条直线上，而且方向相同：第一个角和第三个角绕这条直线朝同一方向转动物体。只有第一个角与第三个角之{sum|phrase}是确定的，它在两个角之间怎样分配并不唯一（第二个角离死锁位置 {distance|g3} rad），所以 RotLab 把第三个角设为 0。例如 {angles|degs4} 和 {other|degs4} 是同一个旋转。',
+        ],
+        [
+          (p) => p.exact,
+          '万向节死锁：第二个角为 {second|deg4}，所以第二次转动使第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）落在同一条直线上，而且方向相反：第一个角和第三个角绕这条直线朝相反方向转动物体。只有第一个角与第三个角之{sum|phrase}是确定的，它在两个角之间怎样分配并不唯一（第二个角离死锁位置 {distance|g3} rad），所以 RotLab 把第三个角设为 0。例如 {angles|degs4} 和 {other|degs4} 是同一个旋转。',
+        ],
+        [
+          (p) => p.sum,
+          '万向节死锁：第二个角为 {second|deg4}，离死锁位置不到 {tolerance|e} rad（相差 {distance|g3} rad），所以第二次转动使第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）几乎落在同一条直线上，方向相同。显示的角能准确还原这个旋转，而且只有它们能做到，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{sum|phrase}几乎不变。例如 {angles|degs4} 和 {other|degs4} 几乎是同一个旋转。',
         ],
         [
           null,
-          '万向节死锁：第二个角为 {second|deg4}，离死锁位置不到 {tolerance|e} rad（相差 {distance|g3} rad），所以第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）几乎落在同一条直线上。显示的角能准确还原这个旋转，而且只有它们能做到，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{sum|phrase}几乎不变。例如 {angles|degs4} 和 {other|degs4} 几乎是同一个旋转。',
+          '万向节死锁：第二个角为 {second|deg4}，离死锁位置不到 {tolerance|e} rad（相差 {distance|g3} rad），所以第二次转动使第一个轴（{seq|axis1}）和第三个轴（{seq|axis3}）几乎落在同一条直线上，方向相反。显示的角能准确还原这个旋转，而且只有它们能做到，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{sum|phrase}几乎不变。例如 {angles|degs4} 和 {other|degs4} 几乎是同一个旋转。',
         ],
       ],
     },

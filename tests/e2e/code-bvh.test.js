@@ -229,7 +229,7 @@ describe('alone, under the widget contract', () => {
     await byLabel('BVH frame values').fill('30 90 10');
     const note = page.locator('.bvh-widget .case');
     expect(await note.getAttribute('data-case')).toBe('lock');
-    expect(await note.textContent()).toMatch(/^Gimbal lock: the second angle is at ±90°/);
+    expect(await note.textContent()).toMatch(/^Gimbal lock: the second angle is at 90°, so the first and third axes lie along one line, pointing opposite ways, and only the difference/);
     expect(await page.textContent('.bvh-widget')).toContain('(20°, 90°, 0°)');
     await screenshot(page, 'bvh-gimbal-lock', { fullPage: true });
     await byLabel('BVH CHANNELS line').fill('CHANNELS 2 Zrotation Xrotation');

@@ -37,11 +37,11 @@ describe.each(CASES)('$name lock', ({ name, link }) => {
     expect(s.gimbalLock).toBe('locked');
     for (const text of Object.values(s)) for (const bad of FALSE) expect(text).not.toMatch(bad);
     if (name === 'exact') {
-      expect(s.converter).toMatch(/lie along one line/);
+      expect(s.converter).toMatch(/onto one line, pointing opposite ways/);
       expect(s.converter).toMatch(/not unique/);
       expect(s.gimbal).toMatch(/pointing the opposite way/);
       expect(s.gimbal).toMatch(/Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique/);
-      expect(s.code).toMatch(/# gimbal lock: the first and third axes lie along one line, and only the difference of the first and third angles is determined;/);
+      expect(s.code).toMatch(/# gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;/);
       expect(s.code).toMatch(/not unique, and RotLab sets the third to 0/);
     } else {
       expect(s.converter).toMatch(/ill-conditioned/);
@@ -70,7 +70,7 @@ describe.each(CASES)('$name lock', ({ name, link }) => {
       expect(s.converter).toMatch(/并不唯一/);
       expect(s.gimbal).toMatch(/方向相反/);
       expect(s.gimbal).toMatch(/只有 θ1 − θ3 是确定的/);
-      expect(s.code).toMatch(/# 万向节死锁：第一个轴和第三个轴落在同一条直线上，只有第一个角与第三个角的差是确定的；/);
+      expect(s.code).toMatch(/# 万向节死锁：第一个轴和第三个轴落在同一条直线上，方向相反，只有第一个角与第三个角的差是确定的；/);
     } else {
       expect(s.converter).toMatch(/病态/);
       expect(s.gimbal).toMatch(/病态/);

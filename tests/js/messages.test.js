@@ -311,6 +311,7 @@ const WARNING_INPUTS = [
   [{ euler: { seq: 'XYZ', angles: [0.3, PI / 2, 0] } }],
   [{ euler: { seq: 'XYZ', angles: [0.3, -PI / 2, 0.2] } }],
   [{ euler: { seq: 'XYZ', angles: [0.3, PI / 2 - 5e-8, 0.2] } }],
+  [{ euler: { seq: 'XYZ', angles: [0.3, -PI / 2 + 5e-8, 0.2] } }],
   [{ euler: { seq: 'ZXZ', angles: [0.3, 0, 0.2] } }, { seq: 'ZXZ' }],
   [{ euler: { seq: 'ZXZ', angles: [0.3, PI, 0.2] } }, { seq: 'ZXZ' }],
   [{ euler: { seq: 'zyx', angles: [0.3, PI / 2, 0.2] } }, { seq: 'zyx' }],

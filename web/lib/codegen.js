@@ -14,7 +14,7 @@
 // when THREE.Euler has the order); GLM and Eigen q (quaternion), m (matrix)
 // and qe (Euler angles as a product of axis rotations). The comments are in
 // the page's language (a translator from lib/i18n.js); the code is the same.
-import { combination, lockWarning } from './gimballock.js';
+import { combination, lockWarning, sameWay } from './gimballock.js';
 import { registerZh, translator } from './i18n.js';
 
 registerZh({
@@ -36,8 +36,10 @@ registerZh({
   "Euler angles '{seq}' (extrinsic): the first rotation is the rightmost factor": "欧拉角 '{seq}'（外旋）：第一个旋转是最右边的因子",
   "Eigen::Quaterniond's constructor takes w first: (w, x, y, z); q.coeffs() is x, y, z, w": 'Eigen::Quaterniond 的构造函数 w 在前：(w, x, y, z)；q.coeffs() 是 x, y, z, w',
   'the comma initializer fills the matrix row by row': '逗号初始化按行填充矩阵',
-  'gimbal lock: the first and third axes lie along one line, and only {combination} of the first and third angles is determined;':
-    '万向节死锁：第一个轴和第三个轴落在同一条直线上，只有第一个角与第三个角的{combination}是确定的；',
+  'gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined;':
+    '万向节死锁：第一个轴和第三个轴落在同一条直线上，方向相同，只有第一个角与第三个角的和是确定的；',
+  'gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;':
+    '万向节死锁：第一个轴和第三个轴落在同一条直线上，方向相反，只有第一个角与第三个角的差是确定的；',
   'how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)':
     '它在两个角之间怎样分配并不唯一，RotLab 把第三个角设为 0（四元数除符号外是唯一的）',
   'near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:':
@@ -110,7 +112,12 @@ function lockNote(analysis, comment, t) {
   if (!w) return [];
   const combo = combination(w, t);
   const lines = w.params.exact
-    ? [t('gimbal lock: the first and third axes lie along one line, and only {combination} of the first and third angles is determined;', { combination: combo }), t('how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)')]
+    ? [
+        sameWay(w)
+          ? t('gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined;')
+          : t('gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;'),
+        t('how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)'),
+      ]
     : [t('near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:'), t('a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes', { combination: combo })];
   return lines.map((line) => `${comment} ${line}`);
 }

@@ -101,9 +101,12 @@ function readRotationKeys(params, rl, order) {
   const link = readLink(text.toString(), rl);
   if (!link.input) return { ignored: link.ignored, analysis: null, pairs: [] };
   const analysis = rl.analyze(link.input, { seq: link.seq || 'XYZ' });
-  const written = writeLink({ seq: analysis.euler.seq, angles: analysis.euler.angles, matrix: link.input.matrix || null, degrees: link.degrees });
+  // Euler angles stay as given, as in the converter (typedEuler).
+  const typedEuler = link.input.euler || null;
+  const angles = typedEuler ? typedEuler.angles : analysis.euler.angles;
+  const written = writeLink({ seq: analysis.euler.seq, angles, matrix: link.input.matrix || null, degrees: link.degrees });
   // Degrees are the default: left out, as the converter leaves them out.
-  return { ignored: link.ignored, analysis, pairs: pairsOf(written).filter(([k]) => k !== 'deg') };
+  return { ignored: link.ignored, analysis, typedEuler, pairs: pairsOf(written).filter(([k]) => k !== 'deg') };
 }
 
 // Mounts `entry` on `root` with its state (URLSearchParams of its own,
@@ -137,7 +140,7 @@ export function mountWidget(entry, root, rl, opts = {}) {
       const r = readRotationKeys(rotation, rl, order);
       for (const x of r.ignored) ignored.push(prefix + ignoredText(x, t));
       if (r.analysis) {
-        mounted.show(r.analysis);
+        mounted.show(r.analysis, r.typedEuler);
         rotationPairs = r.pairs;
       }
     } else {

@@ -9,7 +9,9 @@
 //     matrix, rotvec, axis, angle, deg, rad, order (lib/permalink.js).
 //     title/blurb are English; hosts translate them with the widget module's
 //     registerZh entries (lib/i18n.js).
-//   mount(root, rl, opts) → { el, destroy(), show?(analysis), getState?(), ignored? }
+//   mount(root, rl, opts) → { el, destroy(), show?(analysis, typedEuler?), getState?(), ignored? }
+//     show's typedEuler: the Euler angles as the person gave them, {seq,
+//     angles} or null (lib/typedeuler.js); analysis.euler holds RotLab's.
 //   opts.lang   'en' | 'zh': the language of every string the widget shows
 //               (const t = translator(opts.lang), lib/i18n.js).
 //   opts.order  'wxyz' | 'xyzw': how quaternions are shown and typed.

@@ -5,7 +5,7 @@
 import { BvhError, jointRotation } from '../lib/bvh.js';
 import { errorText, field, fmt, h, RAD_TO_DEG } from '../lib/dom.js';
 import { degreesText } from '../lib/codegen.js';
-import { combination, lockWarning } from '../lib/gimballock.js';
+import { lockWarning, sameWay } from '../lib/gimballock.js';
 import { registerZh, translator } from '../lib/i18n.js';
 
 // A root joint of the lecture's example: intrinsic ZYX 72°, 45°, 60°.
@@ -39,10 +39,14 @@ registerZh({
   'Use in converter': '在转换器中使用',
   'Sent to the converter.': '已发送到转换器。',
   'The missing rotation channels ({axes}) count as 0°.': '缺少的旋转通道（{axes}）按 0° 计。',
-  'Gimbal lock: the second angle is at ±90°, so the first and third axes lie along one line and only {combination} of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.':
-    '万向节死锁：第二个角为 ±90°，第一个轴和第三个轴落在同一条直线上，只有第一个角与第三个角的{combination}是确定的。它在两个角之间怎样分配并不唯一：RotLab 报告同一个旋转，并把第三个角设为 0。',
-  'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes.':
-    '万向节死锁：第二个角与 ±90° 相差不到 {tolerance} rad，第一个轴和第三个轴几乎落在同一条直线上。只有 RotLab 给出的这组角能得到这个旋转，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的{combination}几乎不变。',
+  'Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.':
+    '万向节死锁：第二个角为 {second}，第一个轴和第三个轴落在同一条直线上，方向相同，只有第一个角与第三个角的和是确定的。它在两个角之间怎样分配并不唯一：RotLab 报告同一个旋转，并把第三个角设为 0。',
+  'Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.':
+    '万向节死锁：第二个角为 {second}，第一个轴和第三个轴落在同一条直线上，方向相反，只有第一个角与第三个角的差是确定的。它在两个角之间怎样分配并不唯一：RotLab 报告同一个旋转，并把第三个角设为 0。',
+  'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing the same way. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their sum hardly changes.':
+    '万向节死锁：第二个角与 ±90° 相差不到 {tolerance} rad，第一个轴和第三个轴几乎落在同一条直线上，方向相同。只有 RotLab 给出的这组角能得到这个旋转，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的和几乎不变。',
+  'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing opposite ways. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their difference hardly changes.':
+    '万向节死锁：第二个角与 ±90° 相差不到 {tolerance} rad，第一个轴和第三个轴几乎落在同一条直线上，方向相反。只有 RotLab 给出的这组角能得到这个旋转，但它们是病态的：旋转稍有变化，第一个角和第三个角就会变化很大，而它们的差几乎不变。',
   'R = R_first · R_second · R_third': 'R = R_第一 · R_第二 · R_第三',
   'RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).':
     'RotLab 用其取值范围内的角度报告同一个旋转（第一、三个角在 (−180°, 180°]，第二个角在 [−90°, 90°]）。',
@@ -56,6 +60,23 @@ registerZh({
 });
 
 const MATRIX_DIGITS = 6;
+
+// What the lock means for this joint: the first and third axes pointing the
+// same way (their sum stays) or opposite ways (their difference), as the
+// core says (lib/gimballock.js).
+function lockSentence(t, lock) {
+  const same = sameWay(lock);
+  if (lock.params.exact) {
+    const second = { second: `${fmt(lock.params.second * RAD_TO_DEG, 4)}°` };
+    return same
+      ? t('Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', second)
+      : t('Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', second);
+  }
+  const tolerance = { tolerance: lock.params.tolerance.toExponential(0) };
+  return same
+    ? t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing the same way. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their sum hardly changes.', tolerance)
+    : t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing opposite ways. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their difference hardly changes.', tolerance);
+}
 
 export function mountBvh(root, rl, opts = {}) {
   const t = translator(opts.lang);
@@ -184,14 +205,8 @@ export function mountBvh(root, rl, opts = {}) {
     const notes = [];
     if (given.length < 3) notes.push(t('The missing rotation channels ({axes}) count as 0°.', { axes: j.seq.slice(given.length).split('').map((x) => `${x}rotation`).join(', ') }));
     const lock = lockWarning(a);
-    if (lock) {
-      const combo = combination(lock, t);
-      notes.push(
-        lock.params.exact
-          ? t('Gimbal lock: the second angle is at ±90°, so the first and third axes lie along one line and only {combination} of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', { combination: combo })
-          : t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes.', { combination: combo, tolerance: lock.params.tolerance.toExponential(0) }),
-      );
-    } else if (a.euler.angles.some((x, i) => Math.abs(x - j.angles[i]) > 1e-9)) {
+    if (lock) notes.push(lockSentence(t, lock));
+    else if (a.euler.angles.some((x, i) => Math.abs(x - j.angles[i]) > 1e-9)) {
       notes.push(t('RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).'));
     }
     note.textContent = notes.join(' ');

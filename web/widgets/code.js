@@ -1,10 +1,15 @@
 // "Copy as code": the page's rotation as scipy, three.js, GLM and Eigen
 // source (lib/codegen.js), with each library's conventions said next to its
-// snippet. It follows the converter (show(analysis)); the Euler angles for
-// another sequence come from the core (rl.analyze), never from this module.
+// snippet. It follows the converter (show(analysis, typedEuler)); the Euler
+// angles for another sequence come from the core (rl.analyze), never from
+// this module. The snippets hold RotLab's angles; when the angles the person
+// entered differ (outside RotLab's ranges, or at gimbal lock: lib/typedeuler.js)
+// the widget says so next to them.
 import { LIBRARIES, snippets } from '../lib/codegen.js';
 import { fmt, h, RAD_TO_DEG } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
+import { formula, lockWarning } from '../lib/gimballock.js';
+import { secondRange, typedEulerCase } from '../lib/typedeuler.js';
 
 const AXES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 const SEQS = [...AXES, ...AXES.map((s) => s.toLowerCase())];
@@ -40,6 +45,12 @@ registerZh({
     'Eigen::Quaterniond(w, x, y, z)：构造函数中 w 在最前，尽管 coeffs() 按 x、y、z、w 存储。逗号初始化 m << … 按行填充矩阵。欧拉角写成 AngleAxisd 的乘积：内旋按序列顺序相乘，外旋顺序相反。',
   'Every snippet is run by RotLab’s tests: scipy in Python, three.js in Node, GLM and Eigen compiled with g++; each gives this rotation to 1e-12 (up to the sign of q). At gimbal lock the Euler angles are one of many that give it, and the snippets say so.':
     '每段代码都由 RotLab 的测试运行：scipy 在 Python 中，three.js 在 Node 中，GLM 和 Eigen 用 g++ 编译；每段都给出这个旋转，误差不超过 1e-12（q 可差一个符号）。在万向节死锁时，欧拉角只是众多可能取值之一，代码中会注明。',
+  'These are RotLab’s Euler angles: the same rotation as the angles you entered ({typed}), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].':
+    '这里是 RotLab 的欧拉角：与你输入的角（{typed}）是同一个旋转，因为 RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [{min}, {max}]。',
+  'These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.':
+    '这里是 RotLab 的欧拉角：与你输入的角（{typed}）是同一个旋转，只是 θ1 和 θ3 的另一种分配，因为在万向节死锁时只有 {formula} 是确定的，RotLab 把 θ3 设为 0。',
+  'These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for this close to gimbal lock only {formula} is well determined.':
+    '这里是 RotLab 的欧拉角：与你输入的角（{typed}）是同一个旋转，只是 θ1 和 θ3 的另一种分配，因为离万向节死锁这么近时，只有 {formula} 能准确确定。',
   'seq: "{value}" is not an Euler sequence (such as ZYX or zyx)': 'seq：“{value}” 不是欧拉角顺序（例如 ZYX 或 zyx）',
   'unit: "{value}" is neither deg nor rad': 'unit：“{value}” 既不是 deg 也不是 rad',
 });
@@ -78,6 +89,22 @@ function readSettings(state, t) {
   return out;
 }
 
+// The angles entered next to RotLab's, when they differ; '' otherwise.
+function typedNote(rl, t, typed, an, angle) {
+  const kind = typedEulerCase(typed, an);
+  if (!kind) return '';
+  const p = { typed: typed.angles.map(angle).join(', ') };
+  if (kind === 'range') {
+    const [min, max] = secondRange(rl, an.euler.seq);
+    return t('These are RotLab’s Euler angles: the same rotation as the angles you entered ({typed}), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].', { ...p, min: angle(min), max: angle(max) });
+  }
+  const lock = lockWarning(an);
+  const f = { ...p, formula: formula(lock) };
+  return lock.params.exact
+    ? t('These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.', f)
+    : t('These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for this close to gimbal lock only {formula} is well determined.', f);
+}
+
 function snippetCard(t, lib, onCopy) {
   const code = h('code');
   const status = h('span', { class: 'copy-status', role: 'status' });
@@ -104,6 +131,7 @@ export function mountCode(root, rl, opts = {}) {
     degrees: settings.degrees,
     // The lecture's example until the host shows its rotation.
     analysis: rl.analyze({ euler: { seq: 'ZYX', angles: ['72', '45', '60'].map((a) => rl.parseAngle(a, 'deg')) } }, { seq: 'ZYX' }),
+    typed: null, // the Euler angles as entered, {seq, angles}, or null
     code: null,
   };
   const notify = () => opts.onState && opts.onState();
@@ -125,6 +153,7 @@ export function mountCode(root, rl, opts = {}) {
   );
   unitSelect.value = state.degrees ? 'deg' : 'rad';
   const summary = h('p', { class: 'code-summary', role: 'status' });
+  const typedLine = h('p', { class: 'note code-typed', hidden: true });
 
   const cards = {};
   const copy = async (lib) => {
@@ -157,6 +186,7 @@ export function mountCode(root, rl, opts = {}) {
       h('label', {}, h('span', { class: 'comp', text: t('Angles in') }), ' ', unitSelect),
     ),
     summary,
+    typedLine,
     h('div', { class: 'code-cards' }, LIBRARIES.map((lib) => cards[lib].el)),
     h('p', {
       class: 'note',
@@ -189,6 +219,8 @@ export function mountCode(root, rl, opts = {}) {
       seq,
       angles: an.euler.angles.map(angle).join(', '),
     });
+    typedLine.textContent = typedNote(rl, t, state.typed, an, angle);
+    typedLine.hidden = !typedLine.textContent;
     el.dataset.seq = seq;
   }
 
@@ -207,9 +239,10 @@ export function mountCode(root, rl, opts = {}) {
   return {
     el,
     ignored: settings.ignored,
-    show(analysis) {
+    show(analysis, typedEuler = null) {
       if (!analysis) return;
       state.analysis = analysis;
+      state.typed = typedEuler;
       render();
     },
     getState() {

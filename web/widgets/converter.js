@@ -5,6 +5,13 @@
 // Its state is the page's rotation (lib/permalink.js readLink/writeLink):
 // euler, quat, matrix, rotvec, axis + angle, deg | rad. The quaternion order
 // is the host's setting (opts.order, opts.onOrder).
+//
+// Euler angles as given (typed into the Euler fields, set by setEuler — the
+// gimbal's sliders —, pasted or in a link) stay as given, in the fields, in
+// the link and in `typedEuler`, which the widgets that follow receive with
+// the analysis (onChange(analysis, typedEuler)): RotLab's own angles for the
+// rotation (analysis.euler) differ from them outside RotLab's ranges or at
+// gimbal lock (lib/typedeuler.js), and those widgets say so.
 import { errorText, field, fmt, h, RAD_TO_DEG, readFields, uniqueId } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
 import { translateWarning } from '../lib/messages.js';
@@ -96,7 +103,7 @@ function readState(params, rl, order, t) {
 export function mountConverter(root, rl, opts = {}) {
   const { onChange = () => {} } = opts;
   const t = translator(opts.lang);
-  const state = { degrees: true, seqAxes: 'ZYX', intrinsic: true, scipyOrder: opts.order === 'xyzw', analysis: null, typed: null };
+  const state = { degrees: true, seqAxes: 'ZYX', intrinsic: true, scipyOrder: opts.order === 'xyzw', analysis: null, typed: null, typedEuler: null };
   let mounted = false; // onState() only for changes after mount()
   const seq = () => (state.intrinsic ? state.seqAxes : state.seqAxes.toLowerCase());
   const unit = () => (state.degrees ? 'deg' : 'rad');
@@ -294,15 +301,27 @@ export function mountConverter(root, rl, opts = {}) {
         });
   }
 
-  function show(a, except, typedMatrix = null) {
+  // typedEuler: {seq, angles} when the Euler fields hold angles as given
+  // (except is then 'euler'), else null.
+  function show(a, except, typedMatrix = null, typedEuler = null) {
     state.analysis = a;
     state.typed = typedMatrix;
+    state.typedEuler = typedEuler;
     write(a, except);
     showMatrixCheck(typedMatrix, a);
     showWarnings(a);
     showNotes(a);
-    onChange(a);
+    onChange(a, typedEuler);
     if (mounted && opts.onState) opts.onState();
+  }
+
+  // Euler angles as given, kept in the Euler fields; the other forms follow.
+  function showEuler(s, angles) {
+    euler.forEach((f, i) => {
+      f.value = showAngle(angles[i]);
+      f.setError('');
+    });
+    show(rl.analyze({ euler: { seq: s, angles } }, { seq: s }), 'euler', null, { seq: s, angles: [...angles] });
   }
 
   function update(form) {
@@ -315,7 +334,7 @@ export function mountConverter(root, rl, opts = {}) {
       formFields[form][0].setError(errorText(e, t));
       return;
     }
-    show(a, form, form === 'matrix' ? input.matrix : null);
+    show(a, form, form === 'matrix' ? input.matrix : null, form === 'euler' ? input.euler : null);
   }
 
   function refresh() {
@@ -323,7 +342,10 @@ export function mountConverter(root, rl, opts = {}) {
     for (const l of angleUnitLabels) l.textContent = state.degrees ? '°' : 'rad';
     const keys = state.scipyOrder ? ['x', 'y', 'z', 'w'] : ['w', 'x', 'y', 'z'];
     quatRow.replaceChildren(...keys.map((c) => labelled(c, quat[c])));
-    if (state.analysis) {
+    if (state.typedEuler && state.typedEuler.seq === seq()) {
+      // Angles as given stay (in the new unit).
+      showEuler(seq(), state.typedEuler.angles);
+    } else if (state.analysis) {
       // Keep the rotation; show it in the new convention. A matrix typed as a
       // non-rotation stays as typed.
       const a = rl.analyze({ quat: state.analysis.quat }, { seq: seq() });
@@ -385,9 +407,10 @@ export function mountConverter(root, rl, opts = {}) {
     extrinsic.checked = !state.intrinsic;
     scipy.textContent = `'${seq()}'`;
   }
+  // As if typed into the Euler fields: the angles stay as given.
   function setEuler(s, angles) {
     setSequence(s);
-    show(rl.analyze({ euler: { seq: s, angles } }, { seq: s }), null, null);
+    showEuler(s, angles);
   }
 
   // A link's state (lib/permalink.js readLink): units, order, sequence and
@@ -403,8 +426,12 @@ export function mountConverter(root, rl, opts = {}) {
   }
 
   // A rotation read from text (a link or the paste field); a matrix stays
-  // as given, even when it is not a rotation.
+  // as given, even when it is not a rotation, and so do Euler angles.
   function showInput(input) {
+    if (input.euler && input.euler.seq === seq()) {
+      showEuler(seq(), input.euler.angles);
+      return;
+    }
     const a = rl.analyze(input, { seq: seq() });
     if (input.matrix) {
       input.matrix.forEach((row, i) => row.forEach((x, j) => (matrix[i][j].value = fmt(x, 12))));
@@ -417,7 +444,7 @@ export function mountConverter(root, rl, opts = {}) {
   // What lib/permalink.js writeLink needs.
   const linkState = () => ({
     seq: seq(),
-    angles: state.analysis.euler.angles,
+    angles: state.typedEuler ? state.typedEuler.angles : state.analysis.euler.angles,
     matrix: state.typed,
     degrees: state.degrees,
     order: state.scipyOrder ? 'xyzw' : 'wxyz',
@@ -448,6 +475,10 @@ export function mountConverter(root, rl, opts = {}) {
     setEuler,
     get analysis() {
       return state.analysis;
+    },
+    // The Euler angles as given, {seq, angles}, or null.
+    get typedEuler() {
+      return state.typedEuler;
     },
     destroy() {
       el.remove();

@@ -2,6 +2,13 @@
 // and norm are, and what a product means as rotations (q2 q1: q1 first, then
 // q2). Every number comes from the core; the page only compares what it
 // prints.
+//
+// A quaternion that is not of length 1 still turns v by q v q⁻¹, as q / ‖q‖
+// does, but q v q* = ‖q‖² q v q⁻¹ also scales v by ‖q‖²: each quaternion's
+// card shows both, from the core's products (rl.quatMultiply with
+// rl.quatConjugate and rl.quatInverse), and the rows of "Products as
+// rotations" (rl.rotateVector, which turns by q / ‖q‖) are labelled with q⁻¹
+// when q1 or q2 is not a unit quaternion.
 // Settings (lib/toolstate.js): q1, q2 (quaternions), v (a vector), rad.
 import { RAD_TO_DEG, componentRow, errorText, field, fmt, fmtVec, h, readFields } from '../lib/dom.js';
 import { registerZh } from '../lib/i18n.js';
@@ -31,6 +38,11 @@ registerZh({
   'q1 v q1* (v turned by q1)': 'q1 v q1*（v 被 q1 转动）',
   'q2 (q1 v q1*) q2* (then by q2)': 'q2 (q1 v q1*) q2*（再被 q2 转动）',
   '(q1 q2) v (q1 q2)* (q2 first)': '(q1 q2) v (q1 q2)*（先 q2）',
+  'q1 v q1⁻¹ (v turned by q1)': 'q1 v q1⁻¹（v 被 q1 转动）',
+  'q2 (q1 v q1⁻¹) q2⁻¹ (then by q2)': 'q2 (q1 v q1⁻¹) q2⁻¹（再被 q2 转动）',
+  '(q1 q2) v (q1 q2)⁻¹ (q2 first)': '(q1 q2) v (q1 q2)⁻¹（先 q2）',
+  'q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².':
+    'q1 或 q2 不是单位四元数，所以这几行用 q⁻¹：q v q⁻¹ 转动 v 的效果和 q / ‖q‖ 相同，而 q v q* 还会把 v 的长度乘以 ‖q‖²。',
   'As with matrices, (q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*: the factor next to v acts first.': '和矩阵一样，(q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*：紧挨着 v 的因子先起作用。',
   'q{n} on its own': '单独看 q{n}',
   'as a rotation': '作为旋转',
@@ -38,7 +50,8 @@ registerZh({
   'q{n} / ‖q{n}‖ (normalised)': 'q{n} / ‖q{n}‖（归一化）',
   'the identity (no axis)': '单位旋转（没有转轴）',
   '{angle} about {axis}': '绕 {axis} 转 {angle}',
-  '{warning} Its inverse is not its conjugate; as a rotation (q v q*) it acts as q / ‖q‖.': '{warning}它的逆不等于它的共轭；作为旋转（q v q*），它的作用和 q / ‖q‖ 相同。',
+  '{warning} Its inverse is not its conjugate: q{n} v q{n}* turns v and multiplies its length by ‖q{n}‖² = {norm2}, while q{n} v q{n}⁻¹ only turns it, as q{n} / ‖q{n}‖ does.':
+    '{warning}它的逆不等于它的共轭：q{n} v q{n}* 既转动 v，又把 v 的长度乘以 ‖q{n}‖² = {norm2}；q{n} v q{n}⁻¹ 只转动 v，作用和 q{n} / ‖q{n}‖ 相同。',
   'A unit quaternion: ‖q‖ = 1, so q⁻¹ = q*: the conjugate is the rotation that undoes q.': '单位四元数：‖q‖ = 1，所以 q⁻¹ = q*：共轭就是撤销 q 的旋转。',
   'q1 q2 = q2 q1 here: q1 and q2 turn about the same axis (their vector parts are parallel, or one of them has none). Rotations about one axis commute: their angles just add.':
     '这里 q1 q2 = q2 q1：q1 和 q2 绕同一个轴转动（它们的向量部分平行，或其中一个没有向量部分）。绕同一个轴的旋转可以交换：转角直接相加。',
@@ -107,10 +120,12 @@ export function mountQuatCalc(root, rl, opts = {}) {
   const verdict = h('p', { class: 'verdict', role: 'status' });
 
   const comp = { q1v: code(), then: code(), q21v: code(), q12v: code() };
+  const compLabels = { q1v: h('span'), then: h('span'), q21v: h('span'), q12v: h('span') };
   const compVerdict = h('p', { class: 'verdict' });
+  const compInverse = h('p', { class: 'note comp-inverse', hidden: true });
 
   const single = (n) => {
-    const out = { rotation: code(), conj: code(), norm2: code(), inv: code(), qinv: code(), unit: code() };
+    const out = { rotation: code(), conj: code(), norm2: code(), inv: code(), qinv: code(), unit: code(), vStar: code(), vInv: code() };
     const note = h('p', { class: 'note' });
     const el = h(
       'section',
@@ -125,6 +140,8 @@ export function mountQuatCalc(root, rl, opts = {}) {
         line(`q${n}⁻¹ = q${n}* / ‖q${n}‖²`, out.inv),
         line(`q${n} q${n}⁻¹`, out.qinv),
         line(t('q{n} / ‖q{n}‖ (normalised)', { n }), out.unit),
+        line(`q${n} v q${n}*`, out.vStar),
+        line(`q${n} v q${n}⁻¹`, out.vInv),
       ),
       note,
     );
@@ -167,12 +184,13 @@ export function mountQuatCalc(root, rl, opts = {}) {
         h(
           'dl',
           { class: 'results' },
-          line(t('q1 v q1* (v turned by q1)'), comp.q1v),
-          line(t('q2 (q1 v q1*) q2* (then by q2)'), comp.then),
-          line('(q2 q1) v (q2 q1)*', comp.q21v),
-          line(t('(q1 q2) v (q1 q2)* (q2 first)'), comp.q12v),
+          line(compLabels.q1v, comp.q1v),
+          line(compLabels.then, comp.then),
+          line(compLabels.q21v, comp.q21v),
+          line(compLabels.q12v, comp.q12v),
         ),
         compVerdict,
+        compInverse,
         h('p', { class: 'note', text: t('As with matrices, (q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*: the factor next to v acts first.') }),
       ),
       s1.el,
@@ -187,8 +205,15 @@ export function mountQuatCalc(root, rl, opts = {}) {
     q2Row.replaceChildren(componentRow(c.map((k) => q2[k]), c));
   }
 
-  // Everything shown for one quaternion; throws (from the core) for a zero one.
-  function alone(q) {
+  // v as the pure quaternion (0, v), and the vector part of one.
+  const pure = (p) => ({ w: 0, x: p[0], y: p[1], z: p[2] });
+  const vectorPart = (q) => [q.x, q.y, q.z];
+  // q v r, r the conjugate or the inverse of q: the core's products.
+  const sandwich = (q, p, r) => vectorPart(rl.quatMultiply(rl.quatMultiply(q, pure(p)), r));
+
+  // Everything shown for one quaternion and v; throws (from the core) for a
+  // zero one.
+  function alone(q, p) {
     const conj = rl.quatConjugate(q);
     const inv = rl.quatInverse(q);
     const codes = rl.analyze({ quat: q }).warnings;
@@ -201,6 +226,8 @@ export function mountQuatCalc(root, rl, opts = {}) {
       inv,
       qinv: rl.quatMultiply(q, inv),
       unit: rl.quatNormalize(q),
+      vStar: sandwich(q, p, conj),
+      vInv: sandwich(q, p, inv),
     };
   }
 
@@ -214,15 +241,17 @@ export function mountQuatCalc(root, rl, opts = {}) {
     }
   }
 
-  function showAlone(s, a) {
+  function showAlone(s, a, n) {
     s.out.rotation.textContent = a.identity ? t('the identity (no axis)') : t('{angle} about {axis}', { angle: showAngle(a.axisAngle.angle), axis: fmtVec(a.axisAngle.axis) });
     s.out.conj.textContent = quat(a.conj);
     s.out.norm2.textContent = fmt(a.norm2);
     s.out.inv.textContent = quat(a.inv);
     s.out.qinv.textContent = quat(a.qinv);
     s.out.unit.textContent = quat(a.unit);
+    s.out.vStar.textContent = fmtVec(a.vStar);
+    s.out.vInv.textContent = fmtVec(a.vInv);
     s.note.textContent = a.notUnit
-      ? t('{warning} Its inverse is not its conjugate; as a rotation (q v q*) it acts as q / ‖q‖.', { warning: translateWarning(a.notUnit, t) })
+      ? t('{warning} Its inverse is not its conjugate: q{n} v q{n}* turns v and multiplies its length by ‖q{n}‖² = {norm2}, while q{n} v q{n}⁻¹ only turns it, as q{n} / ‖q{n}‖ does.', { warning: translateWarning(a.notUnit, t), n, norm2: fmt(a.norm2) })
       : t('A unit quaternion: ‖q‖ = 1, so q⁻¹ = q*: the conjugate is the rotation that undoes q.');
   }
 
@@ -248,6 +277,17 @@ export function mountQuatCalc(root, rl, opts = {}) {
     );
   }
 
+  // The rows of "Products as rotations" turn v by q / ‖q‖ (rl.rotateVector):
+  // that is q v q* for unit quaternions, q v q⁻¹ for any.
+  function labelProducts(unit) {
+    compLabels.q1v.textContent = unit ? t('q1 v q1* (v turned by q1)') : t('q1 v q1⁻¹ (v turned by q1)');
+    compLabels.then.textContent = unit ? t('q2 (q1 v q1*) q2* (then by q2)') : t('q2 (q1 v q1⁻¹) q2⁻¹ (then by q2)');
+    compLabels.q21v.textContent = unit ? '(q2 q1) v (q2 q1)*' : '(q2 q1) v (q2 q1)⁻¹';
+    compLabels.q12v.textContent = unit ? t('(q1 q2) v (q1 q2)* (q2 first)') : t('(q1 q2) v (q1 q2)⁻¹ (q2 first)');
+    compInverse.hidden = unit;
+    compInverse.textContent = unit ? '' : t('q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².');
+  }
+
   function render() {
     const r = state.last;
     showProduct(p12, r.p12, r.p21);
@@ -258,11 +298,14 @@ export function mountQuatCalc(root, rl, opts = {}) {
     comp.then.textContent = fmtVec(r.then);
     comp.q21v.textContent = fmtVec(r.q21v);
     comp.q12v.textContent = fmtVec(r.q12v);
+    const unit = !r.a1.notUnit && !r.a2.notUnit;
+    labelProducts(unit);
     const same = samePrinted(r.then, r.q21v);
-    compVerdict.textContent = same ? '✓ q2 (q1 v q1*) q2* = (q2 q1) v (q2 q1)*' : t('✗ the two routes differ');
+    const route = unit ? '✓ q2 (q1 v q1*) q2* = (q2 q1) v (q2 q1)*' : '✓ q2 (q1 v q1⁻¹) q2⁻¹ = (q2 q1) v (q2 q1)⁻¹';
+    compVerdict.textContent = same ? route : t('✗ the two routes differ');
     compVerdict.classList.toggle('bad', !same);
-    showAlone(s1, r.a1);
-    showAlone(s2, r.a2);
+    showAlone(s1, r.a1, 1);
+    showAlone(s2, r.a2, 2);
   }
 
   function update() {
@@ -273,8 +316,8 @@ export function mountQuatCalc(root, rl, opts = {}) {
     if (!a || !b || !p) return; // the fields say what is wrong; the last result stays
     // Each step's error goes to the input it comes from: a zero quaternion,
     // or a result too large to represent.
-    const a1 = attempt(() => alone(a), q1[comps()[0]]);
-    const a2 = attempt(() => alone(b), q2[comps()[0]]);
+    const a1 = attempt(() => alone(a, p), q1[comps()[0]]);
+    const a2 = attempt(() => alone(b, p), q2[comps()[0]]);
     const products = a1 && a2 && attempt(() => ({ p12: rl.quatMultiply(a, b), p21: rl.quatMultiply(b, a) }), q1[comps()[0]]);
     const turned =
       products &&
