@@ -9,7 +9,9 @@ module.exports = {
     // singular value; second: the second angle returned; angles: the angles
     // returned, other: another triple of the same rotation; sum: whether the
     // sum (else the difference) of the first and third angle is what is
-    // determined.
+    // determined, that is whether the first and third axes, which the
+    // second rotation brings onto one line, point the same way (else
+    // opposite ways; web/lib/gimballock.js says why).
     // exact: the second angle is at its singular value to working precision,
     // where the split is not unique and the third angle is 0 (contract v1.2).
     GIMBAL_LOCK: {
