@@ -17,7 +17,6 @@ const LONG_FUNCTIONS_UNTIL_ISSUE_11 = [
   'web/widgets/bvh.js', // mountBvh 183
   'web/widgets/code.js', // mountCode 130
   'web/widgets/converter.js', // mountConverter 361
-  'web/widgets/explog.js', // mountExpLog 129
   'web/widgets/gimbal.js', // mountGimbal 160, ownControls 113
   'web/widgets/interpolation.js', // mountInterpolation 518, createGraphics 118
   'web/widgets/matrixcheck.js', // mountMatrixCheck 148

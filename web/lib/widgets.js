@@ -40,7 +40,7 @@ import { mountBvh } from '../widgets/bvh.js';
 import { mountVectors } from '../widgets/vectors/index.js';
 import { mountMatrixCheck } from '../widgets/matrixcheck/index.js';
 import { mountRotvecInterp } from '../widgets/rotvecinterp/index.js';
-import { mountExpLog } from '../widgets/explog.js';
+import { mountExpLog } from '../widgets/explog/index.js';
 import { mountAngVel } from '../widgets/angvel.js';
 import { mountSwingTwist } from '../widgets/swingtwist.js';
 

@@ -1,0 +1,1 @@
+export { mountExpLog, mountExpLog as mount } from './view.js';
