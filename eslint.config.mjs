@@ -12,7 +12,6 @@ const LONG_FUNCTIONS_UNTIL_ISSUE_11 = [
   'web/lib/lecture.js', // sketch 121 lines
   'web/lib/plot.js', // linePlot 164
   'web/lib/scene.js', // createStage 107
-  'web/widgets/angvel.js', // mountAngVel 137
   'web/widgets/between.js', // mountBetween 165
   'web/widgets/bvh.js', // mountBvh 183
   'web/widgets/code.js', // mountCode 130

@@ -41,7 +41,7 @@ import { mountVectors } from '../widgets/vectors/index.js';
 import { mountMatrixCheck } from '../widgets/matrixcheck/index.js';
 import { mountRotvecInterp } from '../widgets/rotvecinterp/index.js';
 import { mountExpLog } from '../widgets/explog/index.js';
-import { mountAngVel } from '../widgets/angvel.js';
+import { mountAngVel } from '../widgets/angvel/index.js';
 import { mountSwingTwist } from '../widgets/swingtwist.js';
 
 export const WIDGETS = [

@@ -1,0 +1,1 @@
+export { mountAngVel, mountAngVel as mount } from './view.js';
