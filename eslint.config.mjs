@@ -22,7 +22,6 @@ const LONG_FUNCTIONS_UNTIL_ISSUE_11 = [
   'web/widgets/quatcalc.js', // mountQuatCalc 268
   'web/widgets/rodrigues.js', // mountRodrigues 213
   'web/widgets/rotvecinterp.js', // mountRotvecInterp 197
-  'web/widgets/swingtwist.js', // mountSwingTwist 134
   'web/widgets/transform.js', // mountTransform 193
   'web/widgets/vectors.js', // mountVectors 131
   'web/widgets/viewer.js', // mountViewer 104

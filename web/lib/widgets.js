@@ -42,7 +42,7 @@ import { mountMatrixCheck } from '../widgets/matrixcheck/index.js';
 import { mountRotvecInterp } from '../widgets/rotvecinterp/index.js';
 import { mountExpLog } from '../widgets/explog/index.js';
 import { mountAngVel } from '../widgets/angvel/index.js';
-import { mountSwingTwist } from '../widgets/swingtwist.js';
+import { mountSwingTwist } from '../widgets/swingtwist/index.js';
 
 export const WIDGETS = [
   { name: 'converter', mount: mountConverter, title: 'Converter', blurb: 'Edit any form; the others follow. Fields take expressions: pi/2, 90°, sqrt(2)/2, 45 deg.', keys: ['euler', 'quat', 'matrix', 'rotvec', 'axis', 'angle', 'deg', 'rad'] },

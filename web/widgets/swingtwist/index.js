@@ -1,0 +1,1 @@
+export { mountSwingTwist, mountSwingTwist as mount } from './view.js';
