@@ -12,19 +12,16 @@ const LONG_FUNCTIONS_UNTIL_ISSUE_11 = [
   'web/lib/lecture.js', // sketch 121 lines
   'web/lib/plot.js', // linePlot 164
   'web/lib/scene.js', // createStage 107
-  'web/widgets/angvel.js', // mountAngVel 137
   'web/widgets/between.js', // mountBetween 165
   'web/widgets/bvh.js', // mountBvh 183
   'web/widgets/code.js', // mountCode 130
   'web/widgets/converter.js', // mountConverter 361
-  'web/widgets/explog.js', // mountExpLog 129
   'web/widgets/gimbal.js', // mountGimbal 160, ownControls 113
   'web/widgets/interpolation.js', // mountInterpolation 518, createGraphics 118
   'web/widgets/matrixcheck.js', // mountMatrixCheck 148
   'web/widgets/quatcalc.js', // mountQuatCalc 268
   'web/widgets/rodrigues.js', // mountRodrigues 213
   'web/widgets/rotvecinterp.js', // mountRotvecInterp 197
-  'web/widgets/swingtwist.js', // mountSwingTwist 134
   'web/widgets/transform.js', // mountTransform 193
   'web/widgets/vectors.js', // mountVectors 131
   'web/widgets/viewer.js', // mountViewer 104
