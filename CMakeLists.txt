@@ -31,7 +31,7 @@ else()
 endif()
 
 add_library(rotlab_core STATIC
-  cpp/rotlab/doubledouble.cpp
+  cpp/rotlab/atan2.cpp
   cpp/rotlab/message.cpp
   cpp/rotlab/vector.cpp
   cpp/rotlab/quaternion.cpp

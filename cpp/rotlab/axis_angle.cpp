@@ -105,7 +105,7 @@ bool zeroVectorPart(const dd::DD q[4]) { return q[1].hi == 0 && q[2].hi == 0 && 
 AxisAngle axisAngleFromQuat(const Quat& q0) {
   const Quat q = canonical(q0);
   if (q.x == 0 && q.y == 0 && q.z == 0) return {Vec3(1, 0, 0), 0};
-  return axisAngleFromPolar(polar(q));
+  return axisAngleFromPolar(polar(q, HalfAngle::Rounded));
 }
 
 // The matrix's quaternion in double-double, so the axis and angle are
@@ -114,7 +114,7 @@ AxisAngle axisAngleFromMatrix(const Mat3& m) {
   dd::DD q[4];
   quatOfMatrixDD(m, q);
   if (zeroVectorPart(q)) return {Vec3(1, 0, 0), 0};
-  return axisAngleFromPolar(polar(q));
+  return axisAngleFromPolar(polar(q, HalfAngle::Rounded));
 }
 
 // Halving and doubling are exact, so these are bit for bit the formulas of

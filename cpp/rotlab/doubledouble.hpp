@@ -19,17 +19,29 @@ inline DD twoSum(double a, double b) {
   return {s, (a - (s - bb)) + (b - bb)};
 }
 
-// Dekker's product with Veltkamp's split, exact without an fma: in
-// WebAssembly std::fma is musl's software fma, about a hundred times slower
-// (it made the double-double paths cost microseconds). The split overflows
-// beyond 2^995; there the fma.
-inline DD twoProd(double a, double b) {
-  const double p = a * b;
-  if (!(std::fabs(a) <= 0x1p995 && std::fabs(b) <= 0x1p995)) return {p, std::fma(a, b, -p)};
+// Veltkamp's split: the high 26 bits of a (rounded), so that a - split(a)
+// fits in 27 and products of the halves of two doubles are exact. Overflows
+// beyond 2^995.
+inline double split(double a) {
   constexpr double kSplit = 134217729.0;  // 2^27 + 1
-  const double ta = kSplit * a, ah = ta - (ta - a), al = a - ah;
-  const double tb = kSplit * b, bh = tb - (tb - b), bl = b - bh;
+  const double t = kSplit * a;
+  return t - (t - a);
+}
+
+// Dekker's product for |a|, |b| <= 2^995 (and a b not below 2^-969, where
+// the low part would be subnormal): exact without an fma.
+inline DD twoProdInRange(double a, double b) {
+  const double p = a * b;
+  const double ah = split(a), al = a - ah, bh = split(b), bl = b - bh;
   return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+}
+
+// Dekker's product, exact on every target: in WebAssembly std::fma is musl's
+// software fma, about a hundred times slower (it made the double-double paths
+// cost microseconds). Beyond 2^995, where the split overflows, the fma.
+inline DD twoProd(double a, double b) {
+  if (!(std::fabs(a) <= 0x1p995 && std::fabs(b) <= 0x1p995)) return {a * b, std::fma(a, b, -(a * b))};
+  return twoProdInRange(a, b);
 }
 
 inline DD renorm(double hi, double lo) { return twoSum(hi, lo); }
@@ -67,44 +79,6 @@ inline DD sqrt(DD a) {
 
 // pi to about 106 bits.
 constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
-
-// atan2(y, x) to about 2^-66 relative (doubledouble.cpp), so its .hi is the
-// correctly rounded angle but for rare hard cases: the libm's atan2 (fdlibm's
-// in musl and V8) is off by up to 1.2 ulps and rounds 1 in 6 cases the
-// wrong way (measured). Zeros, infinities and NaN as std::atan2, with no
-// low part (atan2(1, 0) is the double pi/2).
-DD atan2(DD y, DD x);
-inline DD atan2(double y, double x) { return atan2(DD{y, 0}, DD{x, 0}); }
-
-// Ziv's method (Ziv 1991, "Fast evaluation of elementary mathematical
-// functions with correctly rounded last bit"): a fast evaluation to about
-// 2^-65 with a stated error bound, and the slow atan2 above only where the
-// bound does not decide the rounding (1 call in 3000 on random arguments).
-//
-// hi + lo within err of the exact value: an Approx.
-struct Approx {
-  double hi, lo, err;
-};
-
-// atan2(y, x) of normalised double-doubles (|lo| <= ulp(hi) / 2) in about
-// 100 flops, no division by libm and no library calls (doubledouble.cpp
-// bounds its error); false, and nothing computed, for a zero, a part outside
-// [2^-500, 2^500] or a non-finite one, which the slow path takes.
-bool atan2Fast(DD y, DD x, Approx& out);
-
-// a + b, with the sum's error; and the angle moved into (-pi, pi] by 2 pi.
-Approx sum(const Approx& a, const Approx& b);
-Approx wrapAngle(const Approx& a);
-
-// Ziv's rounding test: true, with the double nearest to every number within
-// a.err of a.hi + a.lo, when that double is one and the same.
-bool rounded(const Approx& a, double& out);
-
-// The double nearest atan2(y, x): the fast path when its test passes, the
-// slow atan2 otherwise; the same double either way but for hard cases
-// (within 2^-66 of a midpoint), where the slow path's own error decides.
-double atan2Rounded(DD y, DD x);
-inline double atan2Rounded(double y, double x) { return atan2Rounded(DD{y, 0}, DD{x, 0}); }
 
 // sqrt(a^2 + b^2) in double-double, for the cosine parts of Euler angles
 // (no rounded hypot); its error, about 2^-104 relative, is the sqrt's.

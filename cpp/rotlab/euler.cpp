@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "doubledouble.hpp"
+#include "atan2.hpp"
 #include "kernels.hpp"
 #include "quaternion.hpp"
 #include "scaling.hpp"
@@ -13,10 +13,20 @@ namespace {
 
 using dd::DD;
 
-// Every angle is atan2 correctly rounded, by Ziv's method (doubledouble.hpp):
-// the fast path decides about 2999 calls in 3000 (measured on random
-// arguments), the double-double atan2 the rest.
-using dd::atan2Rounded;
+// Every angle is atan2 correctly rounded, by Ziv's method (atan2.hpp):
+// the fast path decides all but about 1 call in 1700 (measured on random
+// arguments), the double-double atan2 the rest; or (Rounding::SlowAtan2Only)
+// the double-double atan2 alone.
+double atan2Rounded(DD y, DD x, Rounding rounding) {
+  return rounding == Rounding::Ziv ? dd::atan2Rounded(y, x) : dd::atan2(y, x).hi;
+}
+double atan2Rounded(double y, double x, Rounding rounding) { return atan2Rounded(DD{y, 0}, DD{x, 0}, rounding); }
+
+// Ziv's first step, if the rounding takes it (its second: dd::atan2Rounded
+// of its result).
+bool atan2Fast(DD y, DD x, Rounding rounding, dd::Approx& out) {
+  return rounding == Rounding::Ziv && dd::atan2Fast(y, x, out);
+}
 
 // Complex numbers in double-double: the quaternion path's P and Q and
 // their products, rounded only once, in the atan2.
@@ -29,7 +39,7 @@ Complex mul(Complex a, Complex b) {
   return {sub(dd::mul(a.re, b.re), dd::mul(a.im, b.im)), dd::add(dd::mul(a.re, b.im), dd::mul(a.im, b.re))};
 }
 Complex conj(Complex a) { return {a.re, neg(a.im)}; }
-double arg(Complex a) { return atan2Rounded(a.im, a.re); }
+double arg(Complex a, Rounding rounding) { return atan2Rounded(a.im, a.re, rounding); }
 dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
 dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
 
@@ -37,13 +47,14 @@ dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
 // arg y from the fast atan2s when the rounding test decides the sum (away
 // from +-pi, where the wrap could go either way), the product's arg
 // otherwise; the same double either way (but for hard cases).
-double argOfProduct(Complex x, Complex y, double sign, bool fast, const dd::Approx& ax, const dd::Approx& ay) {
+double argOfProduct(Complex x, Complex y, double sign, bool fast, const dd::Approx& ax, const dd::Approx& ay,
+                    Rounding rounding) {
   double out;
   if (fast) {
     const dd::Approx s = dd::wrapAngle(dd::sum(ax, {sign * ay.hi, sign * ay.lo, ay.err}));
     if (std::fabs(s.hi) < 3.14159 && dd::rounded(s, out)) return out;
   }
-  return arg(mul(x, sign > 0 ? y : conj(y)));
+  return arg(mul(x, sign > 0 ? y : conj(y)), rounding);
 }
 
 // The distance from lock, atan2(vanishing part, other part) in [0, pi/2]:
@@ -246,10 +257,10 @@ QuatParts quatParts(const Quat& q0, const EulerSeq& seq) {
 // b exactly singular: Tait-Bryan e R_ik = 2 (w q_j + q_i e q_k),
 // R_ii = Re(P conj Q), R_kk = Re(P Q); proper e R_ik = 2 Re(conj(P) Q),
 // -e R_ki = 2 Re(P Q), R_ii = |P|^2 - |Q|^2.
-void lockedFromQuat(const EulerSeq& seq, const QuatParts& s, double& a, double& b, double& c) {
+void lockedFromQuat(const EulerSeq& seq, const QuatParts& s, Rounding rounding, double& a, double& b, double& c) {
   // Which of P, Q vanished: Q when beta is near 0.
   const bool qVanished = seq.proper() ? b < 0.5 * kPi : b < 0;
-  const double pp = arg(mul(s.p, s.p)), rr = arg(mul(s.r, s.r));
+  const double pp = arg(mul(s.p, s.p), rounding), rr = arg(mul(s.r, s.r), rounding);
   if (seq.intrinsic) {
     a = qVanished ? pp : rr;
     c = 0;
@@ -267,20 +278,27 @@ void lockedFromQuat(const EulerSeq& seq, const QuatParts& s, double& a, double& 
 
 }  // namespace
 
-EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq) {
+EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq, Rounding rounding) {
   const QuatParts s = quatParts(q, seq);
   const dd::DD np = abs(s.p), nr = abs(s.r);
   const double delta = 2 * lockDistanceOf(std::fmin(np.hi, nr.hi), std::fmax(np.hi, nr.hi));
-  double a, c, b = seq.proper() ? 2 * atan2Rounded(nr, np) : atan2Rounded(s.twice, dd::mul(np, nr));
+  const bool proper = seq.proper();
+  const dd::DD by = proper ? nr : s.twice, bx = proper ? np : dd::mul(np, nr);
+  // Ziv's first step for the middle angle and for arg P and arg Q together
+  // (atan2.hpp); arg(PQ) = arg P + arg Q and arg(P conj Q) = arg P - arg Q
+  // give the other two angles (argOfProduct).
+  dd::Approx fb, ap, ar;
+  const bool fastB = atan2Fast(by, bx, rounding, fb);
+  const bool fastP = atan2Fast(s.p.im, s.p.re, rounding, ap);
+  const bool fastR = atan2Fast(s.r.im, s.r.re, rounding, ar);
+  double a, c, b = (proper ? 2 : 1) * dd::atan2Rounded(fastB, fb, by, bx);
   if (delta <= kZeroThirdAngleDistance) {
-    lockedFromQuat(seq, s, a, b, c);
+    lockedFromQuat(seq, s, rounding, a, b, c);
   } else {
-    // arg(PQ) = arg P + arg Q, arg(P conj Q) = arg P - arg Q: two fast
-    // atan2s serve both angles (argOfProduct).
-    dd::Approx ap{}, ar{};
-    const bool fast = dd::atan2Fast(s.p.im, s.p.re, ap) && dd::atan2Fast(s.r.im, s.r.re, ar);
-    a = argOfProduct(s.p, s.r, 1, fast, ap, ar);
-    c = seq.proper() ? argOfProduct(s.p, s.r, -1, fast, ap, ar) : s.e * argOfProduct(s.r, s.p, -1, fast, ar, ap);
+    const bool fast = fastP && fastR;
+    a = argOfProduct(s.p, s.r, 1, fast, ap, ar, rounding);
+    c = proper ? argOfProduct(s.p, s.r, -1, fast, ap, ar, rounding)
+               : s.e * argOfProduct(s.r, s.p, -1, fast, ar, ap, rounding);
   }
   return result(seq, a, b, c, delta);
 }
@@ -334,15 +352,15 @@ void fixCombination(const Mat3& m, const EulerSeq& seq, int i, int j, int k, dou
 // cos a' e_j + e sin a' e_k; or R_j(b) R_k(c') (extrinsic: the intrinsic
 // first angle is 0), whose row j gives c'. The middle angle is
 // lockedMiddleAngle's.
-void lockedFromMatrix(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, double& a, double& b,
-                      double& c) {
+void lockedFromMatrix(const Mat3& m, const EulerSeq& seq, int i, int j, int k, double e, Rounding rounding, double& a,
+                      double& b, double& c) {
   auto r = [&](int row, int col) { return at(m, row, col); };
   if (seq.intrinsic) {
-    a = atan2Rounded(e * r(k, j), r(j, j));
+    a = atan2Rounded(e * r(k, j), r(j, j), rounding);
     c = 0;
   } else {
     a = 0;
-    c = seq.proper() ? atan2Rounded(-e * r(j, k), r(j, j)) : atan2Rounded(e * r(j, i), r(j, j));
+    c = seq.proper() ? atan2Rounded(-e * r(j, k), r(j, j), rounding) : atan2Rounded(e * r(j, i), r(j, j), rounding);
   }
   if (seq.proper())
     b = lockedMiddleAngle(seq, b, {seq.intrinsic ? e * r(i, k) : -e * r(k, i), 0}, {r(i, i), 0});
@@ -363,33 +381,33 @@ void lockedFromMatrix(const Mat3& m, const EulerSeq& seq, int i, int j, int k, d
 //               R_ij = sin b sin c, R_ik = e sin b cos c
 // The part of b that vanishes at lock (cos b, sin b) is the length of the two
 // entries beside b's other part, and gives the distance from lock.
-EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq) {
+EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq, Rounding rounding) {
   int ax[3];
   intrinsicOrder(seq, ax);
-  const int i = ax[0], j = ax[1], k = seq.proper() ? 3 - i - j : ax[2];
+  const bool proper = seq.proper();
+  const int i = ax[0], j = ax[1], k = proper ? 3 - i - j : ax[2];
   const double e = parity(i, j, k);
   auto r = [&](int row, int col) { return at(m, row, col); };
 
-  double a, b, c, delta;
-  if (seq.proper()) {
-    const DD sine = dd::length(r(j, i), r(k, i));
-    b = atan2Rounded(sine, {r(i, i), 0});
-    delta = lockDistanceOf(sine.hi, r(i, i));
-  } else {
-    const DD cosine = dd::length(r(i, i), r(i, j));
-    b = atan2Rounded({e * r(i, k), 0}, cosine);
-    delta = lockDistanceOf(cosine.hi, r(i, k));
-  }
+  // Each angle's sine part y and cosine part x.
+  const DD vanishing = proper ? dd::length(r(j, i), r(k, i)) : dd::length(r(i, i), r(i, j));
+  const double other = proper ? r(i, i) : e * r(i, k);
+  const DD by = proper ? vanishing : DD{other, 0}, bx = proper ? DD{other, 0} : vanishing;
+  const DD ay = {proper ? r(j, i) : -e * r(j, k), 0}, axc = {proper ? -e * r(k, i) : r(k, k), 0};
+  const DD cy = {proper ? r(i, j) : -e * r(i, j), 0}, cx = {proper ? e * r(i, k) : r(i, i), 0};
+  const double delta = lockDistanceOf(vanishing.hi, other);
+  // Ziv's first step for the three angles together, then each one's test
+  // (atan2.hpp).
+  dd::Approx fa, fb, fc;
+  const bool fastA = atan2Fast(ay, axc, rounding, fa);
+  const bool fastB = atan2Fast(by, bx, rounding, fb);
+  const bool fastC = atan2Fast(cy, cx, rounding, fc);
+  double a, b = dd::atan2Rounded(fastB, fb, by, bx), c;
   if (delta <= kZeroThirdAngleDistance) {
-    lockedFromMatrix(m, seq, i, j, k, e, a, b, c);
+    lockedFromMatrix(m, seq, i, j, k, e, rounding, a, b, c);
   } else {
-    if (seq.proper()) {
-      a = atan2Rounded(r(j, i), -e * r(k, i));
-      c = atan2Rounded(r(i, j), e * r(i, k));
-    } else {
-      a = atan2Rounded(-e * r(j, k), r(k, k));
-      c = atan2Rounded(-e * r(i, j), r(i, i));
-    }
+    a = dd::atan2Rounded(fastA, fa, ay, axc);
+    c = dd::atan2Rounded(fastC, fc, cy, cx);
     if (delta < kNearLockCombination) fixCombination(m, seq, i, j, k, e, b, a, wrap(c));
   }
   return result(seq, a, b, c, delta);

@@ -61,15 +61,20 @@ struct EulerAngles {
 Mat3 matrixFromEuler(const EulerSeq& seq, const Vec3& angles);
 Quat quatFromEuler(const EulerSeq& seq, const Vec3& angles);  // w >= 0
 
+// How each angle's atan2 is rounded to the nearest double: by Ziv's two
+// steps (atan2.hpp), or by the slow double-double atan2 alone, the reference
+// that the two steps equal bit for bit (tests/native/euler_test.cpp).
+enum class Rounding { Ziv, SlowAtan2Only };
+
 // Straight from the quaternion (Bernardes & Viollet 2022, "Quaternion to
 // Euler angles conversion: a direct, general and computationally efficient
 // method"): every angle is an atan2 of a sine part and a cosine part, so none
 // loses precision near 0, pi or gimbal lock the way asin/acos of a matrix
 // entry does.
-EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq);
+EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq, Rounding rounding = Rounding::Ziv);
 // Straight from the matrix entries, by atan2 (see euler.cpp): going through
 // the quaternion would amplify its rounding near gimbal lock.
-EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq);
+EulerAngles eulerFromMatrix(const Mat3& m, const EulerSeq& seq, Rounding rounding = Rounding::Ziv);
 
 // How far the second angle is from its nearest singular value (pi/2 for
 // Tait-Bryan, 0 or pi for proper Euler).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "atan2.hpp"
 #include "scaling.hpp"
 #include "vector.hpp"
 
@@ -14,7 +15,7 @@ Quat quatExp(const Vec3& v) {
   return Quat(std::cos(t), k * v.x, k * v.y, k * v.z);
 }
 
-QuatPolar polar(const dd::DD q[4]) {
+QuatPolar polar(const dd::DD q[4], HalfAngle half) {
   using dd::DD;
   // The vector part scaled by a power of two (exact) into unit range, so
   // its length in double-double neither underflows nor overflows; the
@@ -22,14 +23,15 @@ QuatPolar polar(const dd::DD q[4]) {
   const double his[3] = {q[1].hi, q[2].hi, q[3].hi};
   const int e = scaling::exponent(his, 3);
   DD v[3];
-  for (int i = 0; i < 3; ++i) v[i] = {std::ldexp(q[i + 1].hi, -e), std::ldexp(q[i + 1].lo, -e)};
+  for (int i = 0; i < 3; ++i)
+    v[i] = {scaling::timesPowerOfTwo(q[i + 1].hi, -e), scaling::timesPowerOfTwo(q[i + 1].lo, -e)};
   DD sum = {0, 0};
   for (const DD& c : v) sum = dd::add(sum, dd::mul(c, c));
   const DD s = dd::sqrt(sum);  // |(x, y, z)| / 2^e
   QuatPolar p;
   for (int i = 0; i < 3; ++i) p.axis[i] = dd::div(v[i], s);
   // w on the same scale; infinite only where w dwarfs the vector part.
-  const DD w = {std::ldexp(q[0].hi, -e), std::ldexp(q[0].lo, -e)};
+  const DD w = {scaling::timesPowerOfTwo(q[0].hi, -e), scaling::timesPowerOfTwo(q[0].lo, -e)};
   if (w.hi > 0 && s.hi <= 0x1p-8 * w.hi) {
     // Near the identity h = atan(x) with x = |(x, y, z)| / w, by its series
     // (the terms left out are below x^11 / 11 <= 2^-83 x): no atan2
@@ -38,6 +40,10 @@ QuatPolar polar(const dd::DD q[4]) {
     const double x2 = x.hi * x.hi;
     const double series = x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9)));
     p.half = dd::add(x, dd::mul(x, -series));
+  } else if (half == HalfAngle::Rounded) {
+    // Its nearest double only, by Ziv's method (atan2.hpp): the slow atan2's
+    // .hi where the fast one's rounding test fails.
+    p.half = {dd::atan2Rounded(s, w), 0};
   } else {
     // atan2 of both parts in double-double (w is finite unless w < 0 dwarfs
     // the vector part, and the half angle is then pi).
@@ -46,9 +52,9 @@ QuatPolar polar(const dd::DD q[4]) {
   return p;
 }
 
-QuatPolar polar(const Quat& q) {
+QuatPolar polar(const Quat& q, HalfAngle half) {
   const dd::DD c[4] = {{q.w, 0}, {q.x, 0}, {q.y, 0}, {q.z, 0}};
-  return polar(c);
+  return polar(c, half);
 }
 
 Vec3 quatLog(const Quat& q) {

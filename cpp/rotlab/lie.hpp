@@ -41,11 +41,17 @@ Vec3 quatLog(const Quat& q);
 struct QuatPolar {
   dd::DD axis[3], half;
 };
-QuatPolar polar(const Quat& q);
+// HalfAngle::Rounded: the half angle only as its nearest double (a low part
+// of 0), all the axis-angle needs, by Ziv's method at a fraction of the cost
+// of the double-double atan2, and the same double as that atan2's .hi (the
+// fast one decides only where its error bound puts the exact angle on one
+// side of a midpoint; the slow one, more accurate, rounds to that side too).
+enum class HalfAngle { DoubleDouble, Rounded };
+QuatPolar polar(const Quat& q, HalfAngle half = HalfAngle::DoubleDouble);
 
 // The same of a quaternion given in double-double (w, x, y, z), such as the
 // quaternion of a matrix in quatOfMatrixDD (quaternion.hpp).
-QuatPolar polar(const dd::DD q[4]);
+QuatPolar polar(const dd::DD q[4], HalfAngle half = HalfAngle::DoubleDouble);
 
 // [v]x, the matrix with [v]x w = v x w:
 //   [[0, -z, y], [z, 0, -x], [-y, x, 0]].

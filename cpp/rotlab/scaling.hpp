@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace rotlab::scaling {
 
@@ -25,16 +27,32 @@ inline double sumOfSquares(const double* x, int n) {
 
 inline bool safe(double sumOfSquares) { return sumOfSquares > kSafeLow && sumOfSquares < kSafeHigh; }
 
+// x 2^e, as std::ldexp: while 2^e is a normal double one multiplication
+// (exact, or rounded once into the subnormals, as ldexp rounds), which in
+// WebAssembly saves a call into musl's scalbn; ldexp beyond.
+inline double timesPowerOfTwo(double x, int e) {
+  if (e < -1022 || e > 1023) return std::ldexp(x, e);
+  const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+  double p;
+  std::memcpy(&p, &bits, sizeof p);
+  return x * p;
+}
+
 // e such that the largest |x_i| / 2^e is in [1, 2); 0 when all are zero.
+// From the exponent field for a normal largest, std::ilogb for a subnormal
+// or an infinite one.
 inline int exponent(const double* x, int n) {
   double big = 0;
-  for (int i = 0; i < n; ++i) big = std::fmax(big, std::fabs(x[i]));
-  return big == 0 ? 0 : std::ilogb(big);
+  for (int i = 0; i < n; ++i) big = std::fabs(x[i]) > big ? std::fabs(x[i]) : big;
+  std::uint64_t bits;
+  std::memcpy(&bits, &big, sizeof bits);
+  const int field = static_cast<int>(bits >> 52);
+  return big == 0 ? 0 : field != 0 && field != 2047 ? field - 1023 : std::ilogb(big);
 }
 
 // x / 2^e in place, exactly.
 inline void scale(double* x, int n, int e) {
-  for (int i = 0; i < n; ++i) x[i] = std::ldexp(x[i], -e);
+  for (int i = 0; i < n; ++i) x[i] = timesPowerOfTwo(x[i], -e);
 }
 
 }  // namespace rotlab::scaling

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "expect.hpp"
 #include "rotlab/euler.hpp"
+#include "rotlab/lie.hpp"
 #include "rotlab/quaternion.hpp"
 #include "rotlab/vector.hpp"
 
@@ -235,6 +238,48 @@ TEST(RotvecFromMatrix, AccurateNextToZeroAndHalfTurns) { expect::accurate("rotve
 
 namespace {
 
+// The axis-angle's half angle by Ziv's method (lie.hpp, HalfAngle::Rounded)
+// against the double-double polar form it rounds: the same axis and angle,
+// bit for bit, on random rotations of every scale; at, next to and far next
+// to the identity (the series there, the fast atan2 beyond); next to and at
+// half turns; with vector parts far smaller than w; and from matrices (their
+// quaternion in double-double).
+TEST(AxisAngle, ZivsRoundingIsTheDoubleDoublePolarFormsBitForBit) {
+  auto fromPolar = [](const rotlab::QuatPolar& p) {
+    return rotlab::AxisAngle{Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), std::fmin(2 * p.half.hi, kPi)};
+  };
+  auto same = [](const rotlab::AxisAngle& a, const rotlab::AxisAngle& b) {
+    const double x[4] = {a.axis.x, a.axis.y, a.axis.z, a.angle}, y[4] = {b.axis.x, b.axis.y, b.axis.z, b.angle};
+    return std::memcmp(x, y, sizeof x) == 0;
+  };
+  std::vector<Quat> qs;
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Quat& q : acc::quats(r, 51)) qs.push_back(q);
+  ref::Rng rng(52);
+  for (int n = 0; n < 2000; ++n) {
+    const Vec3 v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    for (double t : {1e-300, 1e-20, 1e-9, 0.003, 0.0039, 0.004, 0.0041, 0.5})  // the series ends at |v| / w = 2^-8
+      qs.push_back(Quat(n % 2 ? 1.0 : -1.0, t * v.x, t * v.y, t * v.z));
+    for (double s : {0x1p-1000, 0x1p-600, 0x1p600, 0x1p1000}) qs.push_back(s * Quat(rng.uniform(-1, 1), v.x, v.y, v.z));
+  }
+  for (const Quat& q : qs) {
+    const Quat c = rotlab::canonical(q);
+    if (c.x == 0 && c.y == 0 && c.z == 0) continue;
+    const rotlab::AxisAngle z = rotlab::axisAngleFromQuat(q), slow = fromPolar(rotlab::polar(c));
+    EXPECT_TRUE(same(z, slow)) << acc::fmt(q) << ": " << acc::fmt(z.axis) << " " << z.angle << " vs "
+                               << acc::fmt(slow.axis) << " " << slow.angle;
+  }
+  for (Regime r : {Regime::Random, Regime::NearSingular})
+    for (const Mat3& m : acc::matrices(r, 53)) {
+      rotlab::dd::DD q[4];
+      rotlab::quatOfMatrixDD(m, q);
+      if (q[1].hi == 0 && q[2].hi == 0 && q[3].hi == 0) continue;
+      const rotlab::AxisAngle z = rotlab::axisAngleFromMatrix(m), slow = fromPolar(rotlab::polar(q));
+      EXPECT_TRUE(same(z, slow)) << acc::fmt(m) << ": " << acc::fmt(z.axis) << " " << z.angle << " vs "
+                                 << acc::fmt(slow.axis) << " " << slow.angle;
+    }
+}
+
 // The polar form at extreme scales (review findings): a subnormal w with a
 // smaller vector part, a huge w with a far smaller one. The angle is
 // 2 atan(|v| / w), scale-invariant.
@@ -248,11 +293,13 @@ TEST(AxisAngle, ExtremeScalesOfANonUnitQuaternion) {
                         {Quat(1e10, 0, 1e-310, 0), 2 * atanq(ref::Q(1e-310) / ref::Q(1e10))}};
   for (const Case& c : cases) {
     const rotlab::AxisAngle a = rotlab::axisAngleFromQuat(c.q);
-    EXPECT_LE(double(fabsq(ref::Q(a.angle) - c.angle)), 0.5 * std::fabs(a.angle) * 0x1p-52 + 0x1p-1074) << acc::fmt(c.q);
+    EXPECT_LE(double(fabsq(ref::Q(a.angle) - c.angle)), 0.5 * std::fabs(a.angle) * 0x1p-52 + 0x1p-1074)
+        << acc::fmt(c.q);
     EXPECT_EQ(std::fabs(a.axis.x) + std::fabs(a.axis.y) + std::fabs(a.axis.z), 1) << acc::fmt(c.q);
     const Vec3 r = rotlab::rotvecFromQuat(c.q);
     EXPECT_TRUE(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)) << acc::fmt(c.q);
-    EXPECT_LE(double(fabsq(ref::Q(rotlab::norm(r)) - c.angle)), std::fabs(a.angle) * 0x1p-52 + 0x1p-1074) << acc::fmt(c.q);
+    EXPECT_LE(double(fabsq(ref::Q(rotlab::norm(r)) - c.angle)), std::fabs(a.angle) * 0x1p-52 + 0x1p-1074)
+        << acc::fmt(c.q);
   }
 }
 

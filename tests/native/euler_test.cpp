@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
+#include <vector>
 
 #include "expect.hpp"
 #include "rotlab/quaternion.hpp"
@@ -389,6 +391,61 @@ TEST_P(EulerAllSequences, AnglesReproduceRandomRotations) {
     const Mat3 m = ref::round(exact);
     EXPECT_LE(reproductionError(name, rotlab::eulerFromQuat(q, seq).angles, exact), 1e-15) << acc::fmt(q);
     EXPECT_LE(reproductionError(name, rotlab::eulerFromMatrix(m, seq).angles, ref::quad(m)), 1e-15) << acc::fmt(m);
+  }
+}
+
+// ---- rounding by Ziv's method -----------------------------------------------------------
+
+// Bit for bit, the flag and every double of the result.
+bool sameBits(const rotlab::EulerAngles& a, const rotlab::EulerAngles& b) {
+  const double x[4] = {a.angles.x, a.angles.y, a.angles.z, a.lockDistance};
+  const double y[4] = {b.angles.x, b.angles.y, b.angles.z, b.lockDistance};
+  return std::memcmp(x, y, sizeof x) == 0 && a.gimbalLock == b.gimbalLock;
+}
+
+// Each angle from the fast atan2 where its rounding test passes and from the
+// slow double-double atan2 elsewhere (atan2.hpp) is that slow atan2's alone,
+// bit for bit: on random rotations; at the identity, next to it and next to
+// and at half turns; at lock and at every distance from it that the contract
+// tells apart (2^-50, 1e-10, 1e-7 and beside them); on matrices with absolute
+// errors in their small entries (the 2x2 block's combination next to lock);
+// and on scaled quaternions.
+TEST_P(EulerAllSequences, ZivsRoundingIsTheSlowAtan2sBitForBit) {
+  std::vector<Mat3> ms;
+  std::vector<Quat> qs;
+  for (Regime r : {Regime::Random, Regime::NearSingular}) {
+    for (const Mat3& m : acc::eulerInputMatrices(rseq, r, 41)) ms.push_back(m);
+    for (const Quat& q : acc::eulerInputQuats(rseq, r, 42)) qs.push_back(q);
+  }
+  ref::Rng rng(43);
+  const std::vector<Q> singular =
+      rseq.proper() ? std::vector<Q>{0, ref::kPi} : std::vector<Q>{-ref::kPi / 2, ref::kPi / 2};
+  for (Q d : kBandDistances)
+    for (Q b0 : singular)
+      for (Q side : {1, -1})
+        for (int n = 0; n < 20; ++n) {
+          const Q a[3] = {rng.uniform(-kPi, kPi), b0 + side * d, n % 5 == 0 ? Q(0) : rng.uniform(-kPi, kPi)};
+          const acc::EulerCase c = acc::eulerCase(rseq, a);
+          ms.push_back(ref::round(c.matrix));
+          qs.push_back(ref::round(c.quat));
+          Mat3 m = rotlab::matrixFromQuat(ref::round(c.quat));
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) rotlab::at(m, i, j) += rng.uniform(-1, 1) * 0x1p-53;
+          ms.push_back(m);
+        }
+  for (double s : {0x1p-900, 0x1p-300, 0x1p300, 0x1p900})
+    for (const Quat& q : acc::quats(Regime::Random, 44, false)) qs.push_back(s * q);
+  for (const Mat3& m : ms) {
+    const rotlab::EulerAngles z = rotlab::eulerFromMatrix(m, seq),
+                              slow = rotlab::eulerFromMatrix(m, seq, rotlab::Rounding::SlowAtan2Only);
+    EXPECT_TRUE(sameBits(z, slow)) << name << " " << acc::fmt(m) << ": " << acc::fmt(z.angles) << " " << z.lockDistance
+                                   << " vs " << acc::fmt(slow.angles) << " " << slow.lockDistance;
+  }
+  for (const Quat& q : qs) {
+    const rotlab::EulerAngles z = rotlab::eulerFromQuat(q, seq),
+                              slow = rotlab::eulerFromQuat(q, seq, rotlab::Rounding::SlowAtan2Only);
+    EXPECT_TRUE(sameBits(z, slow)) << name << " " << acc::fmt(q) << ": " << acc::fmt(z.angles) << " " << z.lockDistance
+                                   << " vs " << acc::fmt(slow.angles) << " " << slow.lockDistance;
   }
 }
 

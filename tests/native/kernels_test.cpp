@@ -10,7 +10,6 @@
 #include <random>
 
 #include "reference.hpp"
-#include "rotlab/doubledouble.hpp"
 #include "rotlab/kernels.hpp"
 
 namespace {
@@ -125,45 +124,12 @@ TEST(KernelTwoOverSquaredNorm, ExactAboveOneAndRoundedOnceBelow) {
     }
   }
   // Farther out it is the division.
-  for (double x : {0.25, 0.9, 1.0 + 0x1p-31, 1.0 - 0x1p-31, 3.0, 1e10}) EXPECT_EQ(rotlab::kernel::twoOverSquaredNorm(x), 2 / x) << x;
+  for (double x : {0.25, 0.9, 1.0 + 0x1p-31, 1.0 - 0x1p-31, 3.0, 1e10})
+    EXPECT_EQ(rotlab::kernel::twoOverSquaredNorm(x), 2 / x) << x;
 }
 }  // namespace
 
 namespace {
-
-// dd::atan2: the angle to about 2^-66, so its rounded value is correctly
-// rounded (the libm's atan2 is not, 1 in 6 cases for fdlibm's).
-TEST(DoubleDoubleAtan2, CorrectlyRoundedOnRandomArgumentsOfEverySignAndScale) {
-  using Q = ref::Q;
-  std::mt19937_64 gen(8);
-  std::uniform_real_distribution<double> unit(-1, 1), exponent(-300, 300);
-  int wrong = 0;
-  for (int n = 0; n < 200000; ++n) {
-    double y = unit(gen), x = unit(gen);
-    if (n % 4 == 1) y *= std::pow(10.0, exponent(gen));
-    if (n % 4 == 2) x *= std::pow(10.0, exponent(gen));
-    if (n % 4 == 3) y = x * (1 + 1e-9 * unit(gen));  // next to the diagonal
-    const rotlab::dd::DD a = rotlab::dd::atan2(y, x);
-    const Q exact = atan2q(Q(y), Q(x));
-    ASSERT_LE(double(fabsq((Q(a.hi) + Q(a.lo)) - exact)), 0x1p-62 * std::fabs(a.hi) + 0x1p-1074) << y << " " << x;
-    if (a.hi != double(exact)) ++wrong;
-  }
-  EXPECT_LE(wrong, 2);
-}
-
-TEST(DoubleDoubleAtan2, ZerosInfinitiesAndNaNAsTheLibm) {
-  const double values[] = {0.0, -0.0, 1.0, -1.0, INFINITY, -INFINITY, NAN};
-  for (double y : values)
-    for (double x : values) {
-      const double a = rotlab::dd::atan2(y, x).hi, b = std::atan2(y, x);
-      if (std::isnan(b)) {
-        EXPECT_TRUE(std::isnan(a));
-      } else {
-        EXPECT_EQ(a, b) << y << " " << x;
-        EXPECT_EQ(std::signbit(a), std::signbit(b)) << y << " " << x;
-      }
-    }
-}
 
 // rotate computes both of its formulas as one product (kernels.hpp): each
 // lane must still be v + (R - I) v within 90 degrees of the identity and R v
