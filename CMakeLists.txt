@@ -59,19 +59,24 @@ target_compile_options(rotlab_core PUBLIC -fno-exceptions -Wall -Wextra -fno-fas
 target_compile_definitions(rotlab_core PUBLIC GLM_FORCE_CTOR_INIT GLM_FORCE_EXPLICIT_CTOR)
 
 if(EMSCRIPTEN)
+  # -flto lets each export inline its api function, the checks and the math
+  # across files, so that a single call costs little more than its math
+  # (bench/single.cjs: 20-30% of a call's time in wasm).
   # The batch loops take two items at a time in wasm SIMD lanes
   # (cpp/api/batch.cpp, rotlab/kernels.hpp). Only that file: elsewhere
-  # -msimd128's auto-vectorisation made the core slower. No -flto: the hot
-  # paths are header templates, inlined anyway, and in Emscripten 3.1.6
-  # -flto with -msimd128 miscompiled slerp.
-  set_source_files_properties(cpp/api/batch.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
+  # -msimd128's auto-vectorisation made the core slower. And that file
+  # without -flto: in Emscripten 3.1.6 -flto with -msimd128 miscompiled slerp.
+  target_compile_options(rotlab_core PRIVATE -flto)
+  set_source_files_properties(cpp/api/batch.cpp PROPERTIES COMPILE_OPTIONS "-msimd128;-fno-lto")
   # wire.gen.cpp is generated from wire/ (scripts/gen-wire.mjs, npm run gen).
   add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/embind.cpp)
+  target_compile_options(rotlab_wasm PRIVATE -flto)
   target_link_libraries(rotlab_wasm PRIVATE rotlab_core)
   set_target_properties(rotlab_wasm PROPERTIES OUTPUT_NAME rotlab_core SUFFIX ".js")
   target_link_options(rotlab_wasm PRIVATE
     --bind
     -O3
+    -flto
     -sMODULARIZE=1
     -sEXPORT_NAME=createRotLabCore
     -sENVIRONMENT=web,worker,node

@@ -8,9 +8,9 @@ const { makeWire } = require('./wire.cjs');
 const { bindFunctions, bindPlayground } = require('./wire.gen.cjs');
 
 function makeApi(core) {
-  const { w, x, B, rotlabError, wrongType } = makeWire(core);
-  const api = bindFunctions(w, x, B);
-  api.playground = Object.freeze(bindPlayground(w, x, B));
+  const { w, x, rotlabError, wrongType } = makeWire(core);
+  const api = bindFunctions(w, x);
+  api.playground = Object.freeze(bindPlayground(w, x));
   api.batch = makeBatch(core, { failure: () => w.failure(), rotlabError, wrongType });
   return Object.freeze(api);
 }

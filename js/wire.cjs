@@ -4,7 +4,11 @@
 // into io, how results, warnings and errors are read back. The functions
 // themselves are generated from wire/schema.cjs into wire.gen.cjs, straight
 // code with io offsets fixed, so that one call costs about what a wasm call
-// and the result object cost.
+// and the result object cost: the common shapes (a {w, x, y, z}, an array
+// of 3 numbers, of 3 such rows, a number) are tested there with the
+// predicates below and written in place; anything else goes through the
+// writers of w, which write what else is accepted (typed arrays) or throw
+// the detailed Error. Indices into io count doubles from io[0].
 //
 // Shapes are checked here (only JavaScript can tell an array from an
 // object); values — finiteness, zero quaternions, rotation-ness, names of
@@ -14,6 +18,8 @@ const { CODES, TOKENS } = require('./wire.gen.cjs');
 const { render } = require('./messages/index.cjs');
 
 const RECEIVED = TOKENS.received;
+// Doubles of io (cpp/bindings/wire.hpp: kIoSize).
+const IO_SIZE = 512;
 // Characters of one text argument (its UTF-8 must fit the core's arena).
 const MAX_TEXT = 1 << 26;
 
@@ -55,6 +61,32 @@ function badMatrix(fn, argument, m) {
 
 const isList = (v, n) =>
   (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
+
+// The common shapes written at io[at], each a few comparisons, reading each
+// property once; false for anything else (w.quat, w.vec3 and w.mat3 write
+// what else is accepted, such as typed arrays, or throw the detailed Error).
+// An array is never a quaternion, whatever properties it has.
+function putQuat(io, at, q) {
+  if (q === null || typeof q !== 'object' || Array.isArray(q)) return false;
+  const qw = q.w, qx = q.x, qy = q.y, qz = q.z;
+  if (typeof qw !== 'number' || typeof qx !== 'number' || typeof qy !== 'number' || typeof qz !== 'number') return false;
+  io[at] = qw;
+  io[at + 1] = qx;
+  io[at + 2] = qy;
+  io[at + 3] = qz;
+  return true;
+}
+function putVec3(io, at, v) {
+  if (!Array.isArray(v) || v.length !== 3) return false;
+  const v0 = v[0], v1 = v[1], v2 = v[2];
+  if (typeof v0 !== 'number' || typeof v1 !== 'number' || typeof v2 !== 'number') return false;
+  io[at] = v0;
+  io[at + 1] = v1;
+  io[at + 2] = v2;
+  return true;
+}
+const putMat3 = (io, at, m) =>
+  Array.isArray(m) && m.length === 3 && putVec3(io, at, m[0]) && putVec3(io, at + 3, m[1]) && putVec3(io, at + 6, m[2]);
 
 // A message record read from io: its params by the code's schema entry.
 function paramsOf(code, numbers, texts) {
@@ -132,24 +164,41 @@ function makeWire(core) {
     return v;
   }
 
-  // The memory as doubles; a view is replaced (it reads as length 0) when
-  // the module's memory grows.
+  // The memory as doubles, and io alone (io[0] is f[B]); a view is
+  // replaced (it reads as length 0) when the module's memory grows, which
+  // a call or the text arena can make it do.
   let f = core.HEAPF64;
-  const view = () => (f.length === 0 ? (f = core.HEAPF64) : f);
+  let io = f.subarray(B, B + IO_SIZE);
+  const view = () => {
+    if (io.length === 0) {
+      f = core.HEAPF64;
+      io = f.subarray(B, B + IO_SIZE);
+    }
+    return io;
+  };
 
+  // Every writer writes its argument at io[at] and returns io as it is now
+  // (after a text argument the memory may have moved).
   const w = {
-    view,
+    putQuat,
+    putVec3,
+    putMat3,
+    // Before the arguments: io, and an empty text arena.
     begin() {
       used = 0;
-      view();
+      return view();
     },
+    // After the call: io, to read the result from.
+    io: view,
     num(at, fn, argument, v) {
       if (typeof v !== 'number') throw wrongType(fn, argument, 'number', v);
-      f[at] = v;
+      io[at] = v;
+      return io;
     },
     bool(at, fn, argument, v) {
       if (typeof v !== 'boolean') throw wrongType(fn, argument, 'boolean', v);
-      f[at] = v ? 1 : 0;
+      io[at] = v ? 1 : 0;
+      return io;
     },
     vec3(at, fn, argument, v) {
       if (!isList(v, 3)) throw wrongType(fn, argument, 'vector', v);
@@ -158,9 +207,10 @@ function makeWire(core) {
         const i = [v0, v1, v2].findIndex((c) => typeof c !== 'number');
         throw wrongType(fn, `${argument}[${i}]`, 'number', v[i]);
       }
-      f[at] = v0;
-      f[at + 1] = v1;
-      f[at + 2] = v2;
+      io[at] = v0;
+      io[at + 1] = v1;
+      io[at + 2] = v2;
+      return io;
     },
     quat(at, fn, argument, q) {
       if (q === null || typeof q !== 'object' || Array.isArray(q)) throw wrongType(fn, argument, 'quaternion', q);
@@ -171,10 +221,11 @@ function makeWire(core) {
         const k = ['w', 'x', 'y', 'z'].find((c) => typeof q[c] !== 'number');
         throw wrongType(fn, `${argument}.${k}`, 'number', q[k]);
       }
-      f[at] = qw;
-      f[at + 1] = qx;
-      f[at + 2] = qy;
-      f[at + 3] = qz;
+      io[at] = qw;
+      io[at + 1] = qx;
+      io[at + 2] = qy;
+      io[at + 3] = qz;
+      return io;
     },
     mat3(at, fn, argument, m) {
       if (!isList(m, 3)) throw wrongType(fn, argument, 'matrix', m);
@@ -182,44 +233,48 @@ function makeWire(core) {
       // The rows' names are made only for a message, not on every call.
       if (!isList(r0, 3) || !isList(r1, 3) || !isList(r2, 3) || !allNumbers(r0) || !allNumbers(r1) || !allNumbers(r2))
         return badMatrix(fn, argument, m);
-      f[at] = r0[0];
-      f[at + 1] = r0[1];
-      f[at + 2] = r0[2];
-      f[at + 3] = r1[0];
-      f[at + 4] = r1[1];
-      f[at + 5] = r1[2];
-      f[at + 6] = r2[0];
-      f[at + 7] = r2[1];
-      f[at + 8] = r2[2];
+      io[at] = r0[0];
+      io[at + 1] = r0[1];
+      io[at + 2] = r0[2];
+      io[at + 3] = r1[0];
+      io[at + 4] = r1[1];
+      io[at + 5] = r1[2];
+      io[at + 6] = r2[0];
+      io[at + 7] = r2[1];
+      io[at + 8] = r2[2];
+      return io;
     },
     // A name of a list: its wire number, or -1 and the string for the core
     // to say what is wrong with it.
     choice(at, names, fn, argument, v) {
       const i = names.get(v);
       if (i !== undefined) {
-        f[at] = i;
-        return;
+        io[at] = i;
+        return io;
       }
       const [p, n] = putUtf8(string(fn, argument, v), fn, argument);
       const g = view();
       g[at] = -1;
       g[at + 1] = p;
       g[at + 2] = n;
+      return g;
     },
     text(at, fn, argument, v) {
       const [p, n] = putUtf8(string(fn, argument, v), fn, argument);
       const g = view();
       g[at] = p;
       g[at + 1] = n;
+      return g;
     },
     // An option without a default: presence, then the value.
     optional(at, fn, argument, v) {
       if (v === undefined) {
-        f[at] = 0;
-        return;
+        io[at] = 0;
+        return io;
       }
       w.num(at + 1, fn, argument, v);
-      f[at] = 1;
+      io[at] = 1;
+      return io;
     },
     options(fn, argument, v) {
       if (v === undefined) return {};
@@ -228,13 +283,15 @@ function makeWire(core) {
       return v;
     },
     input: (at, fn, argument, v) => writeInput(w, at, fn, argument, v),
-    warnings(at) {
+    // Readers of results: r is io or (in a list's items) the whole memory,
+    // at an index into it.
+    warnings(r, at) {
       const out = [];
       let p = at + 1;
-      for (let i = 0; i < f[at]; i++) {
-        const code = CODES[f[p]];
-        const count = f[p + 1];
-        const params = paramsOf(code, f.subarray(p + 2, p + 2 + count), []);
+      for (let i = 0; i < r[at]; i++) {
+        const code = CODES[r[p]];
+        const count = r[p + 1];
+        const params = paramsOf(code, r.subarray(p + 2, p + 2 + count), []);
         out.push({ code: code.name, params, message: render(code.name, params, 'en') });
         p += 2 + count;
       }
@@ -242,15 +299,16 @@ function makeWire(core) {
     },
     // parseRotation's result: analyze's input object (wire::put of a
     // RotationInput: tag, 9 numbers, sequence).
-    rotationInput(at) {
-      const kind = INPUT_KINDS[f[at]];
-      const n = Array.from(f.subarray(at + 1, at + 10));
+    rotationInput(r, at) {
+      const kind = INPUT_KINDS[r[at]];
+      const n = Array.from(r.subarray(at + 1, at + 10));
       if (kind === 'matrix') return { matrix: [n.slice(0, 3), n.slice(3, 6), n.slice(6, 9)] };
       if (kind === 'quat') return { quat: { w: n[0], x: n[1], y: n[2], z: n[3] } };
-      if (kind === 'euler') return { euler: { seq: SEQ_NAMES[f[at + 10]], angles: n.slice(0, 3) } };
+      if (kind === 'euler') return { euler: { seq: SEQ_NAMES[r[at + 10]], angles: n.slice(0, 3) } };
       if (kind === 'axisAngle') return { axisAngle: { axis: n.slice(0, 3), angle: n[3] } };
       return { rotvec: n.slice(0, 3) };
     },
+    // A list's items are elsewhere in memory: read from f.
     list(address, n, stride, read) {
       const out = new Array(n);
       for (let i = 0, p = address / 8; i < n; i++, p += stride) out[i] = read(w, f, p);
@@ -286,7 +344,7 @@ function writeInput(w, at, fn, argument, input) {
   const kind = keys[0];
   const value = input[kind];
   const name = `${argument}.${kind}`;
-  w.view()[at] = INPUT_KINDS.indexOf(kind);
+  w.io()[at] = INPUT_KINDS.indexOf(kind);
   let seq = 'XYZ';
   if (kind === 'matrix') w.mat3(at + 1, fn, name, value);
   else if (kind === 'quat') w.quat(at + 1, fn, name, value);
@@ -301,7 +359,7 @@ function writeInput(w, at, fn, argument, input) {
       w.num(at + 4, fn, `${name}.angle`, value.angle);
     }
   }
-  w.choice(at + 10, SEQUENCE_INDEX(), fn, `${name}.seq`, seq);
+  return w.choice(at + 10, SEQUENCE_INDEX(), fn, `${name}.seq`, seq);
 }
 let sequenceIndex = null;
 function SEQUENCE_INDEX() {

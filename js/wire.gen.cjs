@@ -150,7 +150,7 @@ function read_analysis(w, r, p) {
     euler: read_reportedEuler(w, r, p + 13),
     axisAngle: read_axisAngle(w, r, p + 18),
     rotvec: [r[p + 22], r[p + 22 + 1], r[p + 22 + 2]],
-    warnings: w.warnings(p + 25),
+    warnings: w.warnings(r, p + 25),
   };
   return o;
 }
@@ -200,7 +200,7 @@ function read_vectorInfo(w, r, p) {
     angle: r[p + 7],
     projection: [r[p + 8], r[p + 8 + 1], r[p + 8 + 2]],
     rejection: [r[p + 11], r[p + 11 + 1], r[p + 11 + 2]],
-    warnings: w.warnings(p + 14),
+    warnings: w.warnings(r, p + 14),
   };
   return o;
 }
@@ -213,7 +213,7 @@ function read_skewAxis(w, r, p) {
     cosAngle: r[p + 13],
     angle: r[p + 14],
     axis: r[p + 15] !== 0 ? [r[p + 16], r[p + 16 + 1], r[p + 16 + 2]] : null,
-    warnings: w.warnings(p + 19),
+    warnings: w.warnings(r, p + 19),
   };
   return o;
 }
@@ -222,7 +222,7 @@ function read_so3Log(w, r, p) {
   const o = {
     rotvec: [r[p + 0], r[p + 0 + 1], r[p + 0 + 2]],
     hat: [[r[p + 3], r[p + 3 + 1], r[p + 3 + 2]], [r[p + 3 + 3], r[p + 3 + 4], r[p + 3 + 5]], [r[p + 3 + 6], r[p + 3 + 7], r[p + 3 + 8]]],
-    warnings: w.warnings(p + 12),
+    warnings: w.warnings(r, p + 12),
   };
   return o;
 }
@@ -232,7 +232,7 @@ function read_angularVelocity(w, r, p) {
     world: [r[p + 0], r[p + 0 + 1], r[p + 0 + 2]],
     body: [r[p + 3], r[p + 3 + 1], r[p + 3 + 2]],
     angle: r[p + 6],
-    warnings: w.warnings(p + 7),
+    warnings: w.warnings(r, p + 7),
   };
   return o;
 }
@@ -243,7 +243,7 @@ function read_swingTwist(w, r, p) {
     twist: { w: r[p + 4], x: r[p + 4 + 1], y: r[p + 4 + 2], z: r[p + 4 + 3] },
     twistAngle: r[p + 8],
     swingAngle: r[p + 9],
-    warnings: w.warnings(p + 10),
+    warnings: w.warnings(r, p + 10),
   };
   return o;
 }
@@ -289,397 +289,409 @@ function read_sequenceInfo(w, r, p) {
   return o;
 }
 
-// w: the wire (js/wire.cjs); x: the module's exports; B: where io starts.
-function bindFunctions(w, x, B) {
+// w: the wire (js/wire.cjs); x: the module's exports. Results are read
+// from io ($), lists from the whole memory.
+function bindFunctions(w, x) {
+  const { putQuat, putVec3, putMat3 } = w;
   return {
   matrixFromQuat(q) {
-    w.begin();
-    w.quat(B + 0, "matrixFromQuat", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "matrixFromQuat", "q", q);
     if (x._rl_matrixFromQuat() !== 0) throw w.failure("matrixFromQuat");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   quatFromMatrix(m) {
-    w.begin();
-    w.mat3(B + 0, "quatFromMatrix", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "quatFromMatrix", "m", m);
     if (x._rl_quatFromMatrix() !== 0) throw w.failure("quatFromMatrix");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   matrixFromEuler(seq, angles) {
-    w.begin();
-    w.choice(B + 0, SEQUENCES_INDEX, "matrixFromEuler", "seq", seq);
-    w.vec3(B + 3, "matrixFromEuler", "angles", angles);
+    let $ = w.begin();
+    $ = w.choice(0, SEQUENCES_INDEX, "matrixFromEuler", "seq", seq);
+    if (!putVec3($, 3, angles)) $ = w.vec3(3, "matrixFromEuler", "angles", angles);
     if (x._rl_matrixFromEuler() !== 0) throw w.failure("matrixFromEuler");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   eulerFromMatrix(m, seq) {
-    w.begin();
-    w.mat3(B + 0, "eulerFromMatrix", "m", m);
-    w.choice(B + 9, SEQUENCES_INDEX, "eulerFromMatrix", "seq", seq);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "eulerFromMatrix", "m", m);
+    $ = w.choice(9, SEQUENCES_INDEX, "eulerFromMatrix", "seq", seq);
     if (x._rl_eulerFromMatrix() !== 0) throw w.failure("eulerFromMatrix");
-    const $v = w.view();
-    return read_euler(w, $v, B);
+    $ = w.io();
+    return read_euler(w, $, 0);
   },
   quatFromEuler(seq, angles) {
-    w.begin();
-    w.choice(B + 0, SEQUENCES_INDEX, "quatFromEuler", "seq", seq);
-    w.vec3(B + 3, "quatFromEuler", "angles", angles);
+    let $ = w.begin();
+    $ = w.choice(0, SEQUENCES_INDEX, "quatFromEuler", "seq", seq);
+    if (!putVec3($, 3, angles)) $ = w.vec3(3, "quatFromEuler", "angles", angles);
     if (x._rl_quatFromEuler() !== 0) throw w.failure("quatFromEuler");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   eulerFromQuat(q, seq) {
-    w.begin();
-    w.quat(B + 0, "eulerFromQuat", "q", q);
-    w.choice(B + 4, SEQUENCES_INDEX, "eulerFromQuat", "seq", seq);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "eulerFromQuat", "q", q);
+    $ = w.choice(4, SEQUENCES_INDEX, "eulerFromQuat", "seq", seq);
     if (x._rl_eulerFromQuat() !== 0) throw w.failure("eulerFromQuat");
-    const $v = w.view();
-    return read_euler(w, $v, B);
+    $ = w.io();
+    return read_euler(w, $, 0);
   },
   matrixFromAxisAngle(axis, angle) {
-    w.begin();
-    w.vec3(B + 0, "matrixFromAxisAngle", "axis", axis);
-    w.num(B + 3, "matrixFromAxisAngle", "angle", angle);
+    let $ = w.begin();
+    if (!putVec3($, 0, axis)) $ = w.vec3(0, "matrixFromAxisAngle", "axis", axis);
+    if (typeof angle === "number") $[3] = angle;
+    else $ = w.num(3, "matrixFromAxisAngle", "angle", angle);
     if (x._rl_matrixFromAxisAngle() !== 0) throw w.failure("matrixFromAxisAngle");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   axisAngleFromMatrix(m) {
-    w.begin();
-    w.mat3(B + 0, "axisAngleFromMatrix", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "axisAngleFromMatrix", "m", m);
     if (x._rl_axisAngleFromMatrix() !== 0) throw w.failure("axisAngleFromMatrix");
-    const $v = w.view();
-    return read_axisAngle(w, $v, B);
+    $ = w.io();
+    return read_axisAngle(w, $, 0);
   },
   quatFromAxisAngle(axis, angle) {
-    w.begin();
-    w.vec3(B + 0, "quatFromAxisAngle", "axis", axis);
-    w.num(B + 3, "quatFromAxisAngle", "angle", angle);
+    let $ = w.begin();
+    if (!putVec3($, 0, axis)) $ = w.vec3(0, "quatFromAxisAngle", "axis", axis);
+    if (typeof angle === "number") $[3] = angle;
+    else $ = w.num(3, "quatFromAxisAngle", "angle", angle);
     if (x._rl_quatFromAxisAngle() !== 0) throw w.failure("quatFromAxisAngle");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   axisAngleFromQuat(q) {
-    w.begin();
-    w.quat(B + 0, "axisAngleFromQuat", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "axisAngleFromQuat", "q", q);
     if (x._rl_axisAngleFromQuat() !== 0) throw w.failure("axisAngleFromQuat");
-    const $v = w.view();
-    return read_axisAngle(w, $v, B);
+    $ = w.io();
+    return read_axisAngle(w, $, 0);
   },
   quatFromRotvec(v) {
-    w.begin();
-    w.vec3(B + 0, "quatFromRotvec", "v", v);
+    let $ = w.begin();
+    if (!putVec3($, 0, v)) $ = w.vec3(0, "quatFromRotvec", "v", v);
     if (x._rl_quatFromRotvec() !== 0) throw w.failure("quatFromRotvec");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   rotvecFromQuat(q) {
-    w.begin();
-    w.quat(B + 0, "rotvecFromQuat", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "rotvecFromQuat", "q", q);
     if (x._rl_rotvecFromQuat() !== 0) throw w.failure("rotvecFromQuat");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   matrixFromRotvec(v) {
-    w.begin();
-    w.vec3(B + 0, "matrixFromRotvec", "v", v);
+    let $ = w.begin();
+    if (!putVec3($, 0, v)) $ = w.vec3(0, "matrixFromRotvec", "v", v);
     if (x._rl_matrixFromRotvec() !== 0) throw w.failure("matrixFromRotvec");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   rotvecFromMatrix(m) {
-    w.begin();
-    w.mat3(B + 0, "rotvecFromMatrix", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "rotvecFromMatrix", "m", m);
     if (x._rl_rotvecFromMatrix() !== 0) throw w.failure("rotvecFromMatrix");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   rotateVector(q, v) {
-    w.begin();
-    w.quat(B + 0, "rotateVector", "q", q);
-    w.vec3(B + 4, "rotateVector", "v", v);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "rotateVector", "q", q);
+    if (!putVec3($, 4, v)) $ = w.vec3(4, "rotateVector", "v", v);
     if (x._rl_rotateVector() !== 0) throw w.failure("rotateVector");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   quatMultiply(a, b) {
-    w.begin();
-    w.quat(B + 0, "quatMultiply", "a", a);
-    w.quat(B + 4, "quatMultiply", "b", b);
+    let $ = w.begin();
+    if (!putQuat($, 0, a)) $ = w.quat(0, "quatMultiply", "a", a);
+    if (!putQuat($, 4, b)) $ = w.quat(4, "quatMultiply", "b", b);
     if (x._rl_quatMultiply() !== 0) throw w.failure("quatMultiply");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   quatConjugate(q) {
-    w.begin();
-    w.quat(B + 0, "quatConjugate", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "quatConjugate", "q", q);
     if (x._rl_quatConjugate() !== 0) throw w.failure("quatConjugate");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   quatInverse(q) {
-    w.begin();
-    w.quat(B + 0, "quatInverse", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "quatInverse", "q", q);
     if (x._rl_quatInverse() !== 0) throw w.failure("quatInverse");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   quatNormalize(q) {
-    w.begin();
-    w.quat(B + 0, "quatNormalize", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "quatNormalize", "q", q);
     if (x._rl_quatNormalize() !== 0) throw w.failure("quatNormalize");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   rotationBetween(a, b) {
-    w.begin();
-    w.vec3(B + 0, "rotationBetween", "a", a);
-    w.vec3(B + 3, "rotationBetween", "b", b);
+    let $ = w.begin();
+    if (!putVec3($, 0, a)) $ = w.vec3(0, "rotationBetween", "a", a);
+    if (!putVec3($, 3, b)) $ = w.vec3(3, "rotationBetween", "b", b);
     if (x._rl_rotationBetween() !== 0) throw w.failure("rotationBetween");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   rodrigues(axis, angle, v) {
-    w.begin();
-    w.vec3(B + 0, "rodrigues", "axis", axis);
-    w.num(B + 3, "rodrigues", "angle", angle);
-    w.vec3(B + 4, "rodrigues", "v", v);
+    let $ = w.begin();
+    if (!putVec3($, 0, axis)) $ = w.vec3(0, "rodrigues", "axis", axis);
+    if (typeof angle === "number") $[3] = angle;
+    else $ = w.num(3, "rodrigues", "angle", angle);
+    if (!putVec3($, 4, v)) $ = w.vec3(4, "rodrigues", "v", v);
     if (x._rl_rodrigues() !== 0) throw w.failure("rodrigues");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   checkMatrix(m) {
-    w.begin();
-    w.mat3(B + 0, "checkMatrix", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "checkMatrix", "m", m);
     if (x._rl_checkMatrix() !== 0) throw w.failure("checkMatrix");
-    const $v = w.view();
-    return read_check(w, $v, B);
+    $ = w.io();
+    return read_check(w, $, 0);
   },
   nearestRotation(m) {
-    w.begin();
-    w.mat3(B + 0, "nearestRotation", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "nearestRotation", "m", m);
     if (x._rl_nearestRotation() !== 0) throw w.failure("nearestRotation");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   slerp(q0, q1, t) {
-    w.begin();
-    w.quat(B + 0, "slerp", "q0", q0);
-    w.quat(B + 4, "slerp", "q1", q1);
-    w.num(B + 8, "slerp", "t", t);
+    let $ = w.begin();
+    if (!putQuat($, 0, q0)) $ = w.quat(0, "slerp", "q0", q0);
+    if (!putQuat($, 4, q1)) $ = w.quat(4, "slerp", "q1", q1);
+    if (typeof t === "number") $[8] = t;
+    else $ = w.num(8, "slerp", "t", t);
     if (x._rl_slerp() !== 0) throw w.failure("slerp");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   nlerp(q0, q1, t) {
-    w.begin();
-    w.quat(B + 0, "nlerp", "q0", q0);
-    w.quat(B + 4, "nlerp", "q1", q1);
-    w.num(B + 8, "nlerp", "t", t);
+    let $ = w.begin();
+    if (!putQuat($, 0, q0)) $ = w.quat(0, "nlerp", "q0", q0);
+    if (!putQuat($, 4, q1)) $ = w.quat(4, "nlerp", "q1", q1);
+    if (typeof t === "number") $[8] = t;
+    else $ = w.num(8, "nlerp", "t", t);
     if (x._rl_nlerp() !== 0) throw w.failure("nlerp");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   interpolate(method, q0, q1, t, seq = "XYZ", options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("interpolate", "options", options);
-    w.choice(B + 0, METHODS_INDEX, "interpolate", "method", method);
-    w.quat(B + 3, "interpolate", "q0", q0);
-    w.quat(B + 7, "interpolate", "q1", q1);
-    w.num(B + 11, "interpolate", "t", t);
-    w.choice(B + 12, SEQUENCES_INDEX, "interpolate", "seq", seq);
-    w.choice(B + 15, ARCS_INDEX, "interpolate", "options.arc", (options$.arc === undefined ? "shorter" : options$.arc));
+    $ = w.choice(0, METHODS_INDEX, "interpolate", "method", method);
+    if (!putQuat($, 3, q0)) $ = w.quat(3, "interpolate", "q0", q0);
+    if (!putQuat($, 7, q1)) $ = w.quat(7, "interpolate", "q1", q1);
+    if (typeof t === "number") $[11] = t;
+    else $ = w.num(11, "interpolate", "t", t);
+    $ = w.choice(12, SEQUENCES_INDEX, "interpolate", "seq", seq);
+    $ = w.choice(15, ARCS_INDEX, "interpolate", "options.arc", (options$.arc === undefined ? "shorter" : options$.arc));
     if (x._rl_interpolate() !== 0) throw w.failure("interpolate");
-    const $v = w.view();
-    return read_interpolated(w, $v, B);
+    $ = w.io();
+    return read_interpolated(w, $, 0);
   },
   parseNumber(text, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("parseNumber", "options", options);
-    w.text(B + 0, "parseNumber", "text", text);
-    w.choice(B + 2, UNITS_INDEX, "parseNumber", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
+    $ = w.text(0, "parseNumber", "text", text);
+    $ = w.choice(2, UNITS_INDEX, "parseNumber", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
     if (x._rl_parseNumber() !== 0) throw w.failure("parseNumber");
-    const $v = w.view();
-    return $v[B];
+    $ = w.io();
+    return $[0];
   },
   parseVector(text, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("parseVector", "options", options);
-    w.text(B + 0, "parseVector", "text", text);
-    w.choice(B + 2, UNITS_INDEX, "parseVector", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
+    $ = w.text(0, "parseVector", "text", text);
+    $ = w.choice(2, UNITS_INDEX, "parseVector", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
     if (x._rl_parseVector() !== 0) throw w.failure("parseVector");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   parseMatrix(text, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("parseMatrix", "options", options);
-    w.text(B + 0, "parseMatrix", "text", text);
-    w.choice(B + 2, UNITS_INDEX, "parseMatrix", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
+    $ = w.text(0, "parseMatrix", "text", text);
+    $ = w.choice(2, UNITS_INDEX, "parseMatrix", "options.unit", (options$.unit === undefined ? "rad" : options$.unit));
     if (x._rl_parseMatrix() !== 0) throw w.failure("parseMatrix");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   parseAngle(text, unit) {
-    w.begin();
-    w.text(B + 0, "parseAngle", "text", text);
-    w.choice(B + 2, UNITS_INDEX, "parseAngle", "unit", unit);
+    let $ = w.begin();
+    $ = w.text(0, "parseAngle", "text", text);
+    $ = w.choice(2, UNITS_INDEX, "parseAngle", "unit", unit);
     if (x._rl_parseAngle() !== 0) throw w.failure("parseAngle");
-    const $v = w.view();
-    return $v[B];
+    $ = w.io();
+    return $[0];
   },
   parseRotation(text, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("parseRotation", "options", options);
-    w.text(B + 0, "parseRotation", "text", text);
-    w.choice(B + 2, UNITS_INDEX, "parseRotation", "options.unit", (options$.unit === undefined ? "deg" : options$.unit));
-    w.choice(B + 5, ORDERS_INDEX, "parseRotation", "options.order", (options$.order === undefined ? "wxyz" : options$.order));
+    $ = w.text(0, "parseRotation", "text", text);
+    $ = w.choice(2, UNITS_INDEX, "parseRotation", "options.unit", (options$.unit === undefined ? "deg" : options$.unit));
+    $ = w.choice(5, ORDERS_INDEX, "parseRotation", "options.order", (options$.order === undefined ? "wxyz" : options$.order));
     if (x._rl_parseRotation() !== 0) throw w.failure("parseRotation");
-    const $v = w.view();
-    return w.rotationInput(B);
+    $ = w.io();
+    return w.rotationInput($, 0);
   },
   analyze(input, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("analyze", "options", options);
-    w.input(B + 0, "analyze", "input", input);
-    w.choice(B + 13, SEQUENCES_INDEX, "analyze", "options.seq", (options$.seq === undefined ? "XYZ" : options$.seq));
-    w.optional(B + 16, "analyze", "options.digits", options$.digits);
+    $ = w.input(0, "analyze", "input", input);
+    $ = w.choice(13, SEQUENCES_INDEX, "analyze", "options.seq", (options$.seq === undefined ? "XYZ" : options$.seq));
+    $ = w.optional(16, "analyze", "options.digits", options$.digits);
     if (x._rl_analyze() !== 0) throw w.failure("analyze");
-    const $v = w.view();
-    return read_analysis(w, $v, B);
+    $ = w.io();
+    return read_analysis(w, $, 0);
   },
   };
 }
 
-function bindPlayground(w, x, B) {
+function bindPlayground(w, x) {
+  const { putQuat, putVec3, putMat3 } = w;
   return {
   interpolationCurve(method, q0, q1, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("interpolationCurve", "options", options);
-    w.choice(B + 0, METHODS_INDEX, "interpolationCurve", "method", method);
-    w.quat(B + 3, "interpolationCurve", "q0", q0);
-    w.quat(B + 7, "interpolationCurve", "q1", q1);
-    w.num(B + 11, "interpolationCurve", "options.samples", (options$.samples === undefined ? 121 : options$.samples));
-    w.choice(B + 12, SEQUENCES_INDEX, "interpolationCurve", "options.seq", (options$.seq === undefined ? "XYZ" : options$.seq));
-    w.bool(B + 15, "interpolationCurve", "options.longerArc", (options$.longerArc === undefined ? false : options$.longerArc));
-    w.vec3(B + 16, "interpolationCurve", "options.point", (options$.point === undefined ? [1,0,0] : options$.point));
+    $ = w.choice(0, METHODS_INDEX, "interpolationCurve", "method", method);
+    if (!putQuat($, 3, q0)) $ = w.quat(3, "interpolationCurve", "q0", q0);
+    if (!putQuat($, 7, q1)) $ = w.quat(7, "interpolationCurve", "q1", q1);
+    $ = w.num(11, "interpolationCurve", "options.samples", (options$.samples === undefined ? 121 : options$.samples));
+    $ = w.choice(12, SEQUENCES_INDEX, "interpolationCurve", "options.seq", (options$.seq === undefined ? "XYZ" : options$.seq));
+    $ = w.bool(15, "interpolationCurve", "options.longerArc", (options$.longerArc === undefined ? false : options$.longerArc));
+    $ = w.vec3(16, "interpolationCurve", "options.point", (options$.point === undefined ? [1,0,0] : options$.point));
     if (x._rl_interpolationCurve() !== 0) throw w.failure("interpolationCurve");
-    const $v = w.view();
-    return w.list($v[B], $v[B + 1], 18, read_curveSample);
+    $ = w.io();
+    return w.list($[0], $[1], 18, read_curveSample);
   },
   rodriguesSteps(axis, angle, v) {
-    w.begin();
-    w.vec3(B + 0, "rodriguesSteps", "axis", axis);
-    w.num(B + 3, "rodriguesSteps", "angle", angle);
-    w.vec3(B + 4, "rodriguesSteps", "v", v);
+    let $ = w.begin();
+    if (!putVec3($, 0, axis)) $ = w.vec3(0, "rodriguesSteps", "axis", axis);
+    if (typeof angle === "number") $[3] = angle;
+    else $ = w.num(3, "rodriguesSteps", "angle", angle);
+    if (!putVec3($, 4, v)) $ = w.vec3(4, "rodriguesSteps", "v", v);
     if (x._rl_rodriguesSteps() !== 0) throw w.failure("rodriguesSteps");
-    const $v = w.view();
-    return read_steps(w, $v, B);
+    $ = w.io();
+    return read_steps(w, $, 0);
   },
   objectToWorld(r, t, p) {
-    w.begin();
-    w.quat(B + 0, "objectToWorld", "r", r);
-    w.vec3(B + 4, "objectToWorld", "t", t);
-    w.vec3(B + 7, "objectToWorld", "p", p);
+    let $ = w.begin();
+    if (!putQuat($, 0, r)) $ = w.quat(0, "objectToWorld", "r", r);
+    if (!putVec3($, 4, t)) $ = w.vec3(4, "objectToWorld", "t", t);
+    if (!putVec3($, 7, p)) $ = w.vec3(7, "objectToWorld", "p", p);
     if (x._rl_objectToWorld() !== 0) throw w.failure("objectToWorld");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   worldToObject(r, t, p) {
-    w.begin();
-    w.quat(B + 0, "worldToObject", "r", r);
-    w.vec3(B + 4, "worldToObject", "t", t);
-    w.vec3(B + 7, "worldToObject", "p", p);
+    let $ = w.begin();
+    if (!putQuat($, 0, r)) $ = w.quat(0, "worldToObject", "r", r);
+    if (!putVec3($, 4, t)) $ = w.vec3(4, "worldToObject", "t", t);
+    if (!putVec3($, 7, p)) $ = w.vec3(7, "worldToObject", "p", p);
     if (x._rl_worldToObject() !== 0) throw w.failure("worldToObject");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   vectorInfo(a, b) {
-    w.begin();
-    w.vec3(B + 0, "vectorInfo", "a", a);
-    w.vec3(B + 3, "vectorInfo", "b", b);
+    let $ = w.begin();
+    if (!putVec3($, 0, a)) $ = w.vec3(0, "vectorInfo", "a", a);
+    if (!putVec3($, 3, b)) $ = w.vec3(3, "vectorInfo", "b", b);
     if (x._rl_vectorInfo() !== 0) throw w.failure("vectorInfo");
-    const $v = w.view();
-    return read_vectorInfo(w, $v, B);
+    $ = w.io();
+    return read_vectorInfo(w, $, 0);
   },
   skewAxis(m) {
-    w.begin();
-    w.mat3(B + 0, "skewAxis", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "skewAxis", "m", m);
     if (x._rl_skewAxis() !== 0) throw w.failure("skewAxis");
-    const $v = w.view();
-    return read_skewAxis(w, $v, B);
+    $ = w.io();
+    return read_skewAxis(w, $, 0);
   },
   quatExp(v) {
-    w.begin();
-    w.vec3(B + 0, "quatExp", "v", v);
+    let $ = w.begin();
+    if (!putVec3($, 0, v)) $ = w.vec3(0, "quatExp", "v", v);
     if (x._rl_quatExp() !== 0) throw w.failure("quatExp");
-    const $v = w.view();
-    return { w: $v[B], x: $v[B + 1], y: $v[B + 2], z: $v[B + 3] };
+    $ = w.io();
+    return { w: $[0], x: $[1], y: $[2], z: $[3] };
   },
   quatLog(q) {
-    w.begin();
-    w.quat(B + 0, "quatLog", "q", q);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "quatLog", "q", q);
     if (x._rl_quatLog() !== 0) throw w.failure("quatLog");
-    const $v = w.view();
-    return [$v[B], $v[B + 1], $v[B + 2]];
+    $ = w.io();
+    return [$[0], $[1], $[2]];
   },
   so3Exp(r) {
-    w.begin();
-    w.vec3(B + 0, "so3Exp", "r", r);
+    let $ = w.begin();
+    if (!putVec3($, 0, r)) $ = w.vec3(0, "so3Exp", "r", r);
     if (x._rl_so3Exp() !== 0) throw w.failure("so3Exp");
-    const $v = w.view();
-    return [[$v[B], $v[B + 1], $v[B + 2]], [$v[B + 3], $v[B + 4], $v[B + 5]], [$v[B + 6], $v[B + 7], $v[B + 8]]];
+    $ = w.io();
+    return [[$[0], $[1], $[2]], [$[3], $[4], $[5]], [$[6], $[7], $[8]]];
   },
   so3Log(m) {
-    w.begin();
-    w.mat3(B + 0, "so3Log", "m", m);
+    let $ = w.begin();
+    if (!putMat3($, 0, m)) $ = w.mat3(0, "so3Log", "m", m);
     if (x._rl_so3Log() !== 0) throw w.failure("so3Log");
-    const $v = w.view();
-    return read_so3Log(w, $v, B);
+    $ = w.io();
+    return read_so3Log(w, $, 0);
   },
   angularVelocity(q0, q1, dt) {
-    w.begin();
-    w.quat(B + 0, "angularVelocity", "q0", q0);
-    w.quat(B + 4, "angularVelocity", "q1", q1);
-    w.num(B + 8, "angularVelocity", "dt", dt);
+    let $ = w.begin();
+    if (!putQuat($, 0, q0)) $ = w.quat(0, "angularVelocity", "q0", q0);
+    if (!putQuat($, 4, q1)) $ = w.quat(4, "angularVelocity", "q1", q1);
+    if (typeof dt === "number") $[8] = dt;
+    else $ = w.num(8, "angularVelocity", "dt", dt);
     if (x._rl_angularVelocity() !== 0) throw w.failure("angularVelocity");
-    const $v = w.view();
-    return read_angularVelocity(w, $v, B);
+    $ = w.io();
+    return read_angularVelocity(w, $, 0);
   },
   swingTwist(q, axis) {
-    w.begin();
-    w.quat(B + 0, "swingTwist", "q", q);
-    w.vec3(B + 4, "swingTwist", "axis", axis);
+    let $ = w.begin();
+    if (!putQuat($, 0, q)) $ = w.quat(0, "swingTwist", "q", q);
+    if (!putVec3($, 4, axis)) $ = w.vec3(4, "swingTwist", "axis", axis);
     if (x._rl_swingTwist() !== 0) throw w.failure("swingTwist");
-    const $v = w.view();
-    return read_swingTwist(w, $v, B);
+    $ = w.io();
+    return read_swingTwist(w, $, 0);
   },
   rotvecLerp(r0, r1, t) {
-    w.begin();
-    w.vec3(B + 0, "rotvecLerp", "r0", r0);
-    w.vec3(B + 3, "rotvecLerp", "r1", r1);
-    w.num(B + 6, "rotvecLerp", "t", t);
+    let $ = w.begin();
+    if (!putVec3($, 0, r0)) $ = w.vec3(0, "rotvecLerp", "r0", r0);
+    if (!putVec3($, 3, r1)) $ = w.vec3(3, "rotvecLerp", "r1", r1);
+    if (typeof t === "number") $[6] = t;
+    else $ = w.num(6, "rotvecLerp", "t", t);
     if (x._rl_rotvecLerp() !== 0) throw w.failure("rotvecLerp");
-    const $v = w.view();
-    return read_rotvecLerp(w, $v, B);
+    $ = w.io();
+    return read_rotvecLerp(w, $, 0);
   },
   rotvecPaths(r0, r1, options = undefined) {
-    w.begin();
+    let $ = w.begin();
     const options$ = w.options("rotvecPaths", "options", options);
-    w.vec3(B + 0, "rotvecPaths", "r0", r0);
-    w.vec3(B + 3, "rotvecPaths", "r1", r1);
-    w.num(B + 6, "rotvecPaths", "options.samples", (options$.samples === undefined ? 129 : options$.samples));
+    if (!putVec3($, 0, r0)) $ = w.vec3(0, "rotvecPaths", "r0", r0);
+    if (!putVec3($, 3, r1)) $ = w.vec3(3, "rotvecPaths", "r1", r1);
+    $ = w.num(6, "rotvecPaths", "options.samples", (options$.samples === undefined ? 129 : options$.samples));
     if (x._rl_rotvecPaths() !== 0) throw w.failure("rotvecPaths");
-    const $v = w.view();
-    return read_rotvecPaths(w, $v, B);
+    $ = w.io();
+    return read_rotvecPaths(w, $, 0);
   },
   eulerSequences() {
-    w.begin();
+    let $ = w.begin();
     if (x._rl_eulerSequences() !== 0) throw w.failure("eulerSequences");
-    const $v = w.view();
-    return w.list($v[B], $v[B + 1], 7, read_sequenceInfo);
+    $ = w.io();
+    return w.list($[0], $[1], 7, read_sequenceInfo);
   },
   };
 }

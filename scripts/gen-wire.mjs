@@ -291,29 +291,34 @@ function cppSource() {
 
 // An expression that reads a result of `kind` at io index `at` (a JS
 // expression), and the number of slots it took.
+// at + k as an index: a number when at is one (top-level results are read
+// at fixed places of io), else an expression.
+const plus = (at, k) => (typeof at === 'number' ? String(at + k) : k === 0 ? at : `${at} + ${k}`);
+
 function jsRead(kind, at, r = 'r') {
+  const e = (k) => `${r}[${plus(at, k)}]`;
   switch (kind) {
     case 'num':
-      return `${r}[${at}]`;
+      return e(0);
     case 'bool':
-      return `${r}[${at}] !== 0`;
+      return `${e(0)} !== 0`;
     case 'vec3':
-      return `[${r}[${at}], ${r}[${at} + 1], ${r}[${at} + 2]]`;
+      return `[${e(0)}, ${e(1)}, ${e(2)}]`;
     case 'quat':
-      return `{ w: ${r}[${at}], x: ${r}[${at} + 1], y: ${r}[${at} + 2], z: ${r}[${at} + 3] }`;
+      return `{ w: ${e(0)}, x: ${e(1)}, y: ${e(2)}, z: ${e(3)} }`;
     case 'mat3':
-      return `[[${r}[${at}], ${r}[${at} + 1], ${r}[${at} + 2]], [${r}[${at} + 3], ${r}[${at} + 4], ${r}[${at} + 5]], [${r}[${at} + 6], ${r}[${at} + 7], ${r}[${at} + 8]]]`;
+      return `[[${e(0)}, ${e(1)}, ${e(2)}], [${e(3)}, ${e(4)}, ${e(5)}], [${e(6)}, ${e(7)}, ${e(8)}]]`;
     case 'seq':
-      return `SEQUENCES[${r}[${at}]]`;
+      return `SEQUENCES[${e(0)}]`;
     case 'warnings':
-      return `w.warnings(${at})`;
+      return `w.warnings(${r}, ${plus(at, 0)})`;
     case 'rotationInput':
-      return `w.rotationInput(${at})`;
+      return `w.rotationInput(${r}, ${plus(at, 0)})`;
     default: {
       const item = listItem(kind);
-      if (!item) return `read_${kind}(w, ${r}, ${at})`;
+      if (!item) return `read_${kind}(w, ${r}, ${plus(at, 0)})`;
       const read = schema.structs[item] ? `read_${item}` : `(w, r, p) => ${jsRead(item, 'p')}`;
-      return `w.list(${r}[${at}], ${r}[${at} + 1], ${resultSlots(item)}, ${read})`;
+      return `w.list(${e(0)}, ${e(1)}, ${resultSlots(item)}, ${read})`;
     }
   }
 }
@@ -343,13 +348,27 @@ function jsStructReaders() {
   return lines;
 }
 
+// The common shape of a plain argument, tested and written in place (the
+// put* functions of js/wire.cjs); w's writer of the kind takes anything else.
+const FAST_WRITE = {
+  num: (v, at, writer) => [`if (typeof ${v} === "number") $[${at}] = ${v};`, `else ${writer}`],
+  quat: (v, at, writer) => [`if (!putQuat($, ${at}, ${v})) ${writer}`],
+  vec3: (v, at, writer) => [`if (!putVec3($, ${at}, ${v})) ${writer}`],
+  mat3: (v, at, writer) => [`if (!putMat3($, ${at}, ${v})) ${writer}`],
+};
+
+// Writes argument a (value v) at its io slot: each writer of w returns io as
+// it is after the write (a text may have moved the memory).
 function jsArgWrite(a, fnName, v) {
-  const slot = `B + ${a.slot}`;
+  const at = a.slot;
   const label = JSON.stringify(a.name);
-  if (a.optional) return `w.optional(${slot}, ${JSON.stringify(fnName)}, ${label}, ${v});`;
+  const fn = JSON.stringify(fnName);
+  if (a.optional) return [`$ = w.optional(${at}, ${fn}, ${label}, ${v});`];
   const enumList = ENUM_LISTS[a.kind];
-  if (enumList) return `w.choice(${slot}, ${enumList.toUpperCase()}_INDEX, ${JSON.stringify(fnName)}, ${label}, ${v});`;
-  return `w.${a.kind}(${slot}, ${JSON.stringify(fnName)}, ${label}, ${v});`;
+  if (enumList) return [`$ = w.choice(${at}, ${enumList.toUpperCase()}_INDEX, ${fn}, ${label}, ${v});`];
+  const writer = `$ = w.${a.kind}(${at}, ${fn}, ${label}, ${v});`;
+  const fast = !a.options && FAST_WRITE[a.kind];
+  return fast ? fast(v, at, writer) : [writer];
 }
 
 function jsFunction(name, fn, prefix) {
@@ -357,18 +376,18 @@ function jsFunction(name, fn, prefix) {
     if (typeof kind === 'object') return `${n} = undefined`;
     return dflt === undefined ? n : `${n} = ${JSON.stringify(dflt)}`;
   });
-  const lines = [`  ${name}(${params.join(', ')}) {`, '    w.begin();'];
+  const lines = [`  ${name}(${params.join(', ')}) {`, '    let $ = w.begin();'];
   const args = wireArgs(fn);
   for (const [n, kind] of fn.args)
     if (typeof kind === 'object') lines.push(`    const ${n}$ = w.options(${JSON.stringify(name)}, ${JSON.stringify(n)}, ${n});`);
   for (const a of args) {
     let v = a.options ? `${a.options}$.${a.field}` : a.name;
     if (a.options && !a.optional) v = `(${v} === undefined ? ${JSON.stringify(a.dflt)} : ${v})`;
-    lines.push(`    ${jsArgWrite(a, name, v)}`);
+    for (const l of jsArgWrite(a, name, v)) lines.push(`    ${l}`);
   }
   lines.push(`    if (x._rl_${prefix}${name}() !== 0) throw w.failure(${JSON.stringify(name)});`);
-  lines.push('    const $v = w.view();');
-  lines.push(`    return ${jsRead(fn.result, 'B', '$v')};`, '  },');
+  lines.push('    $ = w.io();');
+  lines.push(`    return ${jsRead(fn.result, 0, '$')};`, '  },');
   return lines;
 }
 
@@ -387,14 +406,17 @@ function jsSource(codeSpec) {
     `const TOKENS = ${JSON.stringify(codeSpec.tokens)};`,
     '',
     ...jsStructReaders(),
-    '// w: the wire (js/wire.cjs); x: the module\'s exports; B: where io starts.',
-    'function bindFunctions(w, x, B) {',
+    '// w: the wire (js/wire.cjs); x: the module\'s exports. Results are read',
+    '// from io ($), lists from the whole memory.',
+    'function bindFunctions(w, x) {',
+    '  const { putQuat, putVec3, putMat3 } = w;',
     '  return {',
     ...Object.entries(schema.functions).flatMap(([n, f]) => jsFunction(n, f, '')),
     '  };',
     '}',
     '',
-    'function bindPlayground(w, x, B) {',
+    'function bindPlayground(w, x) {',
+    '  const { putQuat, putVec3, putMat3 } = w;',
     '  return {',
     ...Object.entries(schema.playground).flatMap(([n, f]) => jsFunction(n, f, '')),
     '  };',

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "rotlab/kernels.hpp"
 #include "rotlab/quaternion.hpp"
 #include "rotlab/vector.hpp"
 
@@ -12,78 +11,49 @@ namespace rotlab::api {
 namespace {
 
 std::string component(const char* name, int i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
+bool finite1(double x) { return x - x == 0; }
 
 }  // namespace
 
-void Check::fail(Message m) {
-  if (ok()) error_ = std::move(m);
-}
+// Each records the first failure only (fail()).
 
-Check& Check::notFinite(const double*, int, const char* name) {
-  fail(msg::notFinite(function_, name));
-  return *this;
-}
+void Check::notFinite(const char* name) { fail(msg::notFinite(function_, name)); }
 
-Check& Check::notFinite(const Vec3& v, const char* name) {
+void Check::notFinite(const Vec3& v, const char* name) {
   for (int i = 0; i < 3; ++i)
-    if (!allFinite(v[i])) fail(msg::notFinite(function_, component(name, i)));
-  return *this;
+    if (!finite1(v[i])) return fail(msg::notFinite(function_, component(name, i)));
 }
 
-Check& Check::notFinite(const Quat& q, const char* name) {
+void Check::notFinite(const Quat& q, const char* name) {
   const double parts[] = {q.w, q.x, q.y, q.z};
   for (int i = 0; i < 4; ++i)
-    if (!allFinite(parts[i])) fail(msg::notFinite(function_, std::string(name) + "." + "wxyz"[i]));
-  return *this;
+    if (!finite1(parts[i])) return fail(msg::notFinite(function_, std::string(name) + "." + "wxyz"[i]));
 }
 
-Check& Check::notFinite(const Mat3& m, const char* name) {
+void Check::notFinite(const Mat3& m, const char* name) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (!allFinite(at(m, i, j))) fail(msg::notFinite(function_, component(name, i) + "[" + std::to_string(j) + "]"));
-  return *this;
+      if (!finite1(at(m, i, j))) return fail(msg::notFinite(function_, component(name, i) + "[" + std::to_string(j) + "]"));
 }
 
-Check& Check::rotation(const Quat& q, const char* name) {
-  finite(q, name);
-  if (ok() && q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) fail(msg::zeroQuaternion(function_, name));
-  return *this;
-}
+void Check::zeroQuaternion(const char* name) { fail(msg::zeroQuaternion(function_, name)); }
 
-Check& Check::direction(const Vec3& v, const char* name) {
-  finite(v, name);
-  if (ok() && v.x == 0 && v.y == 0 && v.z == 0) fail(msg::zeroDirection(function_, name));
-  return *this;
-}
+void Check::zeroDirection(const char* name) { fail(msg::zeroDirection(function_, name)); }
 
-Check& Check::rotation(const Mat3& m, const char* name) {
-  finite(m, name);
-  if (!ok()) return *this;
-  // Clearly a rotation: ‖mᵀm − I‖² a little below the tolerance squared (so
-  // that the square root checkMatrix takes cannot round across it) and
-  // det > 0, by the same kernels as checkMatrix. Only what is near the
-  // border or fails pays for the whole check.
-  double e[9], g[6];
-  kernel::toRowMajor(m, e);
-  kernel::gram(e, g);
-  constexpr double kClearly = kRotationTolerance * kRotationTolerance * (1 - 1e-9);
-  if (kernel::squaredDistanceFromIdentity(g) <= kClearly && kernel::det(e) > 0) return *this;
+void Check::notClearlyRotation(const Mat3& m, const char* name) {
   const MatrixCheck c = checkMatrix(m);
   if (!(c.orthogonalityError <= kRotationTolerance) || !(c.determinant > 0))
     fail(msg::notARotation(function_, name, c.orthogonalityError, kRotationTolerance, c.determinant));
-  return *this;
 }
+
+void Check::unknownSequence(std::string_view s, const char* name) { fail(msg::unknownSequence(function_, name, s)); }
+
+void Check::resultOverflow() { fail(msg::resultOverflow(function_)); }
 
 Check& Check::rotvec(const Vec3& v, const char* name) {
   finite(v, name);
   if (ok() && !std::isfinite(norm(v))) fail(msg::vectorTooLong(function_, name));
   return *this;
-}
-
-std::optional<EulerSeq> Check::seq(std::string_view s, const char* name) {
-  auto seq = parseEulerSeq(s);
-  if (!seq) fail(msg::unknownSequence(function_, name, s));
-  return seq;
 }
 
 std::optional<Method> Check::method(std::string_view s, const char* name) {

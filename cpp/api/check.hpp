@@ -15,6 +15,7 @@
 #include "rotlab/axis_angle.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/interpolation.hpp"
+#include "rotlab/kernels.hpp"
 #include "rotlab/lecture.hpp"
 #include "rotlab/matrix.hpp"
 #include "rotlab/messages.gen.hpp"
@@ -31,31 +32,69 @@ namespace rotlab::api {
 inline bool finite3(double a, double b, double c) { return (a - a) + (b - b) + (c - c) == 0; }
 inline bool finite4(double a, double b, double c, double d) { return (a - a) + (b - b) + (c - c) + (d - d) == 0; }
 
+// Clearly a rotation: ||m^T m - I||^2 a little below the tolerance squared
+// (so that the square root checkMatrix takes cannot round across it) and
+// det > 0, by the same kernels as checkMatrix. Only what is near the border
+// or fails pays for the whole check.
+inline bool clearlyRotation(const Mat3& m) {
+  double e[9], g[6];
+  kernel::toRowMajor(m, e);
+  kernel::gram(e, g);
+  constexpr double kClearly = kRotationTolerance * kRotationTolerance * (1 - 1e-9);
+  return kernel::squaredDistanceFromIdentity(g) <= kClearly && kernel::det(e) > 0;
+}
+
 class Check {
  public:
   explicit Check(const char* function) : function_(function) {}
 
-  // The checks are inline for the common case (all is well); the names of
-  // what is wrong are worked out out of line.
-  Check& finite(double x, const char* name) { return x - x == 0 ? *this : notFinite(&x, 1, name); }
+  // The checks are inline, a few comparisons for the common case (all is
+  // well); the messages of what is wrong are made out of line (cold), so
+  // that the checks stay small enough to inline into every function.
+  Check& finite(double x, const char* name) {
+    if (!(x - x == 0)) notFinite(name);
+    return *this;
+  }
   Check& finite(const Vec3& v, const char* name) {  // names v[0]..v[2]
-    return finite3(v.x, v.y, v.z) ? *this : notFinite(v, name);
+    if (!finite3(v.x, v.y, v.z)) notFinite(v, name);
+    return *this;
   }
   Check& finite(const Quat& q, const char* name) {  // names q.w..q.z
-    return finite4(q.w, q.x, q.y, q.z) ? *this : notFinite(q, name);
+    if (!finite4(q.w, q.x, q.y, q.z)) notFinite(q, name);
+    return *this;
   }
   Check& finite(const Mat3& m, const char* name) {  // names m[i][j], row-major
-    return allFinite(m) ? *this : notFinite(m, name);
+    if (!allFinite(m)) notFinite(m, name);
+    return *this;
   }
-  Check& rotation(const Quat& q, const char* name);   // finite, non-zero
-  Check& direction(const Vec3& v, const char* name);  // finite, non-zero
-  Check& rotation(const Mat3& m, const char* name);   // finite, a rotation
-  Check& rotvec(const Vec3& v, const char* name);     // finite, of finite length
-  std::optional<EulerSeq> seq(std::string_view s, const char* name);
+  // Finite and non-zero (a quaternion that is not finite is not zero either).
+  Check& rotation(const Quat& q, const char* name) {
+    finite(q, name);
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) zeroQuaternion(name);
+    return *this;
+  }
+  Check& direction(const Vec3& v, const char* name) {  // finite, non-zero
+    finite(v, name);
+    if (v.x == 0 && v.y == 0 && v.z == 0) zeroDirection(name);
+    return *this;
+  }
+  Check& rotation(const Mat3& m, const char* name) {  // finite, a rotation
+    finite(m, name);
+    if (ok() && !clearlyRotation(m)) notClearlyRotation(m, name);
+    return *this;
+  }
+  Check& rotvec(const Vec3& v, const char* name);  // finite, of finite length
+  std::optional<EulerSeq> seq(std::string_view s, const char* name) {
+    auto seq = parseEulerSeq(s);
+    if (!seq) unknownSequence(s, name);
+    return seq;
+  }
   std::optional<Method> method(std::string_view s, const char* name);
   std::optional<AngleUnit> unit(std::string_view s, const char* name);
   // The first failure is kept; later ones are ignored.
-  void fail(Message m);
+  void fail(Message m) {
+    if (ok()) error_ = std::move(m);
+  }
 
   bool ok() const { return error_.code == Code::None; }
   const char* function() const { return function_; }
@@ -64,19 +103,26 @@ class Check {
   // problem too.
   template <typename T>
   Result<T> result(const T& value) {
-    if (ok() && !allFinite(value)) fail(msg::resultOverflow(function_));
-    return ok() ? Result<T>::of(value) : Result<T>::fail(error_);
+    if (!allFinite(value)) resultOverflow();
+    return ok() ? Result<T>::of(value) : failure<T>();
   }
+  // The Check is done with: its message moves into the result.
   template <typename T>
   Result<T> failure() {
-    return Result<T>::fail(error_);
+    return Result<T>::fail(std::move(error_));
   }
 
  private:
-  Check& notFinite(const double* x, int n, const char* name);
-  Check& notFinite(const Vec3& v, const char* name);
-  Check& notFinite(const Quat& q, const char* name);
-  Check& notFinite(const Mat3& m, const char* name);
+  [[gnu::cold]] void notFinite(const char* name);
+  [[gnu::cold]] void notFinite(const Vec3& v, const char* name);
+  [[gnu::cold]] void notFinite(const Quat& q, const char* name);
+  [[gnu::cold]] void notFinite(const Mat3& m, const char* name);
+  [[gnu::cold]] void zeroQuaternion(const char* name);
+  [[gnu::cold]] void zeroDirection(const char* name);
+  // checkMatrix's rule, for what is not clearly a rotation.
+  [[gnu::cold]] void notClearlyRotation(const Mat3& m, const char* name);
+  [[gnu::cold]] void unknownSequence(std::string_view s, const char* name);
+  [[gnu::cold]] void resultOverflow();
 
   static bool allFinite(double x) { return x - x == 0; }
   static bool allFinite(const Vec3& v) { return finite3(v.x, v.y, v.z); }

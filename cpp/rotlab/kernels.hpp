@@ -370,22 +370,27 @@ Mask<F> quatFromEuler(const int axes[3], const F a[3], Q4<F>& out) {
 
 // slerp from a to b (both unit, b already on the chosen arc) given
 // dn = |a - b| > 0 and pn = |a + b|: omega = 2 atan2(dn, pn) (full precision
-// at small and large angles), and with one sincos of omega and one of
-// t omega,
+// at small and large angles), and with one sincos, of t omega,
 //   kb = sin(t omega) / sin omega,
-//   ka = sin((1 - t) omega) / sin omega = cos(t omega) - cos omega kb,
-// which are exactly (1, 0) at t = 0 and (0, 1) at t = 1: the ends come back
-// exactly.
+//   ka = sin((1 - t) omega) / sin omega = cos(t omega) - cos omega kb.
+// sin omega and cos omega need no sincos of their own: with r^2 = dn^2 +
+// pn^2, the half angle's sine and cosine are dn / r and pn / r, so
+//   sin omega = 2 dn pn / r^2,  cos omega = (pn - dn)(pn + dn) / r^2,
+// and r^2 cancels from cos omega kb; each is a few roundings of numbers
+// that keep their digits at every angle (omega is at most pi / 2 on the
+// shorter arc). The ends come back exactly: t = 0 gives (ka, kb) = (1, 0)
+// and t = 1 is (0, 1) by choice.
 template <class F>
 Mask<F> slerpFromNorms(const Q4<F>& a, const Q4<F>& b, F dn, F pn, F t, Q4<F>& out) {
   F half;
   auto ok = atan2Quadrant1(dn, pn, half);
   const F omega = F(2) * half;
-  F s, c, st, ct;
-  ok = lanes::both(ok, sincosOrLibm(omega, s, c));
+  F st, ct;
   ok = lanes::both(ok, sincosOrLibm(t * omega, st, ct));
-  const F kb = st / s;
-  const F ka = ct - c * kb;
+  const F twice = F(2) * (dn * pn);  // 2 dn pn = r^2 sin omega
+  const auto end = t == F(1);
+  const F kb = lanes::select(end, F(1), (st * (dn * dn + pn * pn)) / twice);
+  const F ka = lanes::select(end, F(0), ct - (((pn - dn) * (pn + dn)) * st) / twice);
   out = {ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z};
   return ok;
 }

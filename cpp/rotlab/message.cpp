@@ -16,4 +16,6 @@ int sequenceNumber(const EulerSeq& seq) {
 
 const std::vector<std::string> Message::kNoTexts;
 
+Message::Params::~Params() = default;
+
 }  // namespace rotlab

@@ -64,10 +64,15 @@ struct Message {
  private:
   // The params live apart, so that a Message with none — the one inside
   // every successful Result — is two words, built and moved for free.
+  // Its destructor is out of line (message.cpp), so that the many places a
+  // Message may be destroyed or replaced stay a test for null.
   struct Params {
     int count = 0;
     std::array<double, kMessageNumbers> numbers{};
     std::vector<std::string> texts;
+    Params() = default;
+    Params(const Params&) = default;
+    ~Params();
   };
   Params& params() {
     if (!params_) params_.reset(new Params);

@@ -4,17 +4,36 @@
 // the algebra (multiply, conjugate, inverse) works on raw quaternions.
 #pragma once
 
+#include <cmath>
+
 #include "doubledouble.hpp"
+#include "scaling.hpp"
 #include "types.hpp"
 
 namespace rotlab {
 
-// Length of 4 doubles without overflow or underflow (defined in vector.cpp,
-// beside the 3-vector version).
-double norm4(const double* a);
-// x / |x| in place for n numbers not all zero, safe for subnormal lengths
-// (vector.cpp, beside unit()).
-void unitInPlace(double* x, int n);
+// |x| and x / |x| for n <= 4 numbers scaled by a power of two first, for
+// sums of squares outside the normal range (vector.cpp).
+double scaledNorm(const double* x, int n);
+void scaledUnitInPlace(double* x, int n);
+
+// Length of n <= 4 doubles without overflow or underflow: the plain root of
+// the sum of squares wherever that sum is in the normal range (inline: the
+// common case is a few flops), scaled beyond it.
+inline double normOf(const double* x, int n) {
+  const double sum = scaling::sumOfSquares(x, n);
+  return scaling::safe(sum) ? std::sqrt(sum) : scaledNorm(x, n);
+}
+inline double norm4(const double* a) { return normOf(a, 4); }
+// x / |x| in place for n <= 4 numbers not all zero, safe for subnormal
+// lengths; an x unit to working precision (scaling::kUnitAsIs) is kept.
+inline void unitInPlace(double* x, int n) {
+  const double sum = scaling::sumOfSquares(x, n);
+  if (std::fabs(sum - 1) <= scaling::kUnitAsIs) return;
+  if (!scaling::safe(sum)) return scaledUnitInPlace(x, n);
+  const double len = std::sqrt(sum);
+  for (int i = 0; i < n; ++i) x[i] /= len;
+}
 double norm(const Quat& q);
 
 // q / |q| for any non-zero q, however large or small its entries.

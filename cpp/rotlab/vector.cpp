@@ -9,18 +9,6 @@ namespace rotlab {
 
 namespace {
 
-// |x| for n <= 4 numbers, scaled only when the plain sum of squares is out
-// of the safe range (scaling.hpp).
-double scaledNorm(const double* x, int n) {
-  const double sum = scaling::sumOfSquares(x, n);
-  if (scaling::safe(sum)) return std::sqrt(sum);
-  double y[4];
-  for (int i = 0; i < n; ++i) y[i] = x[i];
-  const int e = scaling::exponent(y, n);
-  scaling::scale(y, n, e);
-  return std::ldexp(std::sqrt(scaling::sumOfSquares(y, n)), e);
-}
-
 // a*d - b*c with one rounding error in all (Kahan; Jeannerod, Louvet & Muller
 // 2013 bound it by 2 ulp).
 double diffOfProducts(double a, double d, double b, double c) {
@@ -40,15 +28,17 @@ Vec3 scaledToUnitRange(Vec3 v, int& e) {
 
 }  // namespace
 
-// x / |x| in place, for n numbers not all zero.
-void unitInPlace(double* x, int n) {
-  double sum = scaling::sumOfSquares(x, n);
-  if (std::fabs(sum - 1) <= scaling::kUnitAsIs) return;
-  if (!scaling::safe(sum)) {
-    scaling::scale(x, n, scaling::exponent(x, n));
-    sum = scaling::sumOfSquares(x, n);
-  }
-  const double len = std::sqrt(sum);
+double scaledNorm(const double* x, int n) {
+  double y[4];
+  for (int i = 0; i < n; ++i) y[i] = x[i];
+  const int e = scaling::exponent(y, n);
+  scaling::scale(y, n, e);
+  return std::ldexp(std::sqrt(scaling::sumOfSquares(y, n)), e);
+}
+
+void scaledUnitInPlace(double* x, int n) {
+  scaling::scale(x, n, scaling::exponent(x, n));
+  const double len = std::sqrt(scaling::sumOfSquares(x, n));
   for (int i = 0; i < n; ++i) x[i] /= len;
 }
 
@@ -60,10 +50,8 @@ Vec3 unit(const Vec3& v) {
 
 double norm(const Vec3& v) {
   const double a[3] = {v.x, v.y, v.z};
-  return scaledNorm(a, 3);
+  return normOf(a, 3);
 }
-
-double norm4(const double* a) { return scaledNorm(a, 4); }
 
 Vec3 crossAccurate(const Vec3& a, const Vec3& b) {
   return {diffOfProducts(a.y, b.z, a.z, b.y), diffOfProducts(a.z, b.x, a.x, b.z),
