@@ -88,7 +88,62 @@ struct Token {
   // White space or a line break just after it; worked out for + and - only
   // (a sign against its operand after a space starts a row's entry).
   bool spaceAfter = false;
+  // A Number the lexer read exactly on the way (Clinger's fast path, see
+  // Lexer::scanNumber), and its value; otherwise numberLiteral converts the
+  // text.
+  bool exact = false;
+  double value = 0;
 };
+
+// What an ASCII byte starts, looked up once per token rather than by a chain
+// of comparisons; Other is a byte the grammar has no place for, and any byte
+// from 0x80 on starts a UTF-8 sequence, decoded on the slow path.
+enum class Ascii : unsigned char {
+  Other,
+  Space,
+  LineBreak,
+  Digit,
+  Letter,
+  Dot,
+  Symbol
+};
+
+struct AsciiTable {
+  Ascii kind[128];
+  Tok symbol[128];  // the token of an Ascii::Symbol byte
+};
+
+constexpr AsciiTable makeAsciiTable() {
+  AsciiTable t{};
+  for (int c = 0; c < 128; ++c) {
+    t.kind[c] = Ascii::Other;
+    t.symbol[c] = Tok::Bad;
+  }
+  t.kind[int{' '}] = t.kind[int{'\t'}] = t.kind[int{'\v'}] = t.kind[int{'\f'}] =
+      Ascii::Space;
+  t.kind[int{'\r'}] = t.kind[int{'\n'}] = Ascii::LineBreak;
+  for (int c = '0'; c <= '9'; ++c) t.kind[c] = Ascii::Digit;
+  for (int c = 'a'; c <= 'z'; ++c)
+    t.kind[c] = t.kind[c - 'a' + 'A'] = Ascii::Letter;
+  t.kind[int{'_'}] = Ascii::Letter;
+  t.kind[int{'.'}] = Ascii::Dot;
+  const char symbols[] = "+-*/^()[],;";
+  const Tok tokens[] = {Tok::Plus,   Tok::Minus,    Tok::Star,
+                        Tok::Slash,  Tok::Caret,    Tok::LParen,
+                        Tok::RParen, Tok::LBracket, Tok::RBracket,
+                        Tok::Comma,  Tok::Semicolon};
+  for (int i = 0; symbols[i] != '\0'; ++i) {
+    t.kind[int{symbols[i]}] = Ascii::Symbol;
+    t.symbol[int{symbols[i]}] = tokens[i];
+  }
+  return t;
+}
+
+constexpr AsciiTable kAscii = makeAsciiTable();
+
+inline Ascii asciiKind(unsigned char b) {
+  return b < 0x80 ? kAscii.kind[b] : Ascii::Other;
+}
 
 class Lexer {
  public:
@@ -110,11 +165,13 @@ class Lexer {
   size_t spaceLength() const {
     if (offset_ >= text_.size()) return 0;
     const unsigned char b = static_cast<unsigned char>(text_[offset_]);
-    if (b < 0x80) return b == ' ' || b == '\t' || b == '\v' || b == '\f';
+    if (b < 0x80) return kAscii.kind[b] == Ascii::Space;
     return unicodeSpaceLength();
   }
   size_t unicodeSpaceLength() const;
-  void scanNumber();
+  void skipSpace();
+  void skipLineBreaks();
+  void scanNumber(Token& t);
   Tok scanSymbol();
 
   std::string_view text_;
@@ -128,95 +185,140 @@ size_t Lexer::unicodeSpaceLength() const {
   return isSpace(cp) ? length : 0;
 }
 
-void Lexer::next(Token& t) {
-  t.spaceBefore = afterSpace_;
-  afterSpace_ = false;
-  const size_t start = offset_;
-  while (offset_ < text_.size() &&
-         (text_[offset_] == ' ' || text_[offset_] == '\t'))
-    ++offset_;
+void Lexer::skipSpace() {
   while (const size_t n = spaceLength()) offset_ += n;
-  if (offset_ != start) t.spaceBefore = true;
+}
+
+// One token for the whole run, so blank lines between rows are no rows.
+void Lexer::skipLineBreaks() {
+  for (;;) {
+    if (const size_t lineBreak = lineBreakAt(text_, offset_)) {
+      offset_ += lineBreak;
+    } else if (const size_t space = spaceLength()) {
+      offset_ += space;
+    } else {
+      return;
+    }
+  }
+}
+
+void Lexer::next(Token& t) {
+  const size_t start = offset_;
+  skipSpace();
+  t.spaceBefore = afterSpace_ || offset_ != start;
+  afterSpace_ = false;
   t.offset = offset_;
+  t.spaceAfter = false;
+  t.exact = false;
   if (offset_ >= text_.size()) {
     t.kind = Tok::End;
     t.text = {};
-    t.spaceAfter = false;
     return;
   }
-  if (lineBreakAt(text_, offset_) > 0) {
-    // One token for the whole run, so blank lines between rows are no rows.
-    for (;;) {
-      if (const size_t lineBreak = lineBreakAt(text_, offset_)) {
-        offset_ += lineBreak;
-      } else if (const size_t space = spaceLength()) {
-        offset_ += space;
+  const unsigned char b = static_cast<unsigned char>(text_[offset_]);
+  switch (asciiKind(b)) {
+    case Ascii::LineBreak:
+      skipLineBreaks();
+      t.kind = Tok::Newline;
+      afterSpace_ = true;
+      break;
+    case Ascii::Digit:
+      scanNumber(t);
+      break;
+    case Ascii::Dot:
+      if (isDigit(byteAt(1))) {
+        scanNumber(t);
       } else {
-        break;
+        ++offset_;
+        t.kind = Tok::Dot;
       }
-    }
-    t.kind = Tok::Newline;
-    afterSpace_ = true;
-  } else if (isDigit(byteAt(0)) || (byteAt(0) == '.' && isDigit(byteAt(1)))) {
-    scanNumber();
-    t.kind = Tok::Number;
-  } else if (isLetter(byteAt(0))) {
-    while (isLetter(byteAt(0)) || isDigit(byteAt(0))) ++offset_;
-    t.kind = Tok::Name;
-  } else {
-    t.kind = scanSymbol();
+      break;
+    case Ascii::Letter:
+      ++offset_;
+      while (isLetter(byteAt(0)) || isDigit(byteAt(0))) ++offset_;
+      t.kind = Tok::Name;
+      break;
+    case Ascii::Symbol:
+      ++offset_;
+      t.kind = kAscii.symbol[b];
+      break;
+    default:
+      t.kind = scanSymbol();
   }
   t.text = std::string_view(text_.data() + t.offset, offset_ - t.offset);
-  t.spaceAfter = (t.kind == Tok::Plus || t.kind == Tok::Minus) &&
-                 (spaceLength() > 0 || lineBreakAt(text_, offset_) > 0);
+  if (t.kind == Tok::Plus || t.kind == Tok::Minus)
+    t.spaceAfter = spaceLength() > 0 || lineBreakAt(text_, offset_) > 0;
 }
 
-void Lexer::scanNumber() {
-  while (isDigit(byteAt(0))) ++offset_;
-  if (byteAt(0) == '.') ++offset_;
-  while (isDigit(byteAt(0))) ++offset_;
-  // Only an exponent with digits is one: "2e" is 2 times e, "2e-3" is 0.002.
-  const char e = byteAt(0);
-  if (e != 'e' && e != 'E') return;
-  const bool sign = byteAt(1) == '+' || byteAt(1) == '-';
-  if (!isDigit(byteAt(sign ? 2 : 1))) return;
-  offset_ += sign ? 2 : 1;
-  while (isDigit(byteAt(0))) ++offset_;
+// Digits, '.', digits, and an exponent only if it has digits ("2e" is 2
+// times e, "2e-3" is 0.002); nothing else, so no hex, "inf" or "nan".
+//
+// The value is read on the way when it can be read exactly: up to 15
+// significant digits and a power of ten up to 22 are both exact doubles, so
+// one rounded multiplication or division is the correctly rounded value
+// (Clinger's fast path; Clinger, "How to Read Floating Point Numbers
+// Accurately", PLDI 1990). That is what people type, read without strtod's
+// copy and its big-number code (musl's, in wasm, computes in software quad
+// precision); anything else is left to strtod (numberLiteral).
+void Lexer::scanNumber(Token& t) {
+  static constexpr double kPowers[] = {
+      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = text_.data() + offset_;
+  const char* const end = text_.data() + text_.size();
+  const auto digitAt = [end](const char* q) { return q < end && isDigit(*q); };
+  uint64_t mantissa = 0;
+  int digits = 0;  // significant ones: from the first nonzero one on
+  int scale = 0;   // the power of ten the digits are multiplied by
+  // A leading zero leaves the mantissa 0 and counts no digit; past 15
+  // digits the value is strtod's, and the mantissa stops below 10^16.
+  const auto take = [&](char c) {
+    if (digits <= 15) mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
+    digits += mantissa != 0;
+  };
+  for (; digitAt(p); ++p) take(*p);
+  if (p < end && *p == '.')
+    for (++p; digitAt(p); ++p, --scale) take(*p);
+  bool huge = false;  // an exponent past 1000: strtod's
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    const bool sign = p + 1 < end && (p[1] == '+' || p[1] == '-');
+    if (digitAt(p + (sign ? 2 : 1))) {
+      const bool negative = p[1] == '-';
+      int exponent = 0;
+      for (p += sign ? 2 : 1; digitAt(p); ++p) {
+        if (exponent > 1000)
+          huge = true;
+        else
+          exponent = exponent * 10 + (*p - '0');
+      }
+      scale += negative ? -exponent : exponent;
+    }
+  }
+  offset_ = static_cast<size_t>(p - text_.data());
+  t.kind = Tok::Number;
+  if (huge) return;
+  if (mantissa == 0) {
+    t.exact = true;
+    t.value = 0;
+  } else if (digits <= 15 && scale >= -22 && scale <= 22) {
+    const double m = static_cast<double>(mantissa);
+    t.exact = true;
+    t.value = scale < 0 ? m / kPowers[-scale] : m * kPowers[scale];
+  }
 }
 
 Tok Lexer::scanSymbol() {
   char32_t cp = static_cast<unsigned char>(text_[offset_]);
   offset_ += cp < 0x80 ? 1 : decodeUtf8(text_, offset_, cp);
   switch (cp) {
-    case '+':
-      return Tok::Plus;
-    case '-':
     case 0x2212:  // −
       return Tok::Minus;
-    case '*':
     case 0xD7:    // ×
     case 0xB7:    // ·
     case 0x22C5:  // ⋅
       return Tok::Star;
-    case '/':
     case 0xF7:  // ÷
       return Tok::Slash;
-    case '^':
-      return Tok::Caret;
-    case '(':
-      return Tok::LParen;
-    case ')':
-      return Tok::RParen;
-    case '[':
-      return Tok::LBracket;
-    case ']':
-      return Tok::RBracket;
-    case ',':
-      return Tok::Comma;
-    case ';':
-      return Tok::Semicolon;
-    case '.':
-      return Tok::Dot;
     case 0xB0:  // °
       return Tok::Degree;
     case 0x3C0:   // π
@@ -311,59 +413,11 @@ const Function* findFunction(std::string_view name) {
 
 // ---------------------------------------------------------------- numbers
 
-// A lexeme of digits, '.', e and a sign (nothing else reaches here, so no
-// hex, "inf" or "nan"). Up to 15 significant digits and a power of ten up to
-// 22 are read exactly by Clinger's fast path (both are exact doubles, so one
-// rounded multiplication or division is the correctly rounded value; Clinger,
-// "How to Read Floating Point Numbers Accurately", PLDI 1990): what people
-// type, without strtod's copy and its big-number code (musl's, in wasm, is
-// slow). Anything else goes to strtod, from a copy on the stack when short;
-// wasm's C locale has '.' as its decimal point.
-bool fastDecimal(std::string_view s, double& out) {
-  static constexpr double kPowers[] = {
-      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  uint64_t mantissa = 0;
-  int digits = 0, scale = 0;
-  size_t i = 0;
-  bool fraction = false;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '.') {
-      fraction = true;
-      continue;
-    }
-    if (!isDigit(c)) break;
-    if (fraction) --scale;
-    if (mantissa == 0 && c == '0') continue;
-    if (++digits > 15) return false;
-    mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
-  }
-  if (i < s.size()) {  // e, an optional sign and at least one digit
-    ++i;
-    const bool negative = s[i] == '-';
-    if (s[i] == '+' || s[i] == '-') ++i;
-    int exponent = 0;
-    for (; i < s.size(); ++i) {
-      if (exponent > 1000) return false;
-      exponent = exponent * 10 + (s[i] - '0');
-    }
-    scale += negative ? -exponent : exponent;
-  }
-  if (mantissa == 0) {
-    out = 0;
-    return true;
-  }
-  if (scale < -22 || scale > 22) return false;
-  const double m = static_cast<double>(mantissa);
-  out = scale < 0 ? m / kPowers[-scale] : m * kPowers[scale];
-  return true;
-}
-
-// Out of line, so that the copy stays out of the recursive rules' frames.
-[[gnu::noinline]] double toDouble(std::string_view lexeme) {
-  double value;
-  if (fastDecimal(lexeme, value)) return value;
+// A number the lexer could not read exactly (Lexer::scanNumber): strtod,
+// from a copy on the stack when short; wasm's C locale has '.' as its
+// decimal point. Out of line, so that the copy stays out of the recursive
+// rules' frames.
+[[gnu::noinline]] double strtodOf(std::string_view lexeme) {
   char buffer[64];
   if (lexeme.size() < sizeof buffer) {
     std::memcpy(buffer, lexeme.data(), lexeme.size());
@@ -903,7 +957,7 @@ bool Parser::primary(Value& out) {
 
 bool Parser::numberLiteral(Value& out) {
   const size_t at = peek().offset;
-  out = {toDouble(tok_.text), Kind::Plain, false};
+  out = {tok_.exact ? tok_.value : strtodOf(tok_.text), Kind::Plain, false};
   advance();
   return std::isfinite(out.v) || fail(Problem::NumberTooLarge, at);
 }
