@@ -139,7 +139,7 @@ inline DD timesTableStep(double c, double x) {
 //     2^-15.5 |u|, evaluated to 5 ulps of itself) under 2^-66.5 |u|;
 //   - atan(c) from the table to 2^-106, the final sums under 2^-68 |u|.
 // In all, under 2^-64.4 r.
-inline Approx atanRatio(DD S, DD B) {
+ROTLAB_DD_INLINE Approx atanRatio(DD S, DD B) {
   // k = 64 S / B rounded to an integer by adding 1.5 2^52: the sum is an
   // integer, and its last bits are k (no conversion, no branch).
   constexpr double kRoundToInteger = 0x1.8p52;
@@ -189,7 +189,7 @@ inline constexpr double kDirection[4] = {1, -1, -1, 1};
 // [2^-500, 2^500] or a non-finite one, which the slow path takes. The corner
 // (0, pi/2 or pi, to 2^-106) plus or minus a, by a two-sum: the result is at
 // least a, so a's relative bound holds for it, plus under 2^-104 for the sum.
-inline bool atan2Fast(DD y, DD x, Approx& out) {
+ROTLAB_DD_INLINE bool atan2Fast(DD y, DD x, Approx& out) {
   using namespace atan2_detail;
   const double sy = std::copysign(1.0, y.hi), sx = std::copysign(1.0, x.hi);
   const DD ay = {sy * y.hi, sy * y.lo}, ax = {sx * x.hi, sx * x.lo};
@@ -208,13 +208,13 @@ inline bool atan2Fast(DD y, DD x, Approx& out) {
 }
 
 // a + b, with the sum's error; and the angle moved into (-pi, pi] by 2 pi.
-inline Approx sum(const Approx& a, const Approx& b) {
+ROTLAB_DD_INLINE Approx sum(const Approx& a, const Approx& b) {
   const DD s = twoSum(a.hi, b.hi);
   const DD r = atan2_detail::fastTwoSum(s.hi, (s.lo + a.lo) + b.lo);
   return {r.hi, r.lo, a.err + b.err + 0x1p-103 * (std::fabs(a.hi) + std::fabs(b.hi))};
 }
 
-inline Approx wrapAngle(const Approx& a) {
+ROTLAB_DD_INLINE Approx wrapAngle(const Approx& a) {
   constexpr DD k2Pi = {2 * kPi.hi, 2 * kPi.lo};
   // No turn, or one either way, chosen without a branch (the sum of two
   // random angles needs one in four cases).
@@ -227,7 +227,7 @@ inline Approx wrapAngle(const Approx& a) {
 
 // Ziv's rounding test: true, with the double nearest to every number within
 // a.err of a.hi + a.lo, when that double is one and the same.
-inline bool rounded(const Approx& a, double& out) {
+ROTLAB_DD_INLINE bool rounded(const Approx& a, double& out) {
   const DD r = atan2_detail::fastTwoSum(a.hi, a.lo);
   std::uint64_t bits;
   std::memcpy(&bits, &r.hi, sizeof bits);
@@ -250,14 +250,14 @@ inline bool rounded(const Approx& a, double& out) {
 // slow atan2 otherwise; the same double either way but for hard cases
 // (within 2^-66 of a midpoint), where the slow path's own error decides.
 // Several angles can take their first steps together and then this.
-inline double atan2Rounded(bool fast, const Approx& a, DD y, DD x) {
+ROTLAB_DD_INLINE double atan2Rounded(bool fast, const Approx& a, DD y, DD x) {
   double r;
   if (fast && rounded(a, r)) return r;
   return atan2(y, x).hi;
 }
 
 // Both steps for one angle.
-inline double atan2Rounded(DD y, DD x) {
+ROTLAB_DD_INLINE double atan2Rounded(DD y, DD x) {
   Approx a;
   const bool fast = atan2Fast(y, x, a);
   return atan2Rounded(fast, a, y, x);

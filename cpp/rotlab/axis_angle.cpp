@@ -95,7 +95,8 @@ Mat3 matrixFromAxisAngle(const Vec3& axis, double angle) { return rodrigues(axis
 namespace {
 
 AxisAngle axisAngleFromPolar(const QuatPolar& p) {
-  return {Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), std::fmin(2 * p.half.hi, kPi)};
+  const double angle = 2 * p.half.hi;  // not std::fmin: a call in wasm
+  return {Vec3(p.axis[0].hi, p.axis[1].hi, p.axis[2].hi), angle < kPi ? angle : kPi};
 }
 
 bool zeroVectorPart(const dd::DD q[4]) { return q[1].hi == 0 && q[2].hi == 0 && q[3].hi == 0; }

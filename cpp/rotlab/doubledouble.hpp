@@ -8,6 +8,12 @@
 
 #include <cmath>
 
+// Inlined always: in WebAssembly a double-double passed to or returned from
+// a function that stays out of line goes through the stack in linear memory,
+// and clang keeps the larger of these functions out of line. (Which calls it
+// inlines changes no result: the operations and their order are the same.)
+#define ROTLAB_DD_INLINE inline __attribute__((always_inline))
+
 namespace rotlab::dd {
 
 struct DD {
@@ -46,22 +52,22 @@ inline DD twoProd(double a, double b) {
 
 inline DD renorm(double hi, double lo) { return twoSum(hi, lo); }
 
-inline DD add(DD a, DD b) {
+ROTLAB_DD_INLINE DD add(DD a, DD b) {
   const DD s = twoSum(a.hi, b.hi);
   return renorm(s.hi, s.lo + a.lo + b.lo);
 }
 
-inline DD mul(DD a, DD b) {
+ROTLAB_DD_INLINE DD mul(DD a, DD b) {
   const DD p = twoProd(a.hi, b.hi);
   return renorm(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
 }
 
-inline DD mul(DD a, double b) {
+ROTLAB_DD_INLINE DD mul(DD a, double b) {
   const DD p = twoProd(a.hi, b);
   return renorm(p.hi, p.lo + a.lo * b);
 }
 
-inline DD div(DD a, DD b) {
+ROTLAB_DD_INLINE DD div(DD a, DD b) {
   const double q1 = a.hi / b.hi;
   const DD r = add(a, mul(b, -q1));
   const double q2 = r.hi / b.hi;
@@ -70,7 +76,7 @@ inline DD div(DD a, DD b) {
 
 // sqrt(a) for a >= 0: the double root and one Newton correction (none for
 // 0 or infinity).
-inline DD sqrt(DD a) {
+ROTLAB_DD_INLINE DD sqrt(DD a) {
   const double h = std::sqrt(a.hi);
   if (h == 0 || !std::isfinite(h)) return {h, 0};
   const DD h2 = twoProd(h, h);
@@ -82,7 +88,7 @@ constexpr DD kPi = {3.141592653589793116, 1.2246467991473532e-16};
 
 // sqrt(a^2 + b^2) in double-double, for the cosine parts of Euler angles
 // (no rounded hypot); its error, about 2^-104 relative, is the sqrt's.
-inline DD length(double a, double b) {
+ROTLAB_DD_INLINE DD length(double a, double b) {
   const DD aa = twoProd(a, a), bb = twoProd(b, b);
   return sqrt(add(aa, bb));
 }

@@ -24,7 +24,7 @@ double atan2Rounded(double y, double x, Rounding rounding) { return atan2Rounded
 
 // Ziv's first step, if the rounding takes it (its second: dd::atan2Rounded
 // of its result).
-bool atan2Fast(DD y, DD x, Rounding rounding, dd::Approx& out) {
+ROTLAB_DD_INLINE bool atan2Fast(DD y, DD x, Rounding rounding, dd::Approx& out) {
   return rounding == Rounding::Ziv && dd::atan2Fast(y, x, out);
 }
 
@@ -40,8 +40,8 @@ Complex mul(Complex a, Complex b) {
 }
 Complex conj(Complex a) { return {a.re, neg(a.im)}; }
 double arg(Complex a, Rounding rounding) { return atan2Rounded(a.im, a.re, rounding); }
-dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
-dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
+ROTLAB_DD_INLINE dd::DD norm2(Complex a) { return dd::add(dd::mul(a.re, a.re), dd::mul(a.im, a.im)); }
+ROTLAB_DD_INLINE dd::DD abs(Complex a) { return dd::sqrt(norm2(a)); }
 
 // arg(x y) (sign +1) or arg(x conj y) (sign -1) in (-pi, pi]: arg x + sign
 // arg y from the fast atan2s when the rounding test decides the sum (away
@@ -59,7 +59,7 @@ double argOfProduct(Complex x, Complex y, double sign, bool fast, const dd::Appr
 
 // The distance from lock, atan2(vanishing part, other part) in [0, pi/2]:
 // a few ulps are plenty for a distance (musl's atan, kernels.hpp).
-double lockDistanceOf(double vanishing, double other) {
+ROTLAB_DD_INLINE double lockDistanceOf(double vanishing, double other) {
   return kernel::atan2OrLibm(std::fabs(vanishing), std::fabs(other));
 }
 
@@ -281,7 +281,7 @@ void lockedFromQuat(const EulerSeq& seq, const QuatParts& s, Rounding rounding, 
 EulerAngles eulerFromQuat(const Quat& q, const EulerSeq& seq, Rounding rounding) {
   const QuatParts s = quatParts(q, seq);
   const dd::DD np = abs(s.p), nr = abs(s.r);
-  const double delta = 2 * lockDistanceOf(std::fmin(np.hi, nr.hi), std::fmax(np.hi, nr.hi));
+  const double delta = 2 * lockDistanceOf(np.hi < nr.hi ? np.hi : nr.hi, np.hi < nr.hi ? nr.hi : np.hi);
   const bool proper = seq.proper();
   const dd::DD by = proper ? nr : s.twice, bx = proper ? np : dd::mul(np, nr);
   // Ziv's first step for the middle angle and for arg P and arg Q together
