@@ -24,9 +24,6 @@ using text::kNotUtf8;
 // ---------------------------------------------------------------- characters
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isLetter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
 
 using text::decodeUtf8;
 using text::isSpace;
@@ -95,11 +92,13 @@ struct Token {
   double value = 0;
 };
 
-// What an ASCII byte starts, looked up once per token rather than by a chain
-// of comparisons; Other is a byte the grammar has no place for, and any byte
-// from 0x80 on starts a UTF-8 sequence, decoded on the slow path.
-enum class Ascii : unsigned char {
+// What a byte starts, looked up once per token rather than by a chain of
+// comparisons. Other: an ASCII byte the grammar has no place for; Utf8: a
+// byte from 0x80 on, which starts a UTF-8 sequence (decoded off the hot
+// path: Unicode spaces, −, ×, π, ...).
+enum class Start : unsigned char {
   Other,
+  Utf8,
   Space,
   LineBreak,
   Digit,
@@ -108,43 +107,44 @@ enum class Ascii : unsigned char {
   Symbol
 };
 
-struct AsciiTable {
-  Ascii kind[128];
-  Tok symbol[128];  // the token of an Ascii::Symbol byte
+struct ByteTable {
+  Start start[256];
+  Tok symbol[256];  // the token of a Start::Symbol byte
 };
 
-constexpr AsciiTable makeAsciiTable() {
-  AsciiTable t{};
-  for (int c = 0; c < 128; ++c) {
-    t.kind[c] = Ascii::Other;
+constexpr ByteTable makeByteTable() {
+  ByteTable t{};
+  for (int c = 0; c < 256; ++c) {
+    t.start[c] = c < 0x80 ? Start::Other : Start::Utf8;
     t.symbol[c] = Tok::Bad;
   }
-  t.kind[int{' '}] = t.kind[int{'\t'}] = t.kind[int{'\v'}] = t.kind[int{'\f'}] =
-      Ascii::Space;
-  t.kind[int{'\r'}] = t.kind[int{'\n'}] = Ascii::LineBreak;
-  for (int c = '0'; c <= '9'; ++c) t.kind[c] = Ascii::Digit;
+  for (const char c : {' ', '\t', '\v', '\f'}) t.start[int{c}] = Start::Space;
+  t.start[int{'\r'}] = t.start[int{'\n'}] = Start::LineBreak;
+  for (int c = '0'; c <= '9'; ++c) t.start[c] = Start::Digit;
   for (int c = 'a'; c <= 'z'; ++c)
-    t.kind[c] = t.kind[c - 'a' + 'A'] = Ascii::Letter;
-  t.kind[int{'_'}] = Ascii::Letter;
-  t.kind[int{'.'}] = Ascii::Dot;
+    t.start[c] = t.start[c - 'a' + 'A'] = Start::Letter;
+  t.start[int{'_'}] = Start::Letter;
+  t.start[int{'.'}] = Start::Dot;
   const char symbols[] = "+-*/^()[],;";
   const Tok tokens[] = {Tok::Plus,   Tok::Minus,    Tok::Star,
                         Tok::Slash,  Tok::Caret,    Tok::LParen,
                         Tok::RParen, Tok::LBracket, Tok::RBracket,
                         Tok::Comma,  Tok::Semicolon};
   for (int i = 0; symbols[i] != '\0'; ++i) {
-    t.kind[int{symbols[i]}] = Ascii::Symbol;
+    t.start[int{symbols[i]}] = Start::Symbol;
     t.symbol[int{symbols[i]}] = tokens[i];
   }
   return t;
 }
 
-constexpr AsciiTable kAscii = makeAsciiTable();
+constexpr ByteTable kBytes = makeByteTable();
 
-inline Ascii asciiKind(unsigned char b) {
-  return b < 0x80 ? kAscii.kind[b] : Ascii::Other;
+inline Start startOf(char c) {
+  return kBytes.start[static_cast<unsigned char>(c)];
 }
 
+// The hot path works on locals (the text's bytes, its size and a position)
+// rather than on members, which every store into a Token could alias.
 class Lexer {
  public:
   explicit Lexer(std::string_view text) : text_(text) {}
@@ -157,101 +157,84 @@ class Lexer {
   }
 
  private:
-  char byteAt(size_t ahead) const {
-    const size_t i = offset_ + ahead;
-    return i < text_.size() ? text_[i] : '\0';
-  }
-  // White space at the offset: its length in bytes, or 0. ASCII inline.
-  size_t spaceLength() const {
-    if (offset_ >= text_.size()) return 0;
-    const unsigned char b = static_cast<unsigned char>(text_[offset_]);
-    if (b < 0x80) return kAscii.kind[b] == Ascii::Space;
-    return unicodeSpaceLength();
-  }
-  size_t unicodeSpaceLength() const;
-  void skipSpace();
-  void skipLineBreaks();
-  void scanNumber(Token& t);
-  Tok scanSymbol();
-
   std::string_view text_;
   size_t offset_ = 0;
   bool afterSpace_ = false;
 };
 
-size_t Lexer::unicodeSpaceLength() const {
+// Unicode white space at s[i]: its length in bytes, or 0.
+[[gnu::noinline]] size_t unicodeSpaceLength(std::string_view s, size_t i) {
   char32_t cp;
-  const size_t length = decodeUtf8(text_, offset_, cp);
+  const size_t length = decodeUtf8(s, i, cp);
   return isSpace(cp) ? length : 0;
 }
 
-void Lexer::skipSpace() {
-  while (const size_t n = spaceLength()) offset_ += n;
+// White space at s[i]: its length in bytes, or 0.
+inline size_t spaceLength(std::string_view s, size_t i) {
+  if (i >= s.size()) return 0;
+  const Start start = startOf(s[i]);
+  if (start == Start::Space) return 1;
+  return start == Start::Utf8 ? unicodeSpaceLength(s, i) : 0;
 }
 
-// One token for the whole run, so blank lines between rows are no rows.
-void Lexer::skipLineBreaks() {
+// Past the white space from s[i]: ASCII inline, Unicode out of line.
+inline size_t skipSpace(std::string_view s, size_t i) {
   for (;;) {
-    if (const size_t lineBreak = lineBreakAt(text_, offset_)) {
-      offset_ += lineBreak;
-    } else if (const size_t space = spaceLength()) {
-      offset_ += space;
+    while (i < s.size() && startOf(s[i]) == Start::Space) ++i;
+    if (i >= s.size() || startOf(s[i]) != Start::Utf8) return i;
+    const size_t n = unicodeSpaceLength(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+}
+
+// Past a run of line breaks and blank lines: one token for the whole run,
+// so blank lines between rows are no rows.
+[[gnu::noinline]] size_t skipLineBreaks(std::string_view s, size_t i) {
+  for (;;) {
+    if (const size_t lineBreak = lineBreakAt(s, i)) {
+      i += lineBreak;
+    } else if (const size_t space = spaceLength(s, i)) {
+      i += space;
     } else {
-      return;
+      return i;
     }
   }
 }
 
-void Lexer::next(Token& t) {
-  const size_t start = offset_;
-  skipSpace();
-  t.spaceBefore = afterSpace_ || offset_ != start;
-  afterSpace_ = false;
-  t.offset = offset_;
-  t.spaceAfter = false;
-  t.exact = false;
-  if (offset_ >= text_.size()) {
-    t.kind = Tok::End;
-    t.text = {};
-    return;
-  }
-  const unsigned char b = static_cast<unsigned char>(text_[offset_]);
-  switch (asciiKind(b)) {
-    case Ascii::LineBreak:
-      skipLineBreaks();
-      t.kind = Tok::Newline;
-      afterSpace_ = true;
+// The symbol of a byte that is not one of the ASCII ones in the table: a
+// UTF-8 sequence or an ASCII byte out of place. Returns its length.
+[[gnu::noinline]] size_t scanSymbol(std::string_view s, size_t i, Tok& kind) {
+  char32_t cp = static_cast<unsigned char>(s[i]);
+  const size_t length = cp < 0x80 ? 1 : decodeUtf8(s, i, cp);
+  switch (cp) {
+    case 0x2212:  // −
+      kind = Tok::Minus;
       break;
-    case Ascii::Digit:
-      scanNumber(t);
+    case 0xD7:    // ×
+    case 0xB7:    // ·
+    case 0x22C5:  // ⋅
+      kind = Tok::Star;
       break;
-    case Ascii::Dot:
-      if (isDigit(byteAt(1))) {
-        scanNumber(t);
-      } else {
-        ++offset_;
-        t.kind = Tok::Dot;
-      }
+    case 0xF7:  // ÷
+      kind = Tok::Slash;
       break;
-    case Ascii::Letter:
-      ++offset_;
-      while (isLetter(byteAt(0)) || isDigit(byteAt(0))) ++offset_;
-      t.kind = Tok::Name;
+    case 0xB0:  // °
+      kind = Tok::Degree;
       break;
-    case Ascii::Symbol:
-      ++offset_;
-      t.kind = kAscii.symbol[b];
+    case 0x3C0:   // π
+    case 0x221E:  // ∞
+      kind = Tok::Name;
       break;
     default:
-      t.kind = scanSymbol();
+      kind = Tok::Bad;
   }
-  t.text = std::string_view(text_.data() + t.offset, offset_ - t.offset);
-  if (t.kind == Tok::Plus || t.kind == Tok::Minus)
-    t.spaceAfter = spaceLength() > 0 || lineBreakAt(text_, offset_) > 0;
+  return length;
 }
 
 // Digits, '.', digits, and an exponent only if it has digits ("2e" is 2
 // times e, "2e-3" is 0.002); nothing else, so no hex, "inf" or "nan".
+// Returns where it ends.
 //
 // The value is read on the way when it can be read exactly: up to 15
 // significant digits and a power of ten up to 22 are both exact doubles, so
@@ -260,44 +243,55 @@ void Lexer::next(Token& t) {
 // Accurately", PLDI 1990). That is what people type, read without strtod's
 // copy and its big-number code (musl's, in wasm, computes in software quad
 // precision); anything else is left to strtod (numberLiteral).
-void Lexer::scanNumber(Token& t) {
+size_t scanNumber(std::string_view s, size_t i, Token& t) {
   static constexpr double kPowers[] = {
       1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const char* p = text_.data() + offset_;
-  const char* const end = text_.data() + text_.size();
-  const auto digitAt = [end](const char* q) { return q < end && isDigit(*q); };
+  const size_t n = s.size();
+  const auto digitAt = [&](size_t k) { return k < n && isDigit(s[k]); };
+  // The significant digits run from the first nonzero one; past 15 the
+  // value is strtod's (and the mantissa, unsigned, may wrap: unused then).
   uint64_t mantissa = 0;
-  int digits = 0;  // significant ones: from the first nonzero one on
-  int scale = 0;   // the power of ten the digits are multiplied by
-  // A leading zero leaves the mantissa 0 and counts no digit; past 15
-  // digits the value is strtod's, and the mantissa stops below 10^16.
-  const auto take = [&](char c) {
-    if (digits <= 15) mantissa = mantissa * 10 + static_cast<uint64_t>(c - '0');
-    digits += mantissa != 0;
+  size_t digits = 0;
+  int scale = 0;  // the power of ten the digits are multiplied by
+  const auto leadingZeros = [&] {
+    const size_t from = i;
+    if (digits == 0)
+      while (i < n && s[i] == '0') ++i;
+    return i - from;
   };
-  for (; digitAt(p); ++p) take(*p);
-  if (p < end && *p == '.')
-    for (++p; digitAt(p); ++p, --scale) take(*p);
+  const auto significant = [&] {
+    const size_t from = i;
+    for (; digitAt(i); ++i)
+      mantissa = mantissa * 10 + static_cast<uint64_t>(s[i] - '0');
+    digits += i - from;
+    return i - from;
+  };
+  leadingZeros();
+  significant();
+  if (i < n && s[i] == '.') {
+    ++i;
+    scale -= static_cast<int>(leadingZeros());
+    scale -= static_cast<int>(significant());
+  }
   bool huge = false;  // an exponent past 1000: strtod's
-  if (p < end && (*p == 'e' || *p == 'E')) {
-    const bool sign = p + 1 < end && (p[1] == '+' || p[1] == '-');
-    if (digitAt(p + (sign ? 2 : 1))) {
-      const bool negative = p[1] == '-';
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    const bool sign = i + 1 < n && (s[i + 1] == '+' || s[i + 1] == '-');
+    if (digitAt(i + (sign ? 2 : 1))) {
+      const bool negative = s[i + 1] == '-';
       int exponent = 0;
-      for (p += sign ? 2 : 1; digitAt(p); ++p) {
+      for (i += sign ? 2 : 1; digitAt(i); ++i) {
         if (exponent > 1000)
           huge = true;
         else
-          exponent = exponent * 10 + (*p - '0');
+          exponent = exponent * 10 + (s[i] - '0');
       }
       scale += negative ? -exponent : exponent;
     }
   }
-  offset_ = static_cast<size_t>(p - text_.data());
   t.kind = Tok::Number;
-  if (huge) return;
-  if (mantissa == 0) {
+  if (huge) return i;
+  if (digits == 0) {
     t.exact = true;
     t.value = 0;
   } else if (digits <= 15 && scale >= -22 && scale <= 22) {
@@ -305,28 +299,59 @@ void Lexer::scanNumber(Token& t) {
     t.exact = true;
     t.value = scale < 0 ? m / kPowers[-scale] : m * kPowers[scale];
   }
+  return i;
 }
 
-Tok Lexer::scanSymbol() {
-  char32_t cp = static_cast<unsigned char>(text_[offset_]);
-  offset_ += cp < 0x80 ? 1 : decodeUtf8(text_, offset_, cp);
-  switch (cp) {
-    case 0x2212:  // −
-      return Tok::Minus;
-    case 0xD7:    // ×
-    case 0xB7:    // ·
-    case 0x22C5:  // ⋅
-      return Tok::Star;
-    case 0xF7:  // ÷
-      return Tok::Slash;
-    case 0xB0:  // °
-      return Tok::Degree;
-    case 0x3C0:   // π
-    case 0x221E:  // ∞
-      return Tok::Name;
-    default:
-      return Tok::Bad;
+void Lexer::next(Token& t) {
+  const std::string_view s = text_;
+  const size_t start = offset_;
+  size_t i = skipSpace(s, start);
+  t.spaceBefore = afterSpace_ || i != start;
+  t.offset = i;
+  t.spaceAfter = false;
+  t.exact = false;
+  afterSpace_ = false;
+  if (i >= s.size()) {
+    t.kind = Tok::End;
+    t.text = {};
+    offset_ = i;
+    return;
   }
+  const char c = s[i];
+  switch (startOf(c)) {
+    case Start::Symbol:
+      t.kind = kBytes.symbol[static_cast<unsigned char>(c)];
+      ++i;
+      break;
+    case Start::Digit:
+      i = scanNumber(s, i, t);
+      break;
+    case Start::Letter:
+      for (++i; i < s.size() && (startOf(s[i]) == Start::Letter ||
+                                 startOf(s[i]) == Start::Digit);)
+        ++i;
+      t.kind = Tok::Name;
+      break;
+    case Start::LineBreak:
+      i = skipLineBreaks(s, i);
+      t.kind = Tok::Newline;
+      afterSpace_ = true;
+      break;
+    case Start::Dot:
+      if (i + 1 < s.size() && isDigit(s[i + 1])) {
+        i = scanNumber(s, i, t);
+      } else {
+        t.kind = Tok::Dot;
+        ++i;
+      }
+      break;
+    default:
+      i += scanSymbol(s, i, t.kind);
+  }
+  t.text = s.substr(t.offset, i - t.offset);
+  if (t.kind == Tok::Plus || t.kind == Tok::Minus)
+    t.spaceAfter = spaceLength(s, i) > 0 || lineBreakAt(s, i) > 0;
+  offset_ = i;
 }
 
 struct LineColumn {
@@ -374,11 +399,14 @@ bool hasSeveralLines(std::string_view text) {
 const std::string_view kPiSign = "\xCF\x80";            // π
 const std::string_view kInfinitySign = "\xE2\x88\x9E";  // ∞
 
+bool isUnitName(std::string_view name) {
+  return equalsIgnoreCase(name, "deg") || equalsIgnoreCase(name, "rad");
+}
+
 // Asked after every operand, so the common "no" is decided inline.
-inline bool isUnit(const Token& t) {
+[[gnu::always_inline]] inline bool isUnit(const Token& t) {
   return t.kind == Tok::Degree ||
-         (t.kind == Tok::Name && t.text.size() == 3 &&
-          (equalsIgnoreCase(t.text, "deg") || equalsIgnoreCase(t.text, "rad")));
+         (t.kind == Tok::Name && t.text.size() == 3 && isUnitName(t.text));
 }
 
 bool isDegrees(const Token& t) {
@@ -618,6 +646,23 @@ class Parser {
   bool juxtaposed(Value& out, bool juxtapose);
   bool power(Value& out);
   bool postfix(Value& out);
+  // What may follow an operand, each asked inline and read out of line: a
+  // factor written against a coefficient, '^' and its exponent, a unit.
+  bool factorAfter(Value& out, bool coefficient) {
+    if (!coefficient || out.isAngle()) return true;
+    const Token& next = peek();
+    return next.spaceBefore ||
+           !(next.kind == Tok::LParen ||
+             (next.kind == Tok::Name && !isUnit(next))) ||
+           readFactor(out);
+  }
+  bool exponentAfter(Value& out) {
+    return peek().kind != Tok::Caret || readExponent(out);
+  }
+  bool unitAfter(Value& out) { return !isUnit(peek()) || readUnit(out); }
+  bool readFactor(Value& out);
+  bool readExponent(Value& out);
+  bool readUnit(Value& out);
   bool primary(Value& out);
   bool numberLiteral(Value& out);
   bool name(Value& out);
@@ -874,6 +919,11 @@ bool Parser::unary(Value& out, bool juxtapose) {
     explicit Level(int& d) : depth(++d) {}
     ~Level() { --depth; }
   } level(depth_);
+  // Most operands typed are numbers: juxtaposed(), without the rules
+  // between.
+  if (kind == Tok::Number)
+    return numberLiteral(out) && unitAfter(out) && exponentAfter(out) &&
+           factorAfter(out, juxtapose);
   if (kind != Tok::Plus && kind != Tok::Minus)
     return juxtaposed(out, juxtapose);
   advance();
@@ -886,14 +936,12 @@ bool Parser::unary(Value& out, bool juxtapose) {
 // looser than ^ (see parse.hpp): 1/2pi is 1/(2pi), 3^2(2) is 3²·2.
 bool Parser::juxtaposed(Value& out, bool juxtapose) {
   const bool coefficient = juxtapose && peek().kind == Tok::Number;
-  if (!power(out)) return false;
-  if (!coefficient || out.isAngle()) return true;
-  const Token& next = peek();
-  const bool factor =
-      !next.spaceBefore &&
-      (next.kind == Tok::LParen || (next.kind == Tok::Name && !isUnit(next)));
-  if (!factor) return true;
-  const size_t at = next.offset;
+  return power(out) && factorAfter(out, coefficient);
+}
+
+// A name or '(' directly against a coefficient (factorAfter).
+bool Parser::readFactor(Value& out) {
+  const size_t at = tok_.offset;
   Value rhs;
   if (!power(rhs) || !multiply(out, rhs, at)) return false;
   out.suffix = rhs.suffix;  // 1/2pi rad is (1/(2pi)) rad
@@ -911,9 +959,10 @@ bool Parser::raise(Value& base, const Value& exponent, size_t op,
   return finite(base.v, op);
 }
 
-bool Parser::power(Value& out) {
-  if (!postfix(out)) return false;
-  if (peek().kind != Tok::Caret) return true;
+bool Parser::power(Value& out) { return postfix(out) && exponentAfter(out); }
+
+// '^' and its exponent (exponentAfter).
+bool Parser::readExponent(Value& out) {
   const size_t op = tok_.offset;
   if (out.isAngle()) return fail(Problem::AnglePower, op);
   advance();
@@ -924,9 +973,10 @@ bool Parser::power(Value& out) {
   return raise(out, exponent, op, exponentAt);
 }
 
-bool Parser::postfix(Value& out) {
-  if (!primary(out)) return false;
-  if (!isUnit(peek())) return true;
+bool Parser::postfix(Value& out) { return primary(out) && unitAfter(out); }
+
+// A unit suffix (unitAfter).
+bool Parser::readUnit(Value& out) {
   if (out.isAngle()) return failFound(Problem::UnitOnAngle, tok_);
   out.kind = isDegrees(tok_) ? Kind::Deg : Kind::Rad;
   out.suffix = true;
