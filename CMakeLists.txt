@@ -66,11 +66,10 @@ if(EMSCRIPTEN)
   # -flto with -msimd128 miscompiled slerp.
   set_source_files_properties(cpp/api/batch.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
   # wire.gen.cpp is generated from wire/ (scripts/gen-wire.mjs, npm run gen).
-  add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/embind.cpp)
+  add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/batch_exports.cpp)
   target_link_libraries(rotlab_wasm PRIVATE rotlab_core)
   set_target_properties(rotlab_wasm PROPERTIES OUTPUT_NAME rotlab_core SUFFIX ".js")
   target_link_options(rotlab_wasm PRIVATE
-    --bind
     -O3
     -sMODULARIZE=1
     -sEXPORT_NAME=createRotLabCore

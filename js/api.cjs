@@ -11,7 +11,7 @@ function makeApi(core) {
   const { w, x, B, rotlabError, wrongType } = makeWire(core);
   const api = bindFunctions(w, x, B);
   api.playground = Object.freeze(bindPlayground(w, x, B));
-  api.batch = makeBatch(core, { failure: () => w.failure(), rotlabError, wrongType });
+  api.batch = makeBatch(core, { calls: x, w, io: B, failure: () => w.failure(), rotlabError, wrongType });
   return Object.freeze(api);
 }
 

@@ -6,9 +6,14 @@
 // space in wasm memory and the result copied back out: one copy each way,
 // a cache-sized chunk at a time.
 
+const { SEQUENCES: SEQUENCE_NAMES } = require('./wire.gen.cjs');
+
+// calls: the module's exports (js/wire.cjs rawExports), w: the wire and io
+// where its buffer starts in HEAPF64 (a sequence travels there as a choice,
+// as for the single functions);
 // errors: js/wire.cjs's rotlabError and wrongType, failure the Error of a
 // failed call of the core.
-function makeBatch(core, { failure, rotlabError, wrongType }) {
+function makeBatch(core, { calls, w, io, failure, rotlabError, wrongType }) {
   const fail = (code, fn, argument, more) => rotlabError(code, { function: `batch.${fn}`, argument, ...more });
   const live = new Set();
 
@@ -27,7 +32,7 @@ function makeBatch(core, { failure, rotlabError, wrongType }) {
       // boundary every fourth of them straddles a cache line. So the block
       // is 7 numbers longer and the buffer starts at its first 64-byte
       // (cache line) boundary.
-      const block = length * 8 + 56 < 2 ** 32 ? core.allocDoubles(length + 7) : 0;
+      const block = length * 8 + 56 < 2 ** 32 ? calls._rl_allocDoubles(length + 7) >>> 0 : 0;
       if (!block) throw fail('BATCH_OUT_OF_MEMORY', 'alloc', 'length', { length });
       this.#length = length;
       this.#block = block;
@@ -49,7 +54,7 @@ function makeBatch(core, { failure, rotlabError, wrongType }) {
     free() {
       if (!live.has(this)) throw fail('BATCH_FREED_TWICE', 'alloc', 'buffer');
       live.delete(this);
-      core.freeDoubles(this.#block);
+      calls._rl_freeDoubles(this.#block);
       this.#view = null;
     }
   }
@@ -143,9 +148,11 @@ function makeBatch(core, { failure, rotlabError, wrongType }) {
     return result;
   }
 
+  // The sequence into io for the next call (a failed call overwrites io).
+  const SEQUENCES = new Map(SEQUENCE_NAMES.map((s, i) => [s, i]));
   const seqArg = (fn, seq) => {
-    if (typeof seq !== 'string') throw wrongType(`batch.${fn}`, 'seq', 'string', seq);
-    return seq;
+    w.begin();
+    w.choice(io, SEQUENCES, `batch.${fn}`, 'seq', seq);
   };
 
   return Object.freeze({
@@ -156,40 +163,40 @@ function makeBatch(core, { failure, rotlabError, wrongType }) {
     quatFromEuler(seq, angles, out) {
       const fn = 'quatFromEuler';
       const a = input(fn, 'angles', angles, 3, 0);
-      return run(fn, [a], a.n, 4, out, (pa, po, k) => core.batchQuatFromEuler(seqArg(fn, seq), pa, po, k));
+      return run(fn, [a], a.n, 4, out, (pa, po, k) => (seqArg(fn, seq), calls._rl_batchQuatFromEuler(pa, po, k)));
     },
     eulerFromQuat(quats, seq, out) {
       const fn = 'eulerFromQuat';
       const q = input(fn, 'quats', quats, 4, 0);
-      return run(fn, [q], q.n, 3, out, (pq, po, k) => core.batchEulerFromQuat(pq, seqArg(fn, seq), po, k));
+      return run(fn, [q], q.n, 3, out, (pq, po, k) => (seqArg(fn, seq), calls._rl_batchEulerFromQuat(pq, po, k)));
     },
     matrixFromQuat(quats, out) {
       const fn = 'matrixFromQuat';
       const q = input(fn, 'quats', quats, 4, 0);
-      return run(fn, [q], q.n, 9, out, (pq, po, k) => core.batchMatrixFromQuat(pq, po, k));
+      return run(fn, [q], q.n, 9, out, (pq, po, k) => calls._rl_batchMatrixFromQuat(pq, po, k));
     },
     quatFromMatrix(matrices, out) {
       const fn = 'quatFromMatrix';
       const m = input(fn, 'matrices', matrices, 9, 0);
-      return run(fn, [m], m.n, 4, out, (pm, po, k) => core.batchQuatFromMatrix(pm, po, k));
+      return run(fn, [m], m.n, 4, out, (pm, po, k) => calls._rl_batchQuatFromMatrix(pm, po, k));
     },
     slerp(q0s, q1s, t, out) {
       const fn = 'slerp';
       const a = input(fn, 'q0s', q0s, 4, 0);
       const b = input(fn, 'q1s', q1s, 4, 1);
       sameCount(fn, [a, b], ['q1s', 'q0s'].reverse());
-      if (typeof t === 'number') return run(fn, [a, b], a.n, 4, out, (p0, p1, po, k) => core.batchSlerp(p0, p1, 0, t, po, k));
+      if (typeof t === 'number') return run(fn, [a, b], a.n, 4, out, (p0, p1, po, k) => calls._rl_batchSlerp(p0, p1, 0, t, po, k));
       if (!(t instanceof Buffer) && !isArray(t)) throw wrongType(`batch.${fn}`, 't', 'number-or-float64array', t);
       const ts = input(fn, 't', t, 1, 2);
       sameCount(fn, [a, ts], ['q0s', 't']);
-      return run(fn, [a, b, ts], a.n, 4, out, (p0, p1, pt, po, k) => core.batchSlerp(p0, p1, pt, 0, po, k));
+      return run(fn, [a, b, ts], a.n, 4, out, (p0, p1, pt, po, k) => calls._rl_batchSlerp(p0, p1, pt, 0, po, k));
     },
     rotateVectors(quats, vectors, out) {
       const fn = 'rotateVectors';
       const q = input(fn, 'quats', quats, 4, 0);
       const v = input(fn, 'vectors', vectors, 3, 1);
       sameCount(fn, [q, v], ['quats', 'vectors']);
-      return run(fn, [q, v], q.n, 3, out, (pq, pv, po, k) => core.batchRotateVectors(pq, pv, po, k));
+      return run(fn, [q, v], q.n, 3, out, (pq, pv, po, k) => calls._rl_batchRotateVectors(pq, pv, po, k));
     },
   });
 }

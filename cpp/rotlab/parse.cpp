@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -49,10 +48,12 @@ bool containsIgnoreCase(std::string_view text, std::string_view word) {
   return false;
 }
 
+// At least `digits` upper-case hex digits, as printf's "%0*X" writes them
+// (printf itself would bring all its formatting, floats too, into the wasm).
 std::string hex(unsigned value, int digits) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%0*X", digits, value);
-  return buffer;
+  std::string out;
+  for (int i = 0; value != 0 || i < digits; ++i, value >>= 4) out.insert(out.begin(), "0123456789ABCDEF"[value & 15]);
+  return out;
 }
 
 // ---------------------------------------------------------------- tokens
