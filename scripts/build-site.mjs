@@ -1,59 +1,79 @@
 // Bundles the playground (web/) with esbuild into a static folder that works
 // from any static host and any sub-path (/course/rotlab/): every URL in it is
 // relative, and everything comes from the site's own origin.
-//   node scripts/build-site.mjs [out-dir]   (default build/site; npm run build: dist)
+//   node scripts/build-site.mjs [out-dir] [--sourcemap] [--metafile FILE]
+//   (default build/site; npm run build: dist; --sourcemap: with .map files;
+//   --metafile: esbuild's account of which module went into which file)
 // Out: index.html (the page), embed.html (one widget for an iframe),
 // embedding.html (every widget with its code), rotlab.js (loadRotLab and
-// <rotlab-widget>), component.js and the shared chunk-*.js it loads lazily,
+// <rotlab-widget>), component.js (what the element loads when first used),
+// their main.js, embed.js and embedding.js, the shared chunk-*.js (the
+// core and each widget's module, loaded when a widget is shown),
 // style.css (the pages), rotlab-widget.css (inside <rotlab-widget>),
 // embed-resize.js (for pages with iframes), rotlab_core.wasm.
 import { build } from 'esbuild';
 import { copyFileSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
+import { basename, dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const web = join(root, 'web');
-const out = process.argv[2] ? resolve(process.argv[2]) : join(root, 'build', 'site');
+const args = process.argv.slice(2);
+const sourcemap = args.includes('--sourcemap');
+const metafile = args.includes('--metafile') ? resolve(args[args.indexOf('--metafile') + 1]) : null;
+const dir = args.find((a, i) => !a.startsWith('--') && args[i - 1] !== '--metafile');
+const out = dir ? resolve(dir) : join(root, 'build', 'site');
 mkdirSync(out, { recursive: true });
-// Chunks of an earlier build have other hashes.
-for (const f of readdirSync(out)) if (/^chunk-.*\.js(\.map)?$/.test(f)) rmSync(join(out, f));
+// Chunks of an earlier build have other hashes, and its maps may not be wanted.
+for (const f of readdirSync(out)) if (/^chunk-.*\.js$|\.map$/.test(f)) rmSync(join(out, f));
 
-const common = {
+// One build for every entry, so that each module is in one file only: the
+// core (rotlab.js's loadRotLab, its glue, the message catalogue) is one
+// chunk that the pages, rotlab.js and component.js share (one core per
+// page, found next to the chunk by import.meta.url), and each widget is
+// imported (lib/widgets.js load()) from chunks of its own, three.js only
+// with the widgets that draw 3D. rotlab.js imports ./component.js when the
+// first <rotlab-widget> connects.
+const result = await build({
+  entryPoints: Object.fromEntries(['rotlab', 'main', 'embed', 'embedding', 'component'].map((n) => [n, join(web, `${n}.js`)])),
+  outdir: out,
   bundle: true,
+  splitting: true,
   format: 'esm',
   target: 'es2020',
   minify: true,
-  sourcemap: true,
+  sourcemap,
+  metafile: true,
+  chunkNames: 'chunk-[hash]',
   // Emscripten's Node branch requires these; it never runs in a browser.
   external: ['fs', 'path', 'crypto'],
   logLevel: 'warning',
-};
-// Imports of a sibling file that stay imports at run time (./rotlab.js,
-// ./component.js), resolved next to the importing file wherever it is served.
-const sibling = (names) => ({
-  name: 'sibling-external',
-  setup(b) {
-    const filter = new RegExp(`^\\./(${names.join('|').replace(/\./g, '\\.')})$`);
-    b.onResolve({ filter }, (args) => ({ path: args.path, external: true }));
-  },
 });
+if (metafile) writeFileSync(metafile, JSON.stringify(result.metafile));
 
-// rotlab.js: loadRotLab (contract v1, the core and its wasm glue inside) and
-// the <rotlab-widget> shell, which imports ./component.js on first use.
-await build({ ...common, entryPoints: [join(web, 'rotlab.js')], outfile: join(out, 'rotlab.js'), plugins: [sibling(['component.js'])] });
-// The pages and the element's implementation share the widgets (three.js
-// included) through chunks next to them; all import ./rotlab.js at run time,
-// so a page and its <rotlab-widget>s share one core.
-await build({
-  ...common,
-  entryPoints: Object.fromEntries(['main', 'embed', 'embedding', 'component'].map((n) => [n, join(web, `${n}.js`)])),
-  outdir: out,
-  splitting: true,
-  chunkNames: 'chunk-[hash]',
-  plugins: [sibling(['rotlab.js'])],
-});
-for (const f of ['index.html', 'embed.html', 'embedding.html', 'embed-resize.js']) copyFileSync(join(web, f), join(out, f));
+// Each page names, before its script, what that script imports at once (the
+// chunks of its static imports) and the core's .wasm, so that the browser
+// fetches them side by side instead of one after the other.
+const { outputs } = result.metafile;
+function staticImports(file, seen = new Set()) {
+  for (const i of outputs[file].imports)
+    if (i.kind === 'import-statement' && !seen.has(i.path)) {
+      seen.add(i.path);
+      staticImports(i.path, seen);
+    }
+  return seen;
+}
+function withPreloads(html, script) {
+  const file = Object.keys(outputs).find((f) => outputs[f].entryPoint === `web/${script}`);
+  const links = [...staticImports(file)].map((f) => `<link rel="modulepreload" href="${basename(f)}" />`);
+  links.push('<link rel="preload" href="rotlab_core.wasm" as="fetch" type="application/wasm" crossorigin />');
+  const tag = `<script type="module" src="${script}"></script>`;
+  if (!html.includes(tag)) throw new Error(`build-site: no ${tag}`);
+  return html.replace(tag, [...links, tag].join('\n    '));
+}
+for (const [page, script] of [['index.html', 'main.js'], ['embed.html', 'embed.js'], ['embedding.html', 'embedding.js']])
+  writeFileSync(join(out, page), withPreloads(readFileSync(join(web, page), 'utf8'), script));
+copyFileSync(join(web, 'embed-resize.js'), join(out, 'embed-resize.js'));
 
 // style.css: the page's stylesheet, then each widget's from web/css/.
 const css = [join(web, 'style.css'), ...readdirSync(join(web, 'css')).sort().map((f) => join(web, 'css', f))].map((f) => readFileSync(f, 'utf8')).join('\n');

@@ -98,9 +98,9 @@ export async function update(el, why) {
   // Only the language or the order changed: keep what the user made of it.
   const keep = s.handle && s.handle.entry === entry && s.attrs === attrs;
   const state = keep ? new URLSearchParams(s.handle.state()) : new URLSearchParams(attrs);
-  let rl;
+  let rl, mount;
   try {
-    rl = await loadRotLab();
+    [rl, mount] = await Promise.all([loadRotLab(), entry.load()]);
   } catch (e) {
     box.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: t('RotLab could not start: {reason}', { reason: short(e.message, 300) }) }));
     settle(el, 'error');
@@ -124,7 +124,7 @@ export async function update(el, why) {
     update(el, new Set(['order-switch']));
   };
   try {
-    s.handle = mountWidget(entry, holder, rl, { lang: settings.lang, order: settings.order, state, onState: changed, onChange: changed, onOrder });
+    s.handle = mountWidget(entry, mount, holder, rl, { lang: settings.lang, order: settings.order, state, onState: changed, onChange: changed, onOrder });
   } catch (e) {
     holder.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: failureText(e, t) }));
     settle(el, 'error');

@@ -90,7 +90,8 @@ async function open(hash) {
   }
   document.title = `RotLab: ${t(entry.title)}`;
   if (!rlPromise) rlPromise = loadRotLab();
-  const rl = await rlPromise;
+  // The core and the widget's module load side by side.
+  const [rl, mountEntry] = await Promise.all([rlPromise, entry.load()]);
   for (const k of ['widget', 'lang', 'order', 'theme']) params.delete(k);
 
   const note = h('p', { class: 'link-note', role: 'status' });
@@ -112,7 +113,7 @@ async function open(hash) {
     handle = null;
     holder.replaceChildren();
     try {
-      handle = mountWidget(entry, holder, rl, { lang: settings.lang, order, state, onState: write, onChange: write, onOrder });
+      handle = mountWidget(entry, mountEntry, holder, rl, { lang: settings.lang, order, state, onState: write, onChange: write, onOrder });
     } catch (e) {
       holder.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: failureText(e, t) }));
       return;

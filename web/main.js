@@ -1,5 +1,6 @@
-// The playground page: loads the core and mounts every widget. Each widget is
-// its own module, mountable on any element; this file only wires them: the
+// The playground page: loads the core and mounts each widget when it comes
+// near the viewport (or the link has its state). Each widget is its own
+// module, loaded then, mountable on any element; this file only wires them: the
 // page's settings (language, quaternion order, theme), the link that holds
 // the state of every widget, and the Embed panel of each widget.
 //
@@ -57,6 +58,12 @@ const bar = document.getElementById('page-bar');
 // The page: its settings, the mounted widgets (handles of lib/host.js) and
 // the link last written.
 const page = { rl: null, lang: 'en', order: 'wxyz', handles: [], written: '', note: null, t: translator('en') };
+// The sections (name → {entry, el, body, handle, mounting}), in page order;
+// each render is a new generation, and a widget whose module arrives for
+// an older one is not mounted.
+page.sections = new Map();
+page.generation = 0;
+page.followers = [];
 
 function setupTheme() {
   const button = document.getElementById('theme');
@@ -213,11 +220,11 @@ function embedPanel(entry, body, t) {
   );
   const fill = () => {
     if (panel.hidden) return;
-    const handle = page.handles.find((x) => x.entry === entry);
-    if (!handle) return;
+    // Not mounted yet: the widget's preset, so no state (mounting fills again).
+    const { handle } = page.sections.get(entry.name) || {};
     const base = new URL('./', location.href).href;
     const height = Math.ceil((body.getBoundingClientRect().height + 40) / 10) * 10;
-    const s = snippets({ base, name: entry.name, title, pairs: embedPairs(handle), lang: page.lang, order: page.order, height, t });
+    const s = snippets({ base, name: entry.name, title, pairs: handle ? embedPairs(handle) : [], lang: page.lang, order: page.order, height, t });
     blocks.code.iframe.textContent = s.iframe;
     blocks.code.component.textContent = s.component;
   };
@@ -227,82 +234,169 @@ function embedPanel(entry, body, t) {
     button.setAttribute('aria-expanded', String(!panel.hidden));
     status.textContent = '';
     fill();
+    // A widget not mounted yet mounts now, and its code follows it.
+    mountSection(page.sections.get(entry.name)).then(fill);
   });
   return { button, panel };
 }
 
+// The place a widget keeps until it mounts: about its height, in a wide or
+// a narrow window, so that the page does not jump when it comes.
+function placeholderHeight(entry) {
+  const [wide, narrow] = entry.height || [400, 800];
+  return matchMedia('(max-width: 700px)').matches ? narrow : wide;
+}
+
+// A section of the page: its heading (an anchor: #between) and the box its
+// widget mounts in, for now a placeholder.
 function section(entry, t) {
-  const body = h('div', { class: 'section-body' });
+  const body = h('div', { class: 'section-body', 'data-pending': '' });
+  body.style.minHeight = `${placeholderHeight(entry)}px`;
   const el = h('section', { id: entry.name, class: 'page-section' });
   const embed = embedPanel(entry, body, t);
   el.append(h('div', { class: 'section-head' }, h('h2', { text: t(entry.title) }), embed.button));
   if (entry.blurb) el.append(h('p', { class: 'blurb', text: t(entry.blurb) }));
   el.append(embed.panel, body);
-  return { el, body };
+  return { entry, el, body, handle: null, mounting: null };
 }
 
-// Mounts every widget with its state (a Map name → URLSearchParams); the
-// others follow the converter's rotation. Returns what was ignored.
-function render(states) {
+// The options a widget is mounted with on the page: the converter tells the
+// widgets that follow it (show(analysis)) every new rotation.
+function widgetOptions(entry, state) {
+  const common = { lang: page.lang, order: page.order, state, onState: linkChanged, onOrder: (order) => changeSettings({ order }) };
+  if (entry !== CONVERTER) return { ...common, prefix: `${entry.name}.`, follow: false, converter: page.converter, onChange: linkChanged };
+  return {
+    ...common,
+    unknownText: '{key} (not a setting RotLab knows)',
+    onChange: (a) => {
+      for (const f of page.followers) f(a);
+      linkChanged();
+    },
+  };
+}
+
+// The mount functions of the widget modules loaded so far (entry → function):
+// a widget whose module is here mounts at once, in the same task (when the
+// language changes, or the link is edited), with no moment without it.
+const loadedMounts = new Map();
+async function loadMount(entry) {
+  if (!loadedMounts.has(entry)) loadedMounts.set(entry, await entry.load());
+  return loadedMounts.get(entry);
+}
+
+// Loads the widget of a section and mounts it with `state` (once; later
+// calls get the same promise). Every widget but the converter waits for the
+// converter, whose rotation it may follow. Resolves to what was ignored.
+function mountSection(rec, state = new URLSearchParams()) {
+  if (rec.mounting) return rec.mounting;
+  const mount = loadedMounts.get(rec.entry);
+  if (mount && (rec.entry === CONVERTER || page.converter)) rec.mounting = Promise.resolve(mountLoaded(rec, mount, state));
+  else rec.mounting = mountLater(rec, state, page.generation);
+  return rec.mounting;
+}
+
+async function mountLater(rec, state, generation) {
+  let mount;
+  try {
+    [mount] = await Promise.all([loadMount(rec.entry), rec.entry === CONVERTER ? null : page.converterMounted]);
+  } catch (e) {
+    if (generation === page.generation) failed(rec.body, e, page.t);
+    return [];
+  }
+  // The page was rendered anew meanwhile: that render mounts its own.
+  return generation === page.generation ? mountLoaded(rec, mount, state) : [];
+}
+
+// A widget that could not load or start says so in its place.
+function failed(body, e, t) {
+  delete body.dataset.pending;
+  body.style.minHeight = '';
+  body.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: failureText(e, t) }));
+}
+
+function mountLoaded(rec, mount, state) {
+  const { entry, body } = rec;
+  delete body.dataset.pending;
+  body.style.minHeight = '';
+  try {
+    rec.handle = mountWidget(entry, mount, body, page.rl, widgetOptions(entry, state));
+  } catch (e) {
+    failed(body, e, page.t);
+    return [];
+  }
+  page.handles = [...page.sections.values()].filter((x) => x.handle).map((x) => x.handle);
+  const w = rec.handle.mounted;
+  window.rotlabWidgets[entry.name] = w;
+  if (entry === CONVERTER) page.converter = w;
+  else if (typeof w.show === 'function' && page.converter && page.converter.analysis) {
+    page.followers.push((a) => w.show(a));
+    w.show(page.converter.analysis);
+  }
+  return rec.handle.ignored;
+}
+
+// Within a screen of the viewport: mounted now rather than when scrolled to.
+function nearViewport(el) {
+  const r = el.getBoundingClientRect();
+  return r.bottom > -innerHeight && r.top < 2 * innerHeight;
+}
+
+// Mounts each widget whose section comes within a screen of the viewport.
+function watchSections() {
+  if (page.observer) page.observer.disconnect();
+  page.observer = new IntersectionObserver(
+    (seen) => {
+      for (const e of seen) {
+        if (!e.isIntersecting) continue;
+        page.observer.unobserve(e.target);
+        mountSection(page.sections.get(e.target.id));
+      }
+    },
+    { rootMargin: '100% 0px' },
+  );
+  for (const rec of page.sections.values()) if (!rec.mounting) page.observer.observe(rec.el);
+}
+
+// Lays out every section and mounts, with their state (a Map name →
+// URLSearchParams), the converter, the widgets the link has state for,
+// those in `also` (names) and those near the viewport; the others mount
+// when they come near it. Resolves to what the mounted ones ignored.
+async function render(states, also = new Set()) {
   const t = translator(page.lang);
   page.t = t;
   for (const handle of page.handles) handle.destroy();
+  page.generation += 1;
   page.handles = [];
   page.afterWrite = [];
-  app.replaceChildren();
-  const ignored = [];
-  const followers = [];
+  page.followers = [];
+  page.converter = null;
   window.rotlabWidgets = {};
-  const common = { lang: page.lang, order: page.order, onState: linkChanged, onOrder: (order) => changeSettings({ order }) };
-
-  let converter = null;
-  for (const entry of [CONVERTER, ...WIDGETS.filter((w) => w !== CONVERTER)]) {
-    const s = section(entry, t);
-    app.append(s.el);
-    const isConverter = entry === CONVERTER;
-    const opts = isConverter
-      ? {
-          ...common,
-          state: states.get(entry.name),
-          unknownText: '{key} (not a setting RotLab knows)',
-          onChange: (a) => {
-            for (const f of followers) f(a);
-            linkChanged();
-          },
-        }
-      : { ...common, state: states.get(entry.name), prefix: `${entry.name}.`, follow: false, converter, onChange: linkChanged };
-    let handle;
-    try {
-      handle = mountWidget(entry, s.body, page.rl, opts);
-    } catch (e) {
-      s.body.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: failureText(e, t) }));
-      continue;
-    }
-    page.handles.push(handle);
-    ignored.push(...handle.ignored);
-    window.rotlabWidgets[entry.name] = handle.mounted;
-    if (isConverter) converter = handle.mounted;
-    else if (typeof handle.mounted.show === 'function' && converter && converter.analysis) {
-      const w = handle.mounted;
-      followers.push((a) => w.show(a));
-      w.show(converter.analysis);
-    }
+  page.sections = new Map(WIDGETS.map((entry) => [entry.name, section(entry, t)]));
+  app.replaceChildren(...[...page.sections.values()].map((rec) => rec.el));
+  const converter = page.sections.get(CONVERTER.name);
+  page.converterMounted = mountSection(converter, states.get(CONVERTER.name));
+  const now = [page.converterMounted];
+  for (const rec of page.sections.values()) {
+    const state = states.get(rec.entry.name);
+    if (rec !== converter && ((state && [...state].length) || also.has(rec.entry.name) || nearViewport(rec.el))) now.push(mountSection(rec, state));
   }
-  return ignored;
+  watchSections();
+  return (await Promise.all(now)).flat();
 }
 
-// The current state of every widget, to mount them again.
+// The current state of every mounted widget, to mount them again.
 function currentStates() {
   const states = new Map(WIDGETS.map((w) => [w.name, new URLSearchParams()]));
   for (const handle of page.handles) states.set(handle.entry.name, new URLSearchParams(handle.state()));
   return states;
 }
 
-// A new language or quaternion order: every widget is mounted again with
-// what it shows now, so nothing typed is lost.
-function changeSettings({ lang = page.lang, order = page.order }) {
+// A new language or quaternion order: every mounted widget is mounted again
+// with what it shows now, so nothing typed is lost.
+async function changeSettings({ lang = page.lang, order = page.order }) {
   if (lang === page.lang && order === page.order) return;
   const states = currentStates();
+  const mounted = new Set(page.handles.map((x) => x.entry.name));
   const y = window.scrollY;
   page.lang = lang;
   page.order = order;
@@ -310,14 +404,15 @@ function changeSettings({ lang = page.lang, order = page.order }) {
   translateChrome(t);
   page.copy.textContent = t('Copy link');
   page.note.textContent = '';
-  render(states);
+  await render(states, mounted);
   writeLinkNow();
   window.scrollTo(0, y);
 }
 
 // Opens the page as the link says; what the link had that nothing uses is
-// named under the header.
-function load(hash) {
+// named under the header. An anchor (#between) mounts its widget and goes
+// there.
+async function load(hash) {
   const { host, per, unknown, anchor } = splitLink(hash);
   const browserLang = /^zh\b/i.test(navigator.language || '') ? 'zh' : 'en';
   const first = readHostSettings((k) => host.get(k), (s) => s, { lang: browserLang });
@@ -328,7 +423,7 @@ function load(hash) {
   translateChrome(t);
   page.copy.textContent = t('Copy link');
   const ignored = [...settings.ignored, ...unknown.map((k) => t('{key} (no widget of that name)', { key: short(k) }))];
-  ignored.push(...render(per));
+  ignored.push(...(await render(per, new Set(anchor ? [anchor] : []))));
   page.note.textContent = ignored.length ? t('Ignored from the link: {list}.', { list: listText(ignored, t) }) : '';
   writeLinkNow();
   if (anchor) document.getElementById(anchor).scrollIntoView();
@@ -343,14 +438,16 @@ async function main() {
   setupTheme();
   setupBar();
   translateChrome(translator(page.lang));
-  page.rl = await loadRotLab();
+  // The converter's module loads while the core does.
+  [page.rl] = await Promise.all([loadRotLab(), loadMount(CONVERTER)]);
   document.getElementById('lang').addEventListener('change', (e) => changeSettings({ lang: e.target.value }));
   document.getElementById('order').addEventListener('change', (e) => changeSettings({ order: e.target.value }));
   // A link edited by hand in the address bar.
   window.addEventListener('hashchange', () => {
     if (location.hash !== page.written) load(location.hash);
   });
-  load(location.hash);
+  // Ready: the widgets near the viewport and those the link has state for are mounted.
+  await load(location.hash);
   document.body.dataset.ready = 'true';
 }
 

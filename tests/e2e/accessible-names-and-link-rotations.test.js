@@ -4,6 +4,7 @@
 //  - a rotation written by lib/permalink.js writeRotation reads back by
 //    readRotation in both quaternion orders.
 const { useSite, screenshot } = require('./site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 let page;
@@ -73,6 +74,7 @@ test.each([
   ['zh', '#lang=zh'],
 ])('on the full page in %s, every control has a name of its own', async (lang, fragment) => {
   page = await site.open(fragment);
+  await mountEverySection(page);
   expect(await page.evaluate(() => document.documentElement.lang)).toMatch(lang === 'zh' ? /^zh/ : /^en/);
   const controls = await page.evaluate(accessibleNames);
   expect(controls.length).toBeGreaterThan(100);

@@ -3,6 +3,7 @@
 // for the contract's options — state, ignored, order — in zh and en, with
 // screenshots in light and dark and at 400 px.
 const { harnessSite, closePage } = require('./harness-site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 // The built site, copied, with the harness page next to it: one server and
 // one browser for both.
@@ -28,6 +29,7 @@ const overflow = () => page.evaluate(() => document.documentElement.scrollWidth 
 describe('on the page', () => {
   beforeAll(async () => {
     page = await site.open();
+    await mountEverySection(page);
   });
   afterAll(async () => {
     await closePage(site, page);
@@ -157,6 +159,7 @@ describe('on the page', () => {
 
 test('the page in Chinese: both sections, titles and widgets', async () => {
   page = await site.open('#lang=zh&euler=ZYX:72,45,60&deg');
+  await mountEverySection(page);
   expect(await page.textContent('#code h2')).toBe('复制为代码');
   expect(await page.textContent('#bvh h2')).toBe('BVH 通道');
   expect(await page.textContent('#code')).toContain("R.from_euler('ZYX', [72, 45, 60], degrees=True)");

@@ -7,6 +7,7 @@
 // opposite ways: the difference θ1 − θ3 is what stays) or that the angles are
 // off by 1e-7 rad.
 const { useSite, screenshot } = require('./site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 
@@ -32,6 +33,7 @@ const FALSE = [/point(s|ing)? the same way/i, /1e-7 rad just beside/, /off by up
 describe.each(CASES)('$name lock', ({ name, link }) => {
   test('English: the warning, the gimbal and the code say what v1.2 says', async () => {
     const page = await site.open(`index.html#${link}`);
+    await mountEverySection(page);
     await page.setViewportSize({ width: 1400, height: 1000 });
     const s = await lockTexts(page);
     expect(s.gimbalLock).toBe('locked');
@@ -60,6 +62,7 @@ describe.each(CASES)('$name lock', ({ name, link }) => {
 
   test('Chinese: the same in Chinese, with no English sentence', async () => {
     const page = await site.open(`index.html#${link}&lang=zh`);
+    await mountEverySection(page);
     await page.setViewportSize({ width: 1400, height: 1000 });
     const s = await lockTexts(page);
     // A sentence in English would hold a run of English words.

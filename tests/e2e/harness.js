@@ -27,11 +27,11 @@ async function main() {
   const withConverter = take('converter', null) !== null;
   const entry = WIDGETS.find((w) => w.name === name || (w.aliases || []).includes(name));
   const keys = entry.keys || [];
-  const rl = await loadRotLab();
+  const [rl, mount] = await Promise.all([loadRotLab(), entry.load()]);
   const calls = { state: 0, order: [], sent: [] };
   const converter = withConverter ? { setQuat: (q) => calls.sent.push(q) } : undefined;
   const mine = new URLSearchParams([...params].filter(([k]) => keys.includes(k)));
-  const mounted = entry.mount(document.getElementById('app'), rl, {
+  const mounted = mount(document.getElementById('app'), rl, {
     lang,
     order,
     state: mine,

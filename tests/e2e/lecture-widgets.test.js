@@ -6,6 +6,7 @@
 // the lecture's example first, then its singular cases and hostile input;
 // screenshots of each (light, dark, zh, 400 px) go to build/screenshots.
 const { harnessSite, closePage } = require('./harness-site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 // The built site plus the harness, served together.
 const { useSite, screenshot, allText } = harnessSite('rotlab-lecture-');
@@ -89,6 +90,7 @@ async function roundTrip(name, fragment, sel = '.widget .results') {
 describe('on the full page (index.html)', () => {
   test('each lecture widget has its section, shows the lecture example and follows typing', async () => {
     await open('');
+    await mountEverySection(page);
     for (const id of ['vectors', 'matrixcheck', 'rotvecinterp', 'explog', 'angvel', 'swingtwist']) expect(await page.$$(`#${id} .widget`)).toHaveLength(1);
     const section = (id) => page.locator(`#${id}`).innerText();
 
@@ -128,6 +130,7 @@ describe('on the full page (index.html)', () => {
 
   test('in Chinese (lang=zh): the lecture widgets speak Chinese and leave no string untranslated', async () => {
     await open('#lang=zh');
+    await mountEverySection(page);
     expect(await page.locator('#vectors').innerText()).toMatch(/点积/);
     expect(await page.locator('#matrixcheck').innerText()).toMatch(/行列式/);
     expect(await page.locator('#rotvecinterp').innerText()).toMatch(/分量插值/);

@@ -5,6 +5,7 @@
 // is data, never markup.
 const { useSite, screenshot } = require('./site.cjs');
 const { installTrap, openHtml, coursePage, widgetsSettled, PAYLOADS } = require('./hosts.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 
@@ -59,6 +60,7 @@ test('a typed non-rotation matrix survives the link as typed, and order=xyzw set
 
 test('language and order switches remount every widget with what it shows', async () => {
   const page = await site.open('#euler=ZYX:72,45,60&deg');
+  await mountEverySection(page);
   await page.getByLabel('Euler angle 1', { exact: true }).fill('10');
   const before = await states(page);
   expect(before.converter).toContainEqual(['euler', 'ZYX:10,45,60']);
@@ -86,6 +88,7 @@ test('language and order switches remount every widget with what it shows', asyn
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
   // Reopening the link gives the same page.
   const again = await site.open(await hash(page));
+  await mountEverySection(again);
   expect(await states(again)).toEqual(before);
   expect(await again.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
   expect(site.errors).toEqual([]);
@@ -95,6 +98,7 @@ test('language and order switches remount every widget with what it shows', asyn
 
 test("every widget's state lives in the page link, prefixed with its name", async () => {
   const page = await site.open();
+  await mountEverySection(page);
   const names = await page.evaluate(() => Object.keys(window.rotlabWidgets));
   // Change each widget through its first text field, as a student would.
   for (const name of names) {
@@ -107,6 +111,7 @@ test("every widget's state lives in the page link, prefixed with its name", asyn
     for (const [k] of state) expect(link).toContain(name === 'converter' ? `${k}` : `${name}.${k}`);
   }
   const again = await site.open(link);
+  await mountEverySection(again);
   expect(await states(again)).toEqual(changed);
   expect(await hash(again)).toBe(link);
   expect(await again.textContent('.link-note')).toBe('');

@@ -19,6 +19,7 @@
 const { useSite, screenshot } = require('./site.cjs');
 const { openHtml, coursePage, widgetsSettled, escapeAttr } = require('./hosts.cjs');
 const { SPECS, readWidget } = require('./state-roundtrip-specs.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 jest.setTimeout(300000);
 const site = useSite();
@@ -63,6 +64,7 @@ async function loadPage() {
   for (const s of SPECS) if (!pairs.some(([k]) => k === pageKey(s))) pairs.push([pageKey(s), s.value]);
   const url = `#${frag(pairs)}`;
   const first = await site.open(url);
+  await mountEverySection(first);
   const firstErrors = site.errors;
   got.page.url = url;
   got.page.text = await first.evaluate(() => document.body.innerText);
@@ -71,10 +73,12 @@ async function loadPage() {
   got.page.link = await settledHash(first);
   await screenshot(first, 'state-roundtrip-page', { fullPage: true });
   const again = await site.open(got.page.link);
+  await mountEverySection(again);
   const againErrors = site.errors;
   got.page.again = {};
   for (const s of SPECS) got.page.again[s.name] = await read(again, s);
   const zh = await site.open(`${url}&lang=zh`);
+  await mountEverySection(zh);
   got.page.zhLang = await zh.evaluate(() => document.documentElement.lang);
   got.page.zh = {};
   for (const s of SPECS) got.page.zh[s.name] = await read(zh, s);

@@ -5,6 +5,7 @@
 // Chinese; the pages carry their CSP in a meta tag; quatcalc fields at 400 px.
 const { useSite, screenshot } = require('./site.cjs');
 const { openHtml, coursePage, widgetsSettled } = require('./hosts.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 const hash = (page) => page.evaluate(() => location.hash);
@@ -162,6 +163,7 @@ test('embed.html follows an edited fragment, and Copy link copies the embed link
 
 test('zh: the snippets’ comments and the BVH formula are Chinese, the code stays', async () => {
   const page = await site.open('#lang=zh');
+  await mountEverySection(page);
   const code = await page.textContent('.code-widget');
   expect(code).toMatch(/R\.from_euler\('ZYX'/);
   expect(code).toMatch(/# 'ZYX' 大写：内旋/);

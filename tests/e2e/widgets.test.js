@@ -1,6 +1,7 @@
 // The other widgets of the page, used as a student would, plus a screenshot
 // of each (build/screenshots) to look at.
 const { useSite, screenshot, allText } = require('./site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 let page;
@@ -10,6 +11,7 @@ const invalid = (label) => page.getByLabel(label, { exact: true }).getAttribute(
 
 beforeAll(async () => {
   page = await site.open();
+  await mountEverySection(page);
 });
 afterAll(async () => {
   expect(site.errors).toEqual([]);

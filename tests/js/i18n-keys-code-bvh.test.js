@@ -7,7 +7,8 @@
 const { read, loadPage, literals, entryTexts, placeholders } = require('./i18n-check.cjs');
 
 test('every string of the code and bvh widgets has Chinese with the same placeholders', () => {
-  const i18n = loadPage(['web/widgets/code.js', 'web/widgets/bvh.js']);
+  // The registry holds the titles' and blurbs' Chinese.
+  const i18n = loadPage(['web/widgets/code.js', 'web/widgets/bvh.js', 'web/lib/widgets.js']);
   const texts = [
     ...literals(read('web/widgets/code.js'), 't'),
     ...literals(read('web/widgets/bvh.js'), 't'),

@@ -8,7 +8,7 @@ const { read, loadPage, literals, literalsAfter, placeholders } = require('./i18
 const FILES = ['web/widgets/converter.js', 'web/widgets/viewer.js', 'web/widgets/gimbal.js', 'web/widgets/interpolation.js', 'web/lib/scene.js'];
 const NAMES = ['converter', 'view3d', 'gimbal', 'interpolation'];
 
-const api = loadPage([], "export { WIDGETS } from './web/lib/widgets.js';");
+const api = loadPage(FILES, "export { WIDGETS } from './web/lib/widgets.js';");
 const zh = api.translator('zh');
 const keys = [];
 // The literal first arguments of t(…) and the presets' label: '…'.

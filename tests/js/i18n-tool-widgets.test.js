@@ -11,7 +11,8 @@ const { read, loadPage, literals, entryTexts } = require('./i18n-check.cjs');
 const FILES = ['web/widgets/between.js', 'web/widgets/rodrigues.js', 'web/widgets/quatcalc.js', 'web/widgets/transform.js', 'web/lib/toolstate.js', 'web/lib/settings.js'];
 const NAMES = ['between', 'rodrigues', 'quatcalc', 'transform'];
 
-const load = () => loadPage(FILES);
+// The registry (lib/widgets.js) holds the titles' and blurbs' Chinese.
+const load = () => loadPage([...FILES, 'web/lib/widgets.js']);
 // The first argument of every t('…') / tr('…') call with a literal.
 const translated = (file) => [...literals(read(file)), ...literals(read(file), 'tr')];
 

@@ -106,14 +106,15 @@ function readRotationKeys(params, rl, order) {
   return { ignored: link.ignored, analysis, pairs: pairsOf(written).filter(([k]) => k !== 'deg') };
 }
 
-// Mounts `entry` on `root` with its state (URLSearchParams of its own,
+// Mounts `entry` on `root` by `mount`, its module's mount function (what
+// `await entry.load()` gives), with its state (URLSearchParams of its own,
 // unprefixed keys). Returns {entry, mounted, ignored, state(), destroy()}:
 // `ignored` lists, translated, every key that was not used (named with
 // `prefix`, 'between.' on the page); state() is what a link or an attribute
 // list needs to reopen what the user sees. unknownText: the message for a
 // key the widget does not have. A widget without getState() has
 // no state of its own in links yet.
-export function mountWidget(entry, root, rl, opts = {}) {
+export function mountWidget(entry, mount, root, rl, opts = {}) {
   const { lang = 'en', order = 'wxyz', state = new URLSearchParams(), prefix = '', follow = true, unknownText = '{key} (not a setting of this widget)', ...rest } = opts;
   const t = translator(lang);
   const keys = new Set(entry.keys || (entry.name === 'converter' ? ROTATION_KEYS : []));
@@ -126,7 +127,7 @@ export function mountWidget(entry, root, rl, opts = {}) {
     else if (ROTATION_KEYS.includes(k) && follow) rotation.append(k, v);
     else unknown.push(k);
   }
-  const mounted = entry.mount(root, rl, { ...rest, lang, order, state: own }) || {};
+  const mounted = mount(root, rl, { ...rest, lang, order, state: own }) || {};
   const ignored = (mounted.ignored || []).map((s) => `${prefix}${s}`);
   // A widget that follows the page's rotation takes the converter's keys
   // when it is alone (embed.html, <rotlab-widget>); on the page the

@@ -9,9 +9,6 @@ import { angleText, card, groupLabel, lectureWidget, note, onEdit, outputs, pair
 import { WXYZ, ownError } from '../lib/settings.js';
 
 registerZh({
-  'Angular velocity from two orientations': '由两个朝向求角速度',
-  'The constant angular velocity that turns q0 into q1 in a time step dt, in world axes and in the object’s own axes.':
-    '在时间步长 dt 内把 q0 转到 q1 的恒定角速度，分别用世界坐标轴和物体自身的坐标轴表示。',
   'Angular velocity q0 {c}': '角速度 q0 {c}',
   'Angular velocity q1 {c}': '角速度 q1 {c}',
   'Angular velocity dt': '角速度 dt',

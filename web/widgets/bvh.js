@@ -15,9 +15,6 @@ const PRESET = {
 };
 
 registerZh({
-  'BVH channels': 'BVH 通道',
-  'Paste a joint’s CHANNELS line and one frame’s values for it: the joint’s rotation, built in the channel order given.':
-    '粘贴一个关节的 CHANNELS 行和它在某一帧的数值：按给定的通道顺序构造该关节的旋转。',
   'A joint’s channels': '关节的通道',
   'CHANNELS line': 'CHANNELS 行',
   'BVH CHANNELS line': 'BVH CHANNELS 行',

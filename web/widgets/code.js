@@ -11,9 +11,6 @@ const SEQS = [...AXES, ...AXES.map((s) => s.toLowerCase())];
 const TITLES = { scipy: 'scipy', three: 'three.js', glm: 'GLM', eigen: 'Eigen' };
 
 registerZh({
-  'Copy as code': '复制为代码',
-  'The current rotation as scipy, three.js, GLM and Eigen code. Every snippet is run by RotLab’s tests and gives this rotation to 1e-12.':
-    '把当前旋转写成 scipy、three.js、GLM 和 Eigen 代码。每段代码都由 RotLab 的测试实际运行过，得到的旋转与这里相差不超过 1e-12。',
   'Code Euler sequence': '代码 欧拉角顺序',
   'Code angle unit': '代码 角度单位',
   'Euler sequence': '欧拉角顺序',

@@ -19,9 +19,6 @@ const FORM_KEYS = ['euler', 'quat', 'matrix', 'rotvec', 'axis'];
 const PRESET = new Set(['euler=ZYX:72,45,60', 'deg', 'order=xyzw']);
 
 registerZh({
-  Converter: '旋转表示转换',
-  'Edit any form; the others follow. Fields take expressions: pi/2, 90°, sqrt(2)/2, 45 deg.':
-    '编辑任意一种表示，其余表示随之更新。输入框可以写表达式：pi/2、90°、sqrt(2)/2、45 deg。',
   Degrees: '角度制',
   ' Degrees': ' 角度制',
   'Euler sequence': '欧拉角顺序',

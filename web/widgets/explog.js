@@ -11,9 +11,6 @@ import { angleText, angleVecText, card, lectureWidget, matBlock, note, onEdit, o
 import { XYZ, joinList } from '../lib/settings.js';
 
 registerZh({
-  'Exp and log maps': '指数映射与对数映射',
-  'From a rotation vector r to the rotation matrix exp([r]×) and the quaternion exp(r/2), and back by log; at 180° the log has two answers.':
-    '从旋转向量 r 到旋转矩阵 exp([r]×) 和四元数 exp(r/2)，再用 log 回来；在 180° 处 log 有两个解。',
   'Exp-log r {c}': '指数对数 r {c}',
   'Exp-log angles in deg': '指数对数 角度用角度制',
   'A rotation vector r': '旋转向量 r',

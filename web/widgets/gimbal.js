@@ -29,10 +29,7 @@ const LETTERS = ['X', 'Y', 'Z'];
 const UNIT = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
 
 registerZh({
-  Gimbal: '万向节',
   'Reset view (gimbal)': '重置视角（万向节）',
-  'Three nested rings for the current Euler sequence. When two line up, one degree of freedom is lost: gimbal lock.':
-    '按当前欧拉角顺序嵌套的三个环。当两个环转到同一平面时，就失去一个自由度：万向节死锁。',
   'A gimbal: three nested rings for the Euler angles, the airplane in the inner ring': '万向节：三个欧拉角对应三个嵌套的环，飞机在最内环里',
   'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.':
     '万向节死锁：外环 {outer} 和中环 {middle} 处在同一平面内，内环的 {inner} 轴与外环的 {outer} 轴落在同一条直线上，方向相同。转动这两个环中的任何一个，飞机都绕这同一条直线转动：失去了一个自由度。只有 θ1 + θ3 是确定的，它在 θ1 和 θ3 之间怎样分配并不唯一。',

@@ -72,8 +72,6 @@ const EXAMPLES = [
 const exampleOf = (id) => EXAMPLES.find((e) => e.id === id);
 
 registerZh({
-  Interpolation: '插值',
-  'Every method from the same start to the same end, in sync.': '每种方法从同一个起点到同一个终点，同步播放。',
   '(1 − t) R₀ + t R₁ entry by entry: in between it is no rotation, so the object shears and shrinks.':
     '(1 − t) R₀ + t R₁ 逐元素插值：中间的矩阵不是旋转，所以物体会被剪切、压缩。',
   'Each {seq} Euler angle linearly: the path depends on the sequence and on where angles wrap.':

@@ -14,9 +14,6 @@ const HALF = 'sqrt(2)/2';
 const PRESET = { q1: { w: HALF, x: HALF, y: '0', z: '0' }, q2: { w: HALF, x: '0', y: HALF, z: '0' }, v: ['0', '1', '0'] };
 
 registerZh({
-  'Quaternion calculator': '四元数计算器',
-  'q1 q2 next to q2 q1, conjugate, inverse and norm, and what a product means as rotations: q2 q1 is q1 first, then q2.':
-    'q1 q2 与 q2 q1 并排对比，共轭、逆和模，以及乘积作为旋转的含义：q2 q1 是先 q1、后 q2。',
   'Quaternion {n} {c}': '四元数 {n} {c}',
   'Quaternion v {c}': '四元数 v {c}',
   'Quaternion calculator angles in deg': '四元数计算器：角度制',

@@ -12,9 +12,6 @@ import { angleText, angleVecText, card, groupLabel, lectureWidget, note, num, on
 import { XYZ, joinList, ownError } from '../lib/settings.js';
 
 registerZh({
-  'Interpolating rotation vectors': '旋转向量的插值',
-  'Two ways from r0 to r1: interpolate the three components, or interpolate the offset rotation from R0 to R1. Near 180° they part ways.':
-    '从 r0 到 r1 的两种方法：对三个分量插值，或对从 R0 到 R1 的偏移旋转插值。在 180° 附近两者分道扬镳。',
   'Rotvec interpolation r0 {c}': '旋转向量插值 r0 {c}',
   'Rotvec interpolation r1 {c}': '旋转向量插值 r1 {c}',
   'Rotvec interpolation t': '旋转向量插值 t',

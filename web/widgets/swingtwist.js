@@ -10,9 +10,6 @@ import { angleText, card, groupLabel, lectureWidget, note, onEdit, outputs, pair
 import { WXYZ, XYZ, joinList } from '../lib/settings.js';
 
 registerZh({
-  'Swing–twist decomposition': '摆动–扭转分解',
-  'Split a rotation into a twist about an axis and a swing that moves the axis: q = swing · twist.':
-    '把一个旋转拆成绕某轴的扭转和移动该轴的摆动：q = swing · twist。',
   'Swing-twist q {c}': '摆动扭转 q {c}',
   'Swing-twist axis {c}': '摆动扭转 轴 {c}',
   'Swing-twist angles in deg': '摆动扭转 角度用角度制',

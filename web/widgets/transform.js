@@ -16,9 +16,6 @@ const HALF = 'sqrt(2)/2';
 const PRESET = { rotation: { w: HALF, x: '0', y: '0', z: HALF }, translation: ['1', '2', '0'], point: ['1', '0', '0'] };
 
 registerZh({
-  'Object ↔ world coordinates': '物体坐标 ↔ 世界坐标',
-  'An object placed by a rotation R and a translation t, and one point written in both frames: type either one.':
-    '物体由旋转 R 和平移 t 放进世界，同一个点在两个坐标系中的坐标：输入哪一个都可以。',
   'Transform rotation {c}': '坐标变换 旋转 {c}',
   'Transform t {c}': '坐标变换 t {c}',
   'Transform point {c}': '坐标变换 点 {c}',

@@ -15,9 +15,6 @@ const ARC_TUBE = 0.018;
 const hasAxis = (a) => a.axisAngle.angle > 1e-7 && !a.warnings.some((w) => w.code === 'AXIS_UNDEFINED');
 
 registerZh({
-  '3D view': '三维视图',
-  'Drag to orbit. The object turns by the rotation; the arrow is its axis and the arc its angle.':
-    '拖动可绕着观察。物体按这个旋转转动；箭头是旋转轴，圆弧是转角。',
   'Thin lines: the world axes x, y, z. Arrows on the airplane: its body axes x′, y′, z′, which turn with it.':
     '细线：世界坐标系的 x、y、z 轴。飞机上的箭头：它的机体坐标轴 x′、y′、z′，随飞机一起转动。',
   'The rotation in 3D: an airplane, its body axes, the world axes and the rotation axis': '三维中的旋转：飞机、它的机体坐标轴、世界坐标轴和旋转轴',
