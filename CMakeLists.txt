@@ -69,12 +69,11 @@ if(EMSCRIPTEN)
   target_compile_options(rotlab_core PRIVATE -flto)
   set_source_files_properties(cpp/api/batch.cpp PROPERTIES COMPILE_OPTIONS "-msimd128;-fno-lto")
   # wire.gen.cpp is generated from wire/ (scripts/gen-wire.mjs, npm run gen).
-  add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/embind.cpp)
+  add_executable(rotlab_wasm cpp/bindings/wire.cpp cpp/bindings/wire.gen.cpp cpp/bindings/batch_exports.cpp)
   target_compile_options(rotlab_wasm PRIVATE -flto)
   target_link_libraries(rotlab_wasm PRIVATE rotlab_core)
   set_target_properties(rotlab_wasm PROPERTIES OUTPUT_NAME rotlab_core SUFFIX ".js")
   target_link_options(rotlab_wasm PRIVATE
-    --bind
     -O3
     -flto
     -sMODULARIZE=1

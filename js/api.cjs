@@ -11,7 +11,7 @@ function makeApi(core) {
   const { w, x, rotlabError, wrongType } = makeWire(core);
   const api = bindFunctions(w, x);
   api.playground = Object.freeze(bindPlayground(w, x));
-  api.batch = makeBatch(core, { failure: () => w.failure(), rotlabError, wrongType });
+  api.batch = makeBatch(core, { calls: x, w, io: 0, failure: () => w.failure(), rotlabError, wrongType });
   return Object.freeze(api);
 }
 

@@ -36,12 +36,12 @@ async function main() {
   const fault = take('fault', null);
   const entry = WIDGETS.find((w) => w.name === name || (w.aliases || []).includes(name));
   const keys = entry.keys || [];
-  const rl = await loadRotLab();
+  const [rl, mount] = await Promise.all([loadRotLab(), entry.load()]);
   const calls = { state: 0, order: [], sent: [] };
   const converter = withConverter ? { setQuat: (q) => calls.sent.push(q) } : undefined;
   const mine = new URLSearchParams([...params].filter(([k]) => keys.includes(k)));
   const core = fault ? FAULTS[fault](rl) : rl;
-  const mounted = entry.mount(document.getElementById('app'), core, {
+  const mounted = mount(document.getElementById('app'), core, {
     lang,
     order,
     state: mine,
