@@ -180,7 +180,9 @@ async function main() {
   if (process.env.ROTLAB_MODULE) {
     const dir = path.resolve(process.env.ROTLAB_MODULE);
     const create = require(path.join(dir, 'rotlab_core.js'));
-    rl = require(path.join(__dirname, '..', 'js', 'api.cjs')).makeApi(await create({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }));
+    rl = require(path.join(__dirname, '..', 'js', 'api.cjs')).makeApi(
+      await create({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }),
+    );
   } else {
     rl = await loadRotLab();
   }

@@ -11,10 +11,10 @@
 // here (exactly); the numbers are the library's.
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
 #include <glm/gtx/quaternion.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <Eigen/Geometry>
 
@@ -59,24 +59,48 @@ glm::dquat glmQuat(const double* a) { return glm::dquat(a[0], a[1], a[2], a[3]);
 // sequences); extractEulerAngleABC is its inverse. The quaternion
 // constructor from a vec3 and glm::eulerAngles are extrinsic "xyz".
 bool glmEulerMatrix(const std::string& s, const double* a, glm::dmat4& m) {
-#define RL_GLM(N) \
-  if (s == #N) {  \
+#define RL_GLM(N)                             \
+  if (s == #N) {                              \
     m = glm::eulerAngle##N(a[0], a[1], a[2]); \
-    return true;  \
+    return true;                              \
   }
-  RL_GLM(XYZ) RL_GLM(XZY) RL_GLM(YXZ) RL_GLM(YZX) RL_GLM(ZXY) RL_GLM(ZYX)
-  RL_GLM(XYX) RL_GLM(XZX) RL_GLM(YXY) RL_GLM(YZY) RL_GLM(ZXZ) RL_GLM(ZYZ)
+  // clang-format off
+  RL_GLM(XYZ)
+  RL_GLM(XZY)
+  RL_GLM(YXZ)
+  RL_GLM(YZX)
+  RL_GLM(ZXY)
+  RL_GLM(ZYX)
+  RL_GLM(XYX)
+  RL_GLM(XZX)
+  RL_GLM(YXY)
+  RL_GLM(YZY)
+  RL_GLM(ZXZ)
+  RL_GLM(ZYZ)
+  // clang-format on
 #undef RL_GLM
   return false;
 }
 bool glmExtract(const std::string& s, const glm::dmat4& m, double* t) {
-#define RL_GLM(N) \
-  if (s == #N) {  \
+#define RL_GLM(N)                                   \
+  if (s == #N) {                                    \
     glm::extractEulerAngle##N(m, t[0], t[1], t[2]); \
-    return true;  \
+    return true;                                    \
   }
-  RL_GLM(XYZ) RL_GLM(XZY) RL_GLM(YXZ) RL_GLM(YZX) RL_GLM(ZXY) RL_GLM(ZYX)
-  RL_GLM(XYX) RL_GLM(XZX) RL_GLM(YXY) RL_GLM(YZY) RL_GLM(ZXZ) RL_GLM(ZYZ)
+  // clang-format off
+  RL_GLM(XYZ)
+  RL_GLM(XZY)
+  RL_GLM(YXZ)
+  RL_GLM(YZX)
+  RL_GLM(ZXY)
+  RL_GLM(ZYX)
+  RL_GLM(XYX)
+  RL_GLM(XZX)
+  RL_GLM(YXY)
+  RL_GLM(YZY)
+  RL_GLM(ZXZ)
+  RL_GLM(ZYZ)
+  // clang-format on
 #undef RL_GLM
   return false;
 }

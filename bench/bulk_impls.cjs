@@ -96,7 +96,9 @@ function zeroCopy(rl, d) {
     return b;
   };
   const B = { euler: buf(d.euler), q0: buf(d.q0), q1: buf(d.q1), t: buf(d.t), v: buf(d.v), m: buf(d.m) };
-  const outQ = rl.batch.alloc(4 * n), outM = rl.batch.alloc(9 * n), outV = rl.batch.alloc(3 * n);
+  const outQ = rl.batch.alloc(4 * n),
+    outM = rl.batch.alloc(9 * n),
+    outV = rl.batch.alloc(3 * n);
   return {
     name: 'RotLab batch, zero-copy',
     key: 'zeroCopy',
@@ -108,14 +110,22 @@ function zeroCopy(rl, d) {
       slerp: () => rl.batch.slerp(B.q0, B.q1, B.t, outQ),
       rotateVectors: () => rl.batch.rotateVectors(B.q0, B.v, outV),
     },
-    result: { eulerToQuat: () => outQ.array.slice(), quatToMatrix: () => outM.array.slice(), matrixToQuat: () => outQ.array.slice(), slerp: () => outQ.array.slice(), rotateVectors: () => outV.array.slice() },
+    result: {
+      eulerToQuat: () => outQ.array.slice(),
+      quatToMatrix: () => outM.array.slice(),
+      matrixToQuat: () => outQ.array.slice(),
+      slerp: () => outQ.array.slice(),
+      rotateVectors: () => outV.array.slice(),
+    },
   };
 }
 
 // RotLab batch with plain Float64Arrays: one copy in, one copy out.
 function copying(rl, d) {
   const n = d.n;
-  const outQ = new Float64Array(4 * n), outM = new Float64Array(9 * n), outV = new Float64Array(3 * n);
+  const outQ = new Float64Array(4 * n),
+    outM = new Float64Array(9 * n),
+    outV = new Float64Array(3 * n);
   return {
     name: 'RotLab batch, Float64Array (copies)',
     key: 'copy',
@@ -136,8 +146,15 @@ function copying(rl, d) {
 function perItem(rl, d, perItemN) {
   const n = d.n;
   const k = perItemN;
-  const outQ = new Float64Array(4 * n), outM = new Float64Array(9 * n), outV = new Float64Array(3 * n);
-  const E = d.euler, Q0 = d.q0, Q1 = d.q1, T = d.t, V = d.v, M = d.m;
+  const outQ = new Float64Array(4 * n),
+    outM = new Float64Array(9 * n),
+    outV = new Float64Array(3 * n);
+  const E = d.euler,
+    Q0 = d.q0,
+    Q1 = d.q1,
+    T = d.t,
+    V = d.v,
+    M = d.m;
   const putQ = (i, q) => {
     outQ[4 * i] = q.w;
     outQ[4 * i + 1] = q.x;
@@ -162,7 +179,14 @@ function perItem(rl, d, perItemN) {
       matrixToQuat: () => {
         for (let i = 0; i < k; i++) {
           const j = 9 * i;
-          putQ(i, rl.quatFromMatrix([[M[j], M[j + 1], M[j + 2]], [M[j + 3], M[j + 4], M[j + 5]], [M[j + 6], M[j + 7], M[j + 8]]]));
+          putQ(
+            i,
+            rl.quatFromMatrix([
+              [M[j], M[j + 1], M[j + 2]],
+              [M[j + 3], M[j + 4], M[j + 5]],
+              [M[j + 6], M[j + 7], M[j + 8]],
+            ]),
+          );
         }
       },
       slerp: () => {
@@ -177,16 +201,32 @@ function perItem(rl, d, perItemN) {
         }
       },
     },
-    result: { eulerToQuat: () => outQ.subarray(0, 4 * k), quatToMatrix: () => outM.subarray(0, 9 * k), matrixToQuat: () => outQ.subarray(0, 4 * k), slerp: () => outQ.subarray(0, 4 * k), rotateVectors: () => outV.subarray(0, 3 * k) },
+    result: {
+      eulerToQuat: () => outQ.subarray(0, 4 * k),
+      quatToMatrix: () => outM.subarray(0, 9 * k),
+      matrixToQuat: () => outQ.subarray(0, 4 * k),
+      slerp: () => outQ.subarray(0, 4 * k),
+      rotateVectors: () => outV.subarray(0, 3 * k),
+    },
   };
 }
 
 // three.js: Euler, Quaternion, Matrix4 and Vector3 objects reused across items.
 function three(THREE, d) {
   const n = d.n;
-  const outQ = new Float64Array(4 * n), outM = new Float64Array(9 * n), outV = new Float64Array(3 * n);
-  const e = new THREE.Euler(), q = new THREE.Quaternion(), m4 = new THREE.Matrix4(), vv = new THREE.Vector3();
-  const E = d.euler, Q0 = d.q0xyzw, Q1 = d.q1xyzw, T = d.t, V = d.v, M = d.m;
+  const outQ = new Float64Array(4 * n),
+    outM = new Float64Array(9 * n),
+    outV = new Float64Array(3 * n);
+  const e = new THREE.Euler(),
+    q = new THREE.Quaternion(),
+    m4 = new THREE.Matrix4(),
+    vv = new THREE.Vector3();
+  const E = d.euler,
+    Q0 = d.q0xyzw,
+    Q1 = d.q1xyzw,
+    T = d.t,
+    V = d.v,
+    M = d.m;
   return {
     name: 'three.js',
     key: 'three',
@@ -254,7 +294,13 @@ function three(THREE, d) {
         }
       },
     },
-    result: { eulerToQuat: () => fromXyzw(outQ), quatToMatrix: () => outM, matrixToQuat: () => fromXyzw(outQ), slerp: () => fromXyzw(outQ), rotateVectors: () => outV },
+    result: {
+      eulerToQuat: () => fromXyzw(outQ),
+      quatToMatrix: () => outM,
+      matrixToQuat: () => fromXyzw(outQ),
+      slerp: () => fromXyzw(outQ),
+      rotateVectors: () => outV,
+    },
   };
 }
 
@@ -262,10 +308,22 @@ function three(THREE, d) {
 // reused Float64Array scratch arrays and the results copied out.
 function glMatrix(d) {
   const n = d.n;
-  const outQ = new Float64Array(4 * n), outM = new Float64Array(9 * n), outV = new Float64Array(3 * n);
-  const qa = new Float64Array(4), qb = new Float64Array(4), qo = new Float64Array(4);
-  const ma = new Float64Array(9), mo = new Float64Array(9), va = new Float64Array(3), vo = new Float64Array(3);
-  const D = d.eulerDeg, Q0 = d.q0xyzw, Q1 = d.q1xyzw, T = d.t, V = d.v, C = d.colMajor;
+  const outQ = new Float64Array(4 * n),
+    outM = new Float64Array(9 * n),
+    outV = new Float64Array(3 * n);
+  const qa = new Float64Array(4),
+    qb = new Float64Array(4),
+    qo = new Float64Array(4);
+  const ma = new Float64Array(9),
+    mo = new Float64Array(9),
+    va = new Float64Array(3),
+    vo = new Float64Array(3);
+  const D = d.eulerDeg,
+    Q0 = d.q0xyzw,
+    Q1 = d.q1xyzw,
+    T = d.t,
+    V = d.v,
+    C = d.colMajor;
   return {
     name: 'gl-matrix',
     key: 'glmatrix',
@@ -332,7 +390,13 @@ function glMatrix(d) {
         }
       },
     },
-    result: { eulerToQuat: () => fromXyzw(outQ), quatToMatrix: () => fromColMajor(outM), matrixToQuat: () => fromXyzw(outQ), slerp: () => fromXyzw(outQ), rotateVectors: () => outV },
+    result: {
+      eulerToQuat: () => fromXyzw(outQ),
+      quatToMatrix: () => fromColMajor(outM),
+      matrixToQuat: () => fromXyzw(outQ),
+      slerp: () => fromXyzw(outQ),
+      rotateVectors: () => outV,
+    },
   };
 }
 

@@ -48,11 +48,11 @@ __attribute__((export_name("matrixToQuat"))) void matrixToQuat(const double* m, 
   stream<9, 0, 0, 4>(m, nullptr, nullptr, q, n);
 }
 __attribute__((export_name("slerp"))) void slerp(const double* q0, const double* q1, const double* t, double* q,
-                                                  std::size_t n) {
+                                                 std::size_t n) {
   stream<4, 4, 1, 4>(q0, q1, t, q, n);
 }
 __attribute__((export_name("rotateVectors"))) void rotateVectors(const double* q, const double* v, double* out,
-                                                                  std::size_t n) {
+                                                                 std::size_t n) {
   stream<4, 3, 0, 3>(q, v, nullptr, out, n);
 }
 }

@@ -28,7 +28,12 @@ async function target(rl, what) {
   const c = cases({ rl, THREE: await import('three'), glm: require('gl-matrix'), K: 1024 }).find((x) => x.key === name);
   if (!c) throw new Error(`profile: no single-call case ${name}`);
   const f = c.rotlab.f;
-  return { run: () => { for (let j = 0; j < 1024; j++) f(j); }, times: 400 };
+  return {
+    run: () => {
+      for (let j = 0; j < 1024; j++) f(j);
+    },
+    times: 400,
+  };
 }
 
 function post(session, method, params) {
@@ -52,7 +57,8 @@ function selfTimes(profile) {
 
 async function main() {
   const argv = process.argv.slice(2);
-  let dir = path.join(__dirname, '..', 'build', 'wasm'), top = 12;
+  let dir = path.join(__dirname, '..', 'build', 'wasm'),
+    top = 12;
   const what = [];
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--module') dir = path.resolve(argv[++i]);

@@ -25,7 +25,18 @@ const ROOT = path.join(__dirname, '..');
 const { makeApi } = require(path.join(ROOT, 'js', 'api.cjs'));
 
 function args() {
-  const a = { runs: 3, n: 1e6, reps: 5, perItemN: 1e5, module: path.join(ROOT, 'build', 'wasm'), label: null, only: null, docs: true, single: true, worker: null };
+  const a = {
+    runs: 3,
+    n: 1e6,
+    reps: 5,
+    perItemN: 1e5,
+    module: path.join(ROOT, 'build', 'wasm'),
+    label: null,
+    only: null,
+    docs: true,
+    single: true,
+    worker: null,
+  };
   const v = process.argv.slice(2);
   for (let i = 0; i < v.length; i++) {
     const k = v[i];
@@ -60,13 +71,15 @@ function checkAgreement(impls, ops) {
   for (const impl of impls.slice(1)) {
     if (!impl.result) continue;
     for (const [op] of ops) {
-      const a = ref.result[op](), b = impl.result[op]();
+      const a = ref.result[op](),
+        b = impl.result[op]();
       const per = op === 'quatToMatrix' ? 9 : op === 'rotateVectors' ? 3 : 4;
       const isQuat = per === 4;
       let worst = 0;
       const items = Math.min(b.length / per, a.length / per);
       for (let i = 0; i < items; i += 37) {
-        let dp = 0, dm = 0;
+        let dp = 0,
+          dm = 0;
         for (let k = 0; k < per; k++) {
           dp = Math.max(dp, Math.abs(a[per * i + k] - b[per * i + k]));
           dm = Math.max(dm, Math.abs(a[per * i + k] + b[per * i + k]));
@@ -106,14 +119,15 @@ function runNative(n) {
 
 function version(cmd, argv) {
   try {
-    return execFileSync(cmd, argv, { encoding: 'utf8', env: { ...process.env, NODE_PATH: '/usr/share/nodejs' } }).split('\n')[0].trim();
+    return execFileSync(cmd, argv, { encoding: 'utf8', env: { ...process.env, NODE_PATH: '/usr/share/nodejs' } })
+      .split('\n')[0]
+      .trim();
   } catch {
     return '?';
   }
 }
 
 const fmt = (x) => (x >= 100 ? x.toFixed(0) : x >= 10 ? x.toFixed(1) : x.toFixed(2));
-
 
 // One run (one process): warm-up, agreement check, reps interleaved
 // repetitions; per (row, op) the median, min and max over the repetitions.
@@ -149,7 +163,10 @@ async function measureOnce(a) {
     process.stderr.write(`\r  bulk: repetition ${rep + 1}/${a.reps}`);
   }
   process.stderr.write('\n');
-  const rows = [...impls.map((i) => ({ key: i.key, name: i.name })), ...(withNative ? [{ key: 'native', name: 'native C++ (g++ -O3)' }] : [])];
+  const rows = [
+    ...impls.map((i) => ({ key: i.key, name: i.name })),
+    ...(withNative ? [{ key: 'native', name: 'native C++ (g++ -O3)' }] : []),
+  ];
   return rows.map((row) => {
     const r = { ...row, median: {}, min: {}, max: {}, wall: {} };
     for (const [op] of OPS) {
@@ -166,24 +183,35 @@ async function measureOnce(a) {
 // The goals of one run, from its rows (by key) of medians.
 function goalsOf(rows) {
   const get = (k) => rows.find((r) => r.key === k);
-  const zc = get('zeroCopy'), cp = get('copy'), fl = get('floor'), nat = get('native');
+  const zc = get('zeroCopy'),
+    cp = get('copy'),
+    fl = get('floor'),
+    nat = get('native');
   const label = (op) => OPS.find((o) => o[0] === op)[1];
   const peer = (op) => Math.min(get('three').median[op], get('glmatrix').median[op]);
   const goals = [];
   const add = (issue, goal, value, target, ok) => goals.push({ issue, goal, value, target, ok });
   if (get('three') && get('glmatrix')) {
     add(10, 'zero-copy slerp ≥ 1.5× faster than the faster JS peer', peer('slerp') / zc.median.slerp, '≥ 1.5', (v) => v >= 1.5);
-    add(10, 'copying path of matrix → quaternion no slower than the faster JS peer', peer('matrixToQuat') / cp.median.matrixToQuat, '≥ 1.0', (v) => v >= 1);
+    add(
+      10,
+      'copying path of matrix → quaternion no slower than the faster JS peer',
+      peer('matrixToQuat') / cp.median.matrixToQuat,
+      '≥ 1.0',
+      (v) => v >= 1,
+    );
   }
   if (fl)
     for (const op of ['rotateVectors', 'quatToMatrix'])
       add(10, `zero-copy ${label(op)} within 1.25× of the streaming floor`, zc.median[op] / fl.median[op], '≤ 1.25', (v) => v <= 1.25);
   if (get('three') && get('glmatrix')) {
-    for (const [op, l] of OPS) add(4, `zero-copy ≥ 1.5× faster than the faster JS peer: ${l}`, peer(op) / zc.median[op], '≥ 1.5', (v) => v >= 1.5);
+    for (const [op, l] of OPS)
+      add(4, `zero-copy ≥ 1.5× faster than the faster JS peer: ${l}`, peer(op) / zc.median[op], '≥ 1.5', (v) => v >= 1.5);
     for (const op of ['eulerToQuat', 'matrixToQuat', 'slerp'])
       add(4, `copying path no slower than the faster JS peer: ${label(op)}`, peer(op) / cp.median[op], '≥ 1.0', (v) => v >= 1);
   }
-  if (nat) for (const [op, l] of OPS) add(4, `zero-copy within 1.3× of native: ${l}`, zc.median[op] / nat.median[op], '≤ 1.3', (v) => v <= 1.3);
+  if (nat)
+    for (const [op, l] of OPS) add(4, `zero-copy within 1.3× of native: ${l}`, zc.median[op] / nat.median[op], '≤ 1.3', (v) => v <= 1.3);
   return goals;
 }
 
@@ -209,20 +237,35 @@ function combine(runs) {
   const goals = perRun[0].map((g, k) => {
     const vals = perRun.map((gs) => gs[k].value);
     const value = median(vals);
-    return { issue: g.issue, goal: g.goal, target: g.target, value, min: Math.min(...vals), max: Math.max(...vals), ok: g.ok(value), allRuns: vals.every(g.ok) };
+    return {
+      issue: g.issue,
+      goal: g.goal,
+      target: g.target,
+      value,
+      min: Math.min(...vals),
+      max: Math.max(...vals),
+      ok: g.ok(value),
+      allRuns: vals.every(g.ok),
+    };
   });
   return { rows, goals };
 }
 
 function print(result) {
   const w = Math.max(...result.rows.map((r) => r.name.length));
-  console.log(`\nbulk: ns per item, median of ${result.runs} runs (each the median of ${result.reps} repetitions), n = ${result.n}; in brackets the runs' spread`);
+  console.log(
+    `\nbulk: ns per item, median of ${result.runs} runs (each the median of ${result.reps} repetitions), n = ${result.n}; in brackets the runs' spread`,
+  );
   console.log(`${''.padEnd(w)}  ${OPS.map(([, l]) => l.padStart(26)).join('')}`);
   for (const r of result.rows)
-    console.log(`${r.name.padEnd(w)}  ${OPS.map(([op]) => `${fmt(r.median[op])} (${fmt(r.runMin[op])}–${fmt(r.runMax[op])})`.padStart(26)).join('')}`);
+    console.log(
+      `${r.name.padEnd(w)}  ${OPS.map(([op]) => `${fmt(r.median[op])} (${fmt(r.runMin[op])}–${fmt(r.runMax[op])})`.padStart(26)).join('')}`,
+    );
   console.log('\nGoals (value: median of the runs, in brackets their range)');
   for (const g of result.goals)
-    console.log(`  ${g.ok ? (g.allRuns ? 'met    ' : 'met*   ') : 'NOT met'}  issue ${g.issue}: ${g.goal}: ${g.value.toFixed(2)} (${g.min.toFixed(2)}–${g.max.toFixed(2)}; ${g.target})`);
+    console.log(
+      `  ${g.ok ? (g.allRuns ? 'met    ' : 'met*   ') : 'NOT met'}  issue ${g.issue}: ${g.goal}: ${g.value.toFixed(2)} (${g.min.toFixed(2)}–${g.max.toFixed(2)}; ${g.target})`,
+    );
   console.log('  (met* = met by the median but not by every run)');
 }
 
@@ -246,7 +289,9 @@ function machine(load0, started) {
 // Runs this file as --worker in a fresh process and returns its rows.
 function spawnRun(a, k, outDir) {
   const file = path.join(outDir, `run-${k}.json`);
-  const pass = ['--n', a.n, '--reps', a.reps, '--per-item-n', a.perItemN, '--module', a.module, ...(a.only ? ['--only', a.only] : [])].map(String);
+  const pass = ['--n', a.n, '--reps', a.reps, '--per-item-n', a.perItemN, '--module', a.module, ...(a.only ? ['--only', a.only] : [])].map(
+    String,
+  );
   console.log(`bench: run ${k + 1}/${a.runs} (a fresh process)`);
   const r = spawnSync(process.execPath, [__filename, ...pass, '--worker', file, '--seed', String(k)], { stdio: 'inherit' });
   if (r.status !== 0) throw new Error(`bench: run ${k + 1} failed`);
@@ -272,7 +317,9 @@ async function main() {
   const load0 = os.loadavg();
   const outDir = path.join(ROOT, 'build', 'bench');
   fs.mkdirSync(outDir, { recursive: true });
-  console.log(`bench: ${a.runs} runs, n = ${a.n} items (${a.perItemN} for one call per item), ${a.reps} repetitions each, module ${path.relative(ROOT, a.module) || '.'}`);
+  console.log(
+    `bench: ${a.runs} runs, n = ${a.n} items (${a.perItemN} for one call per item), ${a.reps} repetitions each, module ${path.relative(ROOT, a.module) || '.'}`,
+  );
   const single = a.single ? spawnSingle(outDir) : null;
   const runs = [];
   for (let k = 0; k < a.runs; k++) runs.push(spawnRun(a, k, outDir));
@@ -282,7 +329,9 @@ async function main() {
   result.machine = machine(load0, started);
   const tag = a.label || (a.docs ? 'results' : path.basename(a.module));
   fs.writeFileSync(path.join(outDir, `${tag}.json`), JSON.stringify(result, null, 1));
-  console.log(`\nbench: ${result.machine.seconds.toFixed(0)} s; load average ${load0.map((x) => x.toFixed(1)).join(' ')} before, ${result.machine.loadAfter.map((x) => x.toFixed(1)).join(' ')} after`);
+  console.log(
+    `\nbench: ${result.machine.seconds.toFixed(0)} s; load average ${load0.map((x) => x.toFixed(1)).join(' ')} before, ${result.machine.loadAfter.map((x) => x.toFixed(1)).join(' ')} after`,
+  );
   if (a.docs) {
     require('./report.cjs').write(result, ROOT);
     console.log('bench: wrote docs/benchmarks.md and docs/benchmarks.png');

@@ -42,7 +42,12 @@ const MASK = K - 1;
 // so nothing is dead code.
 function makeLoop(f, keep) {
   // eslint-disable-next-line no-new-func
-  return new Function('f', 'keep', 'MASK', 'return function run(count) { for (let i = 0; i < count; i++) { const j = i & MASK; keep[j] = f(j); } };')(f, keep, MASK);
+  return new Function(
+    'f',
+    'keep',
+    'MASK',
+    'return function run(count) { for (let i = 0; i < count; i++) { const j = i & MASK; keep[j] = f(j); } };',
+  )(f, keep, MASK);
 }
 
 function cpuNs() {
@@ -92,9 +97,13 @@ function shuffle(xs, seed) {
 function checkAgreement(c) {
   for (const p of c.peers) {
     for (let j = 0; j < 64; j++) {
-      const a = c.rotlab.ref(c.rotlab.f(j)), b = p.ref(p.f(j));
+      const a = c.rotlab.ref(c.rotlab.f(j)),
+        b = p.ref(p.f(j));
       const d = c.compare(a, b);
-      if (!(d <= 1e-12)) throw new Error(`single: ${p.name} disagrees with RotLab on ${c.label}, input ${j}: ${JSON.stringify(a)} vs ${JSON.stringify(b)} (difference ${d})`);
+      if (!(d <= 1e-12))
+        throw new Error(
+          `single: ${p.name} disagrees with RotLab on ${c.label}, input ${j}: ${JSON.stringify(a)} vs ${JSON.stringify(b)} (difference ${d})`,
+        );
     }
   }
 }
@@ -124,7 +133,13 @@ function measure(list, a) {
 function summarize(c, reps) {
   const stat = (impl) => {
     const cpu = impl.samples.map((s) => s.cpu);
-    return { name: impl.name, median: median(cpu), min: Math.min(...cpu), max: Math.max(...cpu), wall: median(impl.samples.map((s) => s.wall)) };
+    return {
+      name: impl.name,
+      median: median(cpu),
+      min: Math.min(...cpu),
+      max: Math.max(...cpu),
+      wall: median(impl.samples.map((s) => s.wall)),
+    };
   };
   const row = { key: c.key, label: c.label, rotlab: stat(c.rotlab), peers: c.peers.map(stat), note: c.note || null };
   if (c.peers.length) {
@@ -157,7 +172,14 @@ function print(rows) {
       const p = r.peers.find((x) => x.name.startsWith(n));
       return p ? fmt(p.median) : '—';
     };
-    return [r.label, fmt(r.rotlab.median), ...peerNames.map(peer), r.ratio !== undefined ? `${r.ratio.toFixed(2)} (${r.ratioMin.toFixed(2)}–${r.ratioMax.toFixed(2)})` : '—', r.goal, r.ok ? 'pass' : 'FAIL'];
+    return [
+      r.label,
+      fmt(r.rotlab.median),
+      ...peerNames.map(peer),
+      r.ratio !== undefined ? `${r.ratio.toFixed(2)} (${r.ratioMin.toFixed(2)}–${r.ratioMax.toFixed(2)})` : '—',
+      r.goal,
+      r.ok ? 'pass' : 'FAIL',
+    ];
   });
   const w = head.map((h, k) => Math.max(h.length, ...lines.map((l) => String(l[k]).length)));
   const line = (cells) => cells.map((x, k) => (k === 0 ? String(x).padEnd(w[k]) : String(x).padStart(w[k]))).join('  ');
@@ -194,7 +216,9 @@ async function main() {
   const a = args();
   const result = await run(a);
   print(result.rows);
-  console.log(`\nsingle: ${result.seconds.toFixed(0)} s, ${a.reps} repetitions of about ${a.ms} ms each; load average ${result.loadBefore.map((x) => x.toFixed(1)).join(' ')} before, ${result.loadAfter.map((x) => x.toFixed(1)).join(' ')} after; checksum ${result.checksum.toPrecision(6)}`);
+  console.log(
+    `\nsingle: ${result.seconds.toFixed(0)} s, ${a.reps} repetitions of about ${a.ms} ms each; load average ${result.loadBefore.map((x) => x.toFixed(1)).join(' ')} before, ${result.loadAfter.map((x) => x.toFixed(1)).join(' ')} after; checksum ${result.checksum.toPrecision(6)}`,
+  );
   if (a.json) fs.writeFileSync(a.json, JSON.stringify(result, null, 1));
 }
 

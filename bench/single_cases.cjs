@@ -31,7 +31,14 @@ function rng(seed) {
 
 const maxDiff = (a, b) => a.reduce((m, x, k) => Math.max(m, Math.abs(x - b[k])), 0);
 // q and -q are the same rotation.
-const quatDiff = (a, b) => Math.min(maxDiff(a, b), maxDiff(a, b.map((x) => -x)));
+const quatDiff = (a, b) =>
+  Math.min(
+    maxDiff(a, b),
+    maxDiff(
+      a,
+      b.map((x) => -x),
+    ),
+  );
 
 // RotLab's layouts: quaternion [w, x, y, z], matrix row-major 9, vector 3.
 const rq = (q) => [q.w, q.x, q.y, q.z];
@@ -56,7 +63,8 @@ function data(rl, THREE, glm, K) {
     gl: qs.map(([w, x, y, z]) => Float64Array.of(x, y, z, w)),
   });
   const seq = (f) => Array.from({ length: K }, f);
-  const Q = quats(seq(unitQuat)), P = quats(seq(unitQuat));
+  const Q = quats(seq(unitQuat)),
+    P = quats(seq(unitQuat));
   const T = seq(() => r.uniform());
   const E = seq(() => [0, 0, 0].map(() => (2 * r.uniform() - 1) * Math.PI));
   const rows = Q.rl.map((q) => rl.matrixFromQuat(q));
@@ -82,30 +90,75 @@ function conversions(rl, THREE, glm, d) {
       key: 'quatFromEuler',
       label: `quatFromEuler ('${SEQ}')`,
       compare: quatDiff,
-      rotlab: impl('RotLab', (j) => rl.quatFromEuler(SEQ, E[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.quatFromEuler(SEQ, E[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Quaternion().setFromEuler(new THREE.Euler(E[j][2], E[j][1], E[j][0], 'ZYX')), tq, (q) => q.w),
-        impl('gl-matrix', (j) => glm.quat.fromEuler(glm.quat.create(), E[j][2] * DEG, E[j][1] * DEG, E[j][0] * DEG, 'zyx'), gq, (q) => q[3]),
+        impl(
+          'three.js',
+          (j) => new THREE.Quaternion().setFromEuler(new THREE.Euler(E[j][2], E[j][1], E[j][0], 'ZYX')),
+          tq,
+          (q) => q.w,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.quat.fromEuler(glm.quat.create(), E[j][2] * DEG, E[j][1] * DEG, E[j][0] * DEG, 'zyx'),
+          gq,
+          (q) => q[3],
+        ),
       ],
     },
     {
       key: 'matrixFromQuat',
       label: 'matrixFromQuat',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.matrixFromQuat(Q.rl[j]), (m) => m.flat(), (m) => m[0][0]),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.matrixFromQuat(Q.rl[j]),
+        (m) => m.flat(),
+        (m) => m[0][0],
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Matrix4().makeRotationFromQuaternion(Q.three[j]), t4, (m) => m.elements[0]),
-        impl('gl-matrix', (j) => glm.mat3.fromQuat(glm.mat3.create(), Q.gl[j]), g3, (m) => m[0]),
+        impl(
+          'three.js',
+          (j) => new THREE.Matrix4().makeRotationFromQuaternion(Q.three[j]),
+          t4,
+          (m) => m.elements[0],
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.mat3.fromQuat(glm.mat3.create(), Q.gl[j]),
+          g3,
+          (m) => m[0],
+        ),
       ],
     },
     {
       key: 'quatFromMatrix',
       label: 'quatFromMatrix',
       compare: quatDiff,
-      rotlab: impl('RotLab', (j) => rl.quatFromMatrix(M.rl[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.quatFromMatrix(M.rl[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Quaternion().setFromRotationMatrix(M.three[j]), tq, (q) => q.w),
-        impl('gl-matrix', (j) => glm.quat.fromMat3(glm.quat.create(), M.gl[j]), gq, (q) => q[3]),
+        impl(
+          'three.js',
+          (j) => new THREE.Quaternion().setFromRotationMatrix(M.three[j]),
+          tq,
+          (q) => q.w,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.quat.fromMat3(glm.quat.create(), M.gl[j]),
+          gq,
+          (q) => q[3],
+        ),
       ],
     },
     {
@@ -113,39 +166,93 @@ function conversions(rl, THREE, glm, d) {
       label: `eulerFromMatrix ('${SEQ}')`,
       note: 'gl-matrix has no matrix → Euler angles',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.eulerFromMatrix(M.rl[j], SEQ), (e) => e.angles, (e) => e.angles[0]),
-      peers: [impl('three.js', (j) => new THREE.Euler().setFromRotationMatrix(M.three[j], 'ZYX'), (e) => [e.z, e.y, e.x], (e) => e.z)],
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.eulerFromMatrix(M.rl[j], SEQ),
+        (e) => e.angles,
+        (e) => e.angles[0],
+      ),
+      peers: [
+        impl(
+          'three.js',
+          (j) => new THREE.Euler().setFromRotationMatrix(M.three[j], 'ZYX'),
+          (e) => [e.z, e.y, e.x],
+          (e) => e.z,
+        ),
+      ],
     },
     {
       key: 'eulerFromQuat',
       label: `eulerFromQuat ('${SEQ}')`,
       note: 'gl-matrix has no quaternion → Euler angles',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.eulerFromQuat(Q.rl[j], SEQ), (e) => e.angles, (e) => e.angles[0]),
-      peers: [impl('three.js', (j) => new THREE.Euler().setFromQuaternion(Q.three[j], 'ZYX'), (e) => [e.z, e.y, e.x], (e) => e.z)],
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.eulerFromQuat(Q.rl[j], SEQ),
+        (e) => e.angles,
+        (e) => e.angles[0],
+      ),
+      peers: [
+        impl(
+          'three.js',
+          (j) => new THREE.Euler().setFromQuaternion(Q.three[j], 'ZYX'),
+          (e) => [e.z, e.y, e.x],
+          (e) => e.z,
+        ),
+      ],
     },
     {
       key: 'axisAngleFromQuat',
       label: 'axisAngleFromQuat',
       note: 'three.js has none: plain JS on THREE.Quaternion (2 atan2(|v|, |w|), v / |v|)',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.axisAngleFromQuat(Q.rl[j]), (r) => [...r.axis, r.angle], (r) => r.angle),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.axisAngleFromQuat(Q.rl[j]),
+        (r) => [...r.axis, r.angle],
+        (r) => r.angle,
+      ),
       peers: [
-        impl('gl-matrix', (j) => {
-          const axis = glm.vec3.create();
-          return { axis, angle: glm.quat.getAxisAngle(axis, Q.gl[j]) };
-        }, shortAxisAngle, (r) => r.angle),
-        impl('plain JS', (j) => axisAngleFromQuat(Q.three[j]), (r) => [...r.axis, r.angle], (r) => r.angle),
+        impl(
+          'gl-matrix',
+          (j) => {
+            const axis = glm.vec3.create();
+            return { axis, angle: glm.quat.getAxisAngle(axis, Q.gl[j]) };
+          },
+          shortAxisAngle,
+          (r) => r.angle,
+        ),
+        impl(
+          'plain JS',
+          (j) => axisAngleFromQuat(Q.three[j]),
+          (r) => [...r.axis, r.angle],
+          (r) => r.angle,
+        ),
       ],
     },
     {
       key: 'quatFromAxisAngle',
       label: 'quatFromAxisAngle',
       compare: quatDiff,
-      rotlab: impl('RotLab', (j) => rl.quatFromAxisAngle(A.rl[j], angle[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.quatFromAxisAngle(A.rl[j], angle[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Quaternion().setFromAxisAngle(A.three[j], angle[j]), tq, (q) => q.w),
-        impl('gl-matrix', (j) => glm.quat.setAxisAngle(glm.quat.create(), A.gl[j], angle[j]), gq, (q) => q[3]),
+        impl(
+          'three.js',
+          (j) => new THREE.Quaternion().setFromAxisAngle(A.three[j], angle[j]),
+          tq,
+          (q) => q.w,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.quat.setAxisAngle(glm.quat.create(), A.gl[j], angle[j]),
+          gq,
+          (q) => q[3],
+        ),
       ],
     },
   ];
@@ -160,13 +267,15 @@ function shortAxisAngle(r) {
 
 // What a three.js user writes for quaternion -> axis-angle.
 function axisAngleFromQuat(q) {
-  const s = Math.hypot(q.x, q.y, q.z), sign = q.w < 0 ? -1 / s : 1 / s;
+  const s = Math.hypot(q.x, q.y, q.z),
+    sign = q.w < 0 ? -1 / s : 1 / s;
   return { axis: [q.x * sign, q.y * sign, q.z * sign], angle: 2 * Math.atan2(s, Math.abs(q.w)) };
 }
 
 // What a user writes for nlerp on the shorter arc, with three.js objects.
 function nlerpThree(THREE, a, b, t) {
-  const s = a.dot(b) < 0 ? -t : t, u = 1 - t;
+  const s = a.dot(b) < 0 ? -t : t,
+    u = 1 - t;
   return new THREE.Quaternion(u * a.x + s * b.x, u * a.y + s * b.y, u * a.z + s * b.z, u * a.w + s * b.w).normalize();
 }
 
@@ -186,10 +295,25 @@ function algebra(rl, THREE, glm, d) {
       key: 'slerp',
       label: 'slerp',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.slerp(Q.rl[j], P.rl[j], T[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.slerp(Q.rl[j], P.rl[j], T[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Quaternion().slerpQuaternions(Q.three[j], P.three[j], T[j]), tq, (q) => q.w),
-        impl('gl-matrix', (j) => glm.quat.slerp(glm.quat.create(), Q.gl[j], P.gl[j], T[j]), gq, (q) => q[3]),
+        impl(
+          'three.js',
+          (j) => new THREE.Quaternion().slerpQuaternions(Q.three[j], P.three[j], T[j]),
+          tq,
+          (q) => q.w,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.quat.slerp(glm.quat.create(), Q.gl[j], P.gl[j], T[j]),
+          gq,
+          (q) => q[3],
+        ),
       ],
     },
     {
@@ -197,30 +321,75 @@ function algebra(rl, THREE, glm, d) {
       label: 'nlerp',
       note: 'three.js has none: plain JS on THREE.Quaternion (dot, lerp, normalize); gl-matrix: quat.dot, quat.scale, quat.lerp, quat.normalize',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.nlerp(Q.rl[j], P.rl[j], T[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.nlerp(Q.rl[j], P.rl[j], T[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('gl-matrix', (j) => nlerpGl(glm, Q.gl[j], P.gl[j], T[j]), gq, (q) => q[3]),
-        impl('plain JS', (j) => nlerpThree(THREE, Q.three[j], P.three[j], T[j]), tq, (q) => q.w),
+        impl(
+          'gl-matrix',
+          (j) => nlerpGl(glm, Q.gl[j], P.gl[j], T[j]),
+          gq,
+          (q) => q[3],
+        ),
+        impl(
+          'plain JS',
+          (j) => nlerpThree(THREE, Q.three[j], P.three[j], T[j]),
+          tq,
+          (q) => q.w,
+        ),
       ],
     },
     {
       key: 'rotateVector',
       label: 'rotateVector',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.rotateVector(Q.rl[j], V.rl[j]), (v) => v, (v) => v[0]),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.rotateVector(Q.rl[j], V.rl[j]),
+        (v) => v,
+        (v) => v[0],
+      ),
       peers: [
-        impl('three.js', (j) => V.three[j].clone().applyQuaternion(Q.three[j]), (v) => [v.x, v.y, v.z], (v) => v.x),
-        impl('gl-matrix', (j) => glm.vec3.transformQuat(glm.vec3.create(), V.gl[j], Q.gl[j]), (v) => Array.from(v), (v) => v[0]),
+        impl(
+          'three.js',
+          (j) => V.three[j].clone().applyQuaternion(Q.three[j]),
+          (v) => [v.x, v.y, v.z],
+          (v) => v.x,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.vec3.transformQuat(glm.vec3.create(), V.gl[j], Q.gl[j]),
+          (v) => Array.from(v),
+          (v) => v[0],
+        ),
       ],
     },
     {
       key: 'quatMultiply',
       label: 'quatMultiply',
       compare: maxDiff,
-      rotlab: impl('RotLab', (j) => rl.quatMultiply(Q.rl[j], P.rl[j]), rq, (q) => q.w),
+      rotlab: impl(
+        'RotLab',
+        (j) => rl.quatMultiply(Q.rl[j], P.rl[j]),
+        rq,
+        (q) => q.w,
+      ),
       peers: [
-        impl('three.js', (j) => new THREE.Quaternion().multiplyQuaternions(Q.three[j], P.three[j]), tq, (q) => q.w),
-        impl('gl-matrix', (j) => glm.quat.multiply(glm.quat.create(), Q.gl[j], P.gl[j]), gq, (q) => q[3]),
+        impl(
+          'three.js',
+          (j) => new THREE.Quaternion().multiplyQuaternions(Q.three[j], P.three[j]),
+          tq,
+          (q) => q.w,
+        ),
+        impl(
+          'gl-matrix',
+          (j) => glm.quat.multiply(glm.quat.create(), Q.gl[j], P.gl[j]),
+          gq,
+          (q) => q[3],
+        ),
       ],
     },
   ];
@@ -232,8 +401,12 @@ function noPeer(rl, d, K) {
   const r = rng(99);
   const num = () => (r.uniform() * 4 - 2).toFixed(4);
   const pick = (xs) => xs[Math.floor(r.uniform() * xs.length)];
-  const numbers = Array.from({ length: K }, (_, j) => pick([num(), `${num()}*pi`, `sqrt(${j % 7 + 2})/2`, `${j % 90}deg`, `pi/${j % 11 + 1}`, `atan2(${num()}, 1)`]));
-  const vectors = Array.from({ length: K }, (_, j) => (j % 3 === 0 ? `${num()}, ${num()}, ${num()}` : j % 3 === 1 ? `${num()} ${num()} ${num()}` : `[${num()}, pi/${j % 5 + 2}, 0]`));
+  const numbers = Array.from({ length: K }, (_, j) =>
+    pick([num(), `${num()}*pi`, `sqrt(${(j % 7) + 2})/2`, `${j % 90}deg`, `pi/${(j % 11) + 1}`, `atan2(${num()}, 1)`]),
+  );
+  const vectors = Array.from({ length: K }, (_, j) =>
+    j % 3 === 0 ? `${num()}, ${num()}, ${num()}` : j % 3 === 1 ? `${num()} ${num()} ${num()}` : `[${num()}, pi/${(j % 5) + 2}, 0]`,
+  );
   const mtext = (m) => m.map((row) => row.map((x) => x.toFixed(4)).join(' ')).join('; ');
   const matrices = M.rl.map((m, j) => (j % 2 ? mtext(m) : JSON.stringify(m.map((row) => row.map((x) => Number(x.toFixed(4)))))));
   const inputs = {
@@ -249,12 +422,42 @@ function noPeer(rl, d, K) {
     label: `analyze({${kind}})`,
     goalNs: 5000,
     peers: [],
-    rotlab: impl((j) => rl.analyze(xs[j]), (x) => x.quat.w),
+    rotlab: impl(
+      (j) => rl.analyze(xs[j]),
+      (x) => x.quat.w,
+    ),
   }));
   rows.push(
-    { key: 'parseNumber', label: 'parseNumber (e.g. "sqrt(3)/2")', goalNs: 2000, peers: [], rotlab: impl((j) => rl.parseNumber(numbers[j]), (x) => x) },
-    { key: 'parseVector', label: 'parseVector (e.g. "0.5 -1 2")', goalNs: 2000, peers: [], rotlab: impl((j) => rl.parseVector(vectors[j]), (x) => x[0]) },
-    { key: 'parseMatrix', label: 'parseMatrix (a typed 3 × 3)', goalNs: 2000, peers: [], rotlab: impl((j) => rl.parseMatrix(matrices[j]), (x) => x[0][0]) },
+    {
+      key: 'parseNumber',
+      label: 'parseNumber (e.g. "sqrt(3)/2")',
+      goalNs: 2000,
+      peers: [],
+      rotlab: impl(
+        (j) => rl.parseNumber(numbers[j]),
+        (x) => x,
+      ),
+    },
+    {
+      key: 'parseVector',
+      label: 'parseVector (e.g. "0.5 -1 2")',
+      goalNs: 2000,
+      peers: [],
+      rotlab: impl(
+        (j) => rl.parseVector(vectors[j]),
+        (x) => x[0],
+      ),
+    },
+    {
+      key: 'parseMatrix',
+      label: 'parseMatrix (a typed 3 × 3)',
+      goalNs: 2000,
+      peers: [],
+      rotlab: impl(
+        (j) => rl.parseMatrix(matrices[j]),
+        (x) => x[0][0],
+      ),
+    },
   );
   return rows;
 }

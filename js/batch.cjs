@@ -48,7 +48,8 @@ function makeBatch(core, { calls, w, io, failure, rotlabError, wrongType }) {
     // Made again when memory has grown (the old ArrayBuffer is then detached).
     get array() {
       if (!live.has(this)) throw fail('BATCH_BUFFER_FREED', 'alloc', 'buffer');
-      if (!this.#view || this.#view.buffer !== core.HEAPF64.buffer) this.#view = new Float64Array(core.HEAPF64.buffer, this.#ptr, this.#length);
+      if (!this.#view || this.#view.buffer !== core.HEAPF64.buffer)
+        this.#view = new Float64Array(core.HEAPF64.buffer, this.#ptr, this.#length);
       return this.#view;
     }
     free() {
@@ -136,7 +137,8 @@ function makeBatch(core, { calls, w, io, failure, rotlabError, wrongType }) {
     checkOut(fn, out, n, length);
     const result = out || new Float64Array(length);
     const perItem = 8 * (outPer + args.reduce((k, a) => k + a.per, 0));
-    const chunk = args.every((a) => a.x instanceof Buffer) && result instanceof Buffer ? n : Math.max(64, Math.floor(CHUNK_BYTES / perItem));
+    const chunk =
+      args.every((a) => a.x instanceof Buffer) && result instanceof Buffer ? n : Math.max(64, Math.floor(CHUNK_BYTES / perItem));
     // At least one part, also for n = 0 (the core still checks seq).
     for (let first = 0; first === 0 || first < n; first += chunk) {
       if (runPart(fn, args, outPer, result, call, first, Math.min(chunk, n - first)) === 0) continue;

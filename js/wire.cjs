@@ -53,14 +53,12 @@ function badMatrix(fn, argument, m) {
   for (let i = 0; i < 3; i++) {
     const row = m[i];
     if (!isList(row, 3)) throw wrongType(fn, `${argument}[${i}]`, 'row', row);
-    for (let j = 0; j < 3; j++)
-      if (typeof row[j] !== 'number') throw wrongType(fn, `${argument}[${i}][${j}]`, 'number', row[j]);
+    for (let j = 0; j < 3; j++) if (typeof row[j] !== 'number') throw wrongType(fn, `${argument}[${i}][${j}]`, 'number', row[j]);
   }
   throw new Error('unreachable');
 }
 
-const isList = (v, n) =>
-  (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
+const isList = (v, n) => (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) && v.length === n;
 
 // The common shapes written at io[at], each a few comparisons, reading each
 // property once; false for anything else (w.quat, w.vec3 and w.mat3 write
@@ -68,7 +66,10 @@ const isList = (v, n) =>
 // An array is never a quaternion, whatever properties it has.
 function putQuat(io, at, q) {
   if (q === null || typeof q !== 'object' || Array.isArray(q)) return false;
-  const qw = q.w, qx = q.x, qy = q.y, qz = q.z;
+  const qw = q.w,
+    qx = q.x,
+    qy = q.y,
+    qz = q.z;
   if (typeof qw !== 'number' || typeof qx !== 'number' || typeof qy !== 'number' || typeof qz !== 'number') return false;
   io[at] = qw;
   io[at + 1] = qx;
@@ -78,7 +79,9 @@ function putQuat(io, at, q) {
 }
 function putVec3(io, at, v) {
   if (!Array.isArray(v) || v.length !== 3) return false;
-  const v0 = v[0], v1 = v[1], v2 = v[2];
+  const v0 = v[0],
+    v1 = v[1],
+    v2 = v[2];
   if (typeof v0 !== 'number' || typeof v1 !== 'number' || typeof v2 !== 'number') return false;
   io[at] = v0;
   io[at + 1] = v1;
@@ -202,7 +205,9 @@ function makeWire(core) {
     },
     vec3(at, fn, argument, v) {
       if (!isList(v, 3)) throw wrongType(fn, argument, 'vector', v);
-      const v0 = v[0], v1 = v[1], v2 = v[2];
+      const v0 = v[0],
+        v1 = v[1],
+        v2 = v[2];
       if (typeof v0 !== 'number' || typeof v1 !== 'number' || typeof v2 !== 'number') {
         const i = [v0, v1, v2].findIndex((c) => typeof c !== 'number');
         throw wrongType(fn, `${argument}[${i}]`, 'number', v[i]);
@@ -214,7 +219,10 @@ function makeWire(core) {
     },
     quat(at, fn, argument, q) {
       if (q === null || typeof q !== 'object' || Array.isArray(q)) throw wrongType(fn, argument, 'quaternion', q);
-      const qw = q.w, qx = q.x, qy = q.y, qz = q.z;
+      const qw = q.w,
+        qx = q.x,
+        qy = q.y,
+        qz = q.z;
       if (typeof qw !== 'number' || typeof qx !== 'number' || typeof qy !== 'number' || typeof qz !== 'number') {
         // A typed array has no w, x, y, z: it is not a quaternion at all.
         if (ArrayBuffer.isView(q)) throw wrongType(fn, argument, 'quaternion', q);
@@ -229,7 +237,9 @@ function makeWire(core) {
     },
     mat3(at, fn, argument, m) {
       if (!isList(m, 3)) throw wrongType(fn, argument, 'matrix', m);
-      const r0 = m[0], r1 = m[1], r2 = m[2];
+      const r0 = m[0],
+        r1 = m[1],
+        r2 = m[2];
       // The rows' names are made only for a message, not on every call.
       if (!isList(r0, 3) || !isList(r1, 3) || !isList(r2, 3) || !allNumbers(r0) || !allNumbers(r1) || !allNumbers(r2))
         return badMatrix(fn, argument, m);
@@ -278,8 +288,7 @@ function makeWire(core) {
     },
     options(fn, argument, v) {
       if (v === undefined) return {};
-      if (v === null || typeof v !== 'object' || Array.isArray(v) || ArrayBuffer.isView(v))
-        throw wrongType(fn, argument, 'options', v);
+      if (v === null || typeof v !== 'object' || Array.isArray(v) || ArrayBuffer.isView(v)) throw wrongType(fn, argument, 'options', v);
       return v;
     },
     input: (at, fn, argument, v) => writeInput(w, at, fn, argument, v),
@@ -322,8 +331,7 @@ function makeWire(core) {
       const numbers = Array.from(f.subarray(B + 2, B + 2 + count));
       const texts = [];
       const u8 = core.HEAPU8;
-      for (let i = 0, p = B + 3 + count; i < f[B + 2 + count]; i++, p += 2)
-        texts.push(decoder.decode(u8.subarray(f[p], f[p] + f[p + 1])));
+      for (let i = 0, p = B + 3 + count; i < f[B + 2 + count]; i++, p += 2) texts.push(decoder.decode(u8.subarray(f[p], f[p] + f[p + 1])));
       return rotlabError(code.name, paramsOf(code, numbers, texts));
     },
   };

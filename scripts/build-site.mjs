@@ -71,12 +71,23 @@ function withPreloads(html, script) {
   if (!html.includes(tag)) throw new Error(`build-site: no ${tag}`);
   return html.replace(tag, [...links, tag].join('\n    '));
 }
-for (const [page, script] of [['index.html', 'main.js'], ['embed.html', 'embed.js'], ['embedding.html', 'embedding.js']])
+for (const [page, script] of [
+  ['index.html', 'main.js'],
+  ['embed.html', 'embed.js'],
+  ['embedding.html', 'embedding.js'],
+])
   writeFileSync(join(out, page), withPreloads(readFileSync(join(web, page), 'utf8'), script));
 copyFileSync(join(web, 'embed-resize.js'), join(out, 'embed-resize.js'));
 
 // style.css: the page's stylesheet, then each widget's from web/css/.
-const css = [join(web, 'style.css'), ...readdirSync(join(web, 'css')).sort().map((f) => join(web, 'css', f))].map((f) => readFileSync(f, 'utf8')).join('\n');
+const css = [
+  join(web, 'style.css'),
+  ...readdirSync(join(web, 'css'))
+    .sort()
+    .map((f) => join(web, 'css', f)),
+]
+  .map((f) => readFileSync(f, 'utf8'))
+  .join('\n');
 writeFileSync(join(out, 'style.css'), css);
 // rotlab-widget.css, for the shadow root of <rotlab-widget>: the same rules
 // with the document's :root turned into the element (:host), light unless

@@ -20,7 +20,9 @@ function loadCodes() {
   const dir = path.join(root, 'wire/codes');
   const codes = [];
   const tokens = {};
-  for (const file of readdirSync(dir).filter((f) => f.endsWith('.cjs')).sort()) {
+  for (const file of readdirSync(dir)
+    .filter((f) => f.endsWith('.cjs'))
+    .sort()) {
     const subject = file.replace(/\.cjs$/, '');
     const spec = require(path.join(dir, file));
     for (const [name, list] of Object.entries(spec.tokens || {})) {
@@ -220,7 +222,12 @@ const listItem = (kind) => (kind.startsWith('list:') ? kind.slice(5) : null);
 function holdsList(kind) {
   if (listItem(kind)) return true;
   const s = schema.structs[kind];
-  return !!s && structs().find((x) => x.name === kind).fields.some((f) => holdsList(f.kind));
+  return (
+    !!s &&
+    structs()
+      .find((x) => x.name === kind)
+      .fields.some((f) => holdsList(f.kind))
+  );
 }
 
 // Numbers a result kind takes in io (warnings: only where they start; a
@@ -406,7 +413,7 @@ function jsSource(codeSpec) {
     `const TOKENS = ${JSON.stringify(codeSpec.tokens)};`,
     '',
     ...jsStructReaders(),
-    '// w: the wire (js/wire.cjs); x: the module\'s exports. Results are read',
+    "// w: the wire (js/wire.cjs); x: the module's exports. Results are read",
     '// from io ($), lists from the whole memory.',
     'function bindFunctions(w, x) {',
     '  const { putQuat, putVec3, putMat3 } = w;',
@@ -422,7 +429,9 @@ function jsSource(codeSpec) {
     '  };',
     '}',
     '',
-    `module.exports = { ${Object.values(ENUM_LISTS).map((l) => l.toUpperCase()).join(', ')}, CODES, TOKENS, bindFunctions, bindPlayground };`,
+    `module.exports = { ${Object.values(ENUM_LISTS)
+      .map((l) => l.toUpperCase())
+      .join(', ')}, CODES, TOKENS, bindFunctions, bindPlayground };`,
     '',
   ].join('\n');
 }

@@ -80,5 +80,7 @@ if (require.main === module) {
   const prefix = at >= 0 ? args.splice(at, 2)[1] : process.env.PREFIX || '/';
   const port = Number(process.env.PORT || 8080);
   const dir = args[0] || path.join(__dirname, '..', 'build', 'site');
-  serve(dir, port, '127.0.0.1', { prefix }).then((s) => console.log(`RotLab playground: http://127.0.0.1:${s.address().port}${normalizePrefix(prefix)}`));
+  serve(dir, port, '127.0.0.1', { prefix }).then((s) =>
+    console.log(`RotLab playground: http://127.0.0.1:${s.address().port}${normalizePrefix(prefix)}`),
+  );
 }

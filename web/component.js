@@ -62,6 +62,16 @@ function settle(el, state) {
   el.dispatchEvent(new CustomEvent('rotlab-ready', { detail: { state } }));
 }
 
+// A name= that names no widget: what the names are, in the widget's place.
+function showNoWidget(el, box, name, t) {
+  const text =
+    name === null || name === ''
+      ? t('Set name= to one of: {names}.', { names: widgetNames() })
+      : t('There is no widget named "{name}". Use one of: {names}.', { name: short(name), names: widgetNames() });
+  box.replaceChildren(h('p', { class: 'fatal', role: 'alert', text }));
+  settle(el, 'error');
+}
+
 export async function update(el, why) {
   const s = el._rotlab || (el._rotlab = { gen: 0, handle: null, signature: null, attrs: null, order: null });
   const gen = ++s.gen;
@@ -87,12 +97,7 @@ export async function update(el, why) {
   if (!entry) {
     unmount(s);
     s.signature = signature;
-    const text =
-      name === null || name === ''
-        ? t('Set name= to one of: {names}.', { names: widgetNames() })
-        : t('There is no widget named "{name}". Use one of: {names}.', { name: short(name), names: widgetNames() });
-    box.replaceChildren(h('p', { class: 'fatal', role: 'alert', text }));
-    settle(el, 'error');
+    showNoWidget(el, box, name, t);
     return;
   }
   // Only the language or the order changed: keep what the user made of it.
@@ -102,7 +107,9 @@ export async function update(el, why) {
   try {
     [rl, mount] = await Promise.all([loadRotLab(), entry.load()]);
   } catch (e) {
-    box.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: t('RotLab could not start: {reason}', { reason: short(e.message, 300) }) }));
+    box.replaceChildren(
+      h('p', { class: 'fatal', role: 'alert', text: t('RotLab could not start: {reason}', { reason: short(e.message, 300) }) }),
+    );
     settle(el, 'error');
     return;
   }
@@ -124,7 +131,14 @@ export async function update(el, why) {
     update(el, new Set(['order-switch']));
   };
   try {
-    s.handle = mountWidget(entry, mount, holder, rl, { lang: settings.lang, order: settings.order, state, onState: changed, onChange: changed, onOrder });
+    s.handle = mountWidget(entry, mount, holder, rl, {
+      lang: settings.lang,
+      order: settings.order,
+      state,
+      onState: changed,
+      onChange: changed,
+      onOrder,
+    });
   } catch (e) {
     holder.replaceChildren(h('p', { class: 'fatal', role: 'alert', text: failureText(e, t) }));
     settle(el, 'error');

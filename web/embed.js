@@ -85,7 +85,13 @@ async function open(hash) {
   const name = params.has('widget') ? params.get('widget') : 'converter';
   const entry = findWidget(name);
   if (!entry) {
-    app.append(h('p', { class: 'fatal', role: 'alert', text: t('There is no widget named "{name}". Use one of: {names}.', { name: short(name), names: widgetNames() }) }));
+    app.append(
+      h('p', {
+        class: 'fatal',
+        role: 'alert',
+        text: t('There is no widget named "{name}". Use one of: {names}.', { name: short(name), names: widgetNames() }),
+      }),
+    );
     return;
   }
   document.title = `RotLab: ${t(entry.title)}`;

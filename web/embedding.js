@@ -30,7 +30,7 @@ registerZh({
     '组件每次变化都会触发 rotlab-state 事件（detail.state：[[键, 值], …]）；element.getState() 返回同样的内容。修改属性会按新值重新设置组件。从其他网站引用时，这些文件需要带 Access-Control-Allow-Origin 响应头（模块脚本和 .wasm 通过 CORS 加载）；iframe 则不需要。',
   'Keys: {keys}': '键：{keys}',
   'Aliases: {aliases}': '别名：{aliases}',
-  'It follows a rotation, so it also takes the converter\'s keys: {keys}': '它显示一个旋转，所以也接受表示转换的键：{keys}',
+  "It follows a rotation, so it also takes the converter's keys: {keys}": '它显示一个旋转，所以也接受表示转换的键：{keys}',
   'no keys': '没有键',
   'Show it in an iframe': '在 iframe 中显示',
   'Hide the iframe': '隐藏 iframe',
@@ -52,7 +52,11 @@ const LISTENER = `<script>
 
 const params = new URLSearchParams(pairsOf(location.hash));
 const browserLang = /^zh\b/i.test(navigator.language || '') ? 'zh' : 'en';
-let lang = readHostSettings((k) => params.get(k), (s) => s, { lang: browserLang }).lang;
+let lang = readHostSettings(
+  (k) => params.get(k),
+  (s) => s,
+  { lang: browserLang },
+).lang;
 // What each live widget shows, kept when the language changes.
 const states = new Map();
 
@@ -61,7 +65,11 @@ function intro(t) {
   return h(
     'section',
     { class: 'embedding-intro' },
-    h('p', { text: t('Two ways to put a widget into a page. The code under each widget follows what you do with it: set the widget up as your lecture needs it, then copy.') }),
+    h('p', {
+      text: t(
+        'Two ways to put a widget into a page. The code under each widget follows what you do with it: set the widget up as your lecture needs it, then copy.',
+      ),
+    }),
     h('p', {
       text: t(
         'iframe: embed.html#widget=<name>&<state>. The widget is isolated from your page. Include embed-resize.js once and each iframe takes the height of its widget (embed.html posts {type: "rotlab:size", height} to the page whenever its height changes). Without that script, these lines do the same:',
@@ -108,7 +116,13 @@ function demo(entry, t) {
   const extra = h('p', { class: 'note', hidden: true });
   const frameBox = h('div', { class: 'demo-iframe' });
   const frameId = uniqueId('frame');
-  const frameButton = h('button', { type: 'button', 'aria-expanded': 'false', 'aria-controls': frameId, 'aria-label': t('Show {title} in an iframe', { title }), text: t('Show it in an iframe') });
+  const frameButton = h('button', {
+    type: 'button',
+    'aria-expanded': 'false',
+    'aria-controls': frameId,
+    'aria-label': t('Show {title} in an iframe', { title }),
+    text: t('Show it in an iframe'),
+  });
   frameBox.id = frameId;
   const fill = () => {
     const base = new URL('./', location.href).href;
@@ -127,7 +141,9 @@ function demo(entry, t) {
     const handle = live._rotlab && live._rotlab.handle;
     const follows = handle && typeof handle.mounted.show === 'function' && entry.name !== 'converter';
     extra.hidden = !follows;
-    extra.textContent = follows ? t("It follows a rotation, so it also takes the converter's keys: {keys}", { keys: ROTATION_KEYS.join(', ') }) : '';
+    extra.textContent = follows
+      ? t("It follows a rotation, so it also takes the converter's keys: {keys}", { keys: ROTATION_KEYS.join(', ') })
+      : '';
     fill();
   });
   frameButton.addEventListener('click', () => {
@@ -142,7 +158,10 @@ function demo(entry, t) {
     frameButton.textContent = t('Hide the iframe');
     frameButton.setAttribute('aria-expanded', 'true');
   });
-  const aliases = entry.aliases && entry.aliases.length ? h('p', { class: 'note', text: t('Aliases: {aliases}', { aliases: entry.aliases.join(', ') }) }) : null;
+  const aliases =
+    entry.aliases && entry.aliases.length
+      ? h('p', { class: 'note', text: t('Aliases: {aliases}', { aliases: entry.aliases.join(', ') }) })
+      : null;
   fill();
   return h(
     'section',

@@ -107,7 +107,10 @@ function translateChrome(t) {
     if (el) el.textContent = t(en);
   };
   text('tagline', 'Type a rotation in any form and see every other form, what is singular, and how interpolation behaves.');
-  text('footer-text', "All numbers come from RotLab's C++ core (GLM, double precision) compiled to WebAssembly. Angles in the API are radians.");
+  text(
+    'footer-text',
+    "All numbers come from RotLab's C++ core (GLM, double precision) compiled to WebAssembly. Angles in the API are radians.",
+  );
   text('embedding-link', 'Every widget with its embed code');
   text('loading', 'Loading the rotation core…');
   text('lang-label', 'Language');
@@ -135,8 +138,8 @@ function splitLink(hash) {
     else if (k === SECTION_KEY) {
       if (findWidget(v)) anchor = findWidget(v).name;
       else badSection = v;
-    }
-    else if (v === '' && k !== CONVERTER.name && findWidget(k)) anchor = findWidget(k).name; // #gimbal: go to that section
+    } else if (v === '' && k !== CONVERTER.name && findWidget(k))
+      anchor = findWidget(k).name; // #gimbal: go to that section
     else if (dot < 0) per.get(CONVERTER.name).append(k, v);
     else {
       const entry = findWidget(k.slice(0, dot));
@@ -211,7 +214,14 @@ function embedPairs(handle) {
 function embedPanel(entry, body, t) {
   const title = t(entry.title);
   const id = uniqueId('embed');
-  const button = h('button', { type: 'button', class: 'embed-toggle', 'aria-expanded': 'false', 'aria-controls': id, 'aria-label': t('Embed: {title}', { title }), text: t('Embed') });
+  const button = h('button', {
+    type: 'button',
+    class: 'embed-toggle',
+    'aria-expanded': 'false',
+    'aria-controls': id,
+    'aria-label': t('Embed: {title}', { title }),
+    text: t('Embed'),
+  });
   const panel = h('div', { class: 'embed-panel', id, hidden: true });
   const status = h('p', { class: 'embed-status', role: 'status' });
   const blocks = snippetBlocks(t, title, status);
@@ -222,7 +232,9 @@ function embedPanel(entry, body, t) {
     h(
       'p',
       { class: 'note' },
-      t('The iframe tells the page its height; embed-resize.js, included once, applies it. The attributes of <rotlab-widget> are the same keys as the link: see'),
+      t(
+        'The iframe tells the page its height; embed-resize.js, included once, applies it. The attributes of <rotlab-widget> are the same keys as the link: see',
+      ),
       ' ',
       h('a', { href: 'embedding.html', text: t('every widget with its embed code') }),
     ),
@@ -234,7 +246,16 @@ function embedPanel(entry, body, t) {
     const { handle } = page.sections.get(entry.name) || {};
     const base = new URL('./', location.href).href;
     const height = Math.ceil((body.getBoundingClientRect().height + 40) / 10) * 10;
-    const s = snippets({ base, name: entry.name, title, pairs: handle ? embedPairs(handle) : [], lang: page.lang, order: page.order, height, t });
+    const s = snippets({
+      base,
+      name: entry.name,
+      title,
+      pairs: handle ? embedPairs(handle) : [],
+      lang: page.lang,
+      order: page.order,
+      height,
+      t,
+    });
     blocks.code.iframe.textContent = s.iframe;
     blocks.code.component.textContent = s.component;
   };
@@ -388,7 +409,8 @@ async function render(states, also = new Set()) {
   const now = [page.converterMounted];
   for (const rec of page.sections.values()) {
     const state = states.get(rec.entry.name);
-    if (rec !== converter && ((state && [...state].length) || also.has(rec.entry.name) || nearViewport(rec.el))) now.push(mountSection(rec, state));
+    if (rec !== converter && ((state && [...state].length) || also.has(rec.entry.name) || nearViewport(rec.el)))
+      now.push(mountSection(rec, state));
   }
   watchSections();
   return (await Promise.all(now)).flat();
@@ -425,7 +447,11 @@ async function changeSettings({ lang = page.lang, order = page.order }) {
 async function load(hash) {
   const { host, per, unknown, anchor, badSection } = splitLink(hash);
   const browserLang = /^zh\b/i.test(navigator.language || '') ? 'zh' : 'en';
-  const first = readHostSettings((k) => host.get(k), (s) => s, { lang: browserLang });
+  const first = readHostSettings(
+    (k) => host.get(k),
+    (s) => s,
+    { lang: browserLang },
+  );
   const t = translator(first.lang);
   const settings = readHostSettings((k) => host.get(k), t, { lang: browserLang });
   page.lang = settings.lang;

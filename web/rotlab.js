@@ -49,7 +49,8 @@ function defineElement() {
     connectedCallback() {
       if (!this._observer)
         this._observer = new MutationObserver((records) => {
-          if (records.some((r) => !PAGE_ATTRIBUTE.test(r.attributeName) && !RotLabWidget.observedAttributes.includes(r.attributeName))) this._update('state');
+          if (records.some((r) => !PAGE_ATTRIBUTE.test(r.attributeName) && !RotLabWidget.observedAttributes.includes(r.attributeName)))
+            this._update('state');
         });
       this._observer.observe(this, { attributes: true });
       this._update('connect');

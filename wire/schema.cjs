@@ -115,7 +115,10 @@ module.exports = {
       },
     },
     so3Log: {
-      doc: 'log of a rotation matrix (m must be one): rotvec of length in [0, π] and hat = [rotvec]×.', cpp: 'So3Log', fields: { rotvec: 'vec3', hat: 'mat3', warnings: 'warnings' } },
+      doc: 'log of a rotation matrix (m must be one): rotvec of length in [0, π] and hat = [rotvec]×.',
+      cpp: 'So3Log',
+      fields: { rotvec: 'vec3', hat: 'mat3', warnings: 'warnings' },
+    },
     angularVelocity: {
       doc: 'The constant angular velocity turning q0 into q1 in time dt (finite, > 0), along the shorter arc.',
       cpp: 'AngularVelocity',
@@ -146,34 +149,123 @@ module.exports = {
   // Contract v1.2, in the order of ../shared/api.md.
   functions: {
     matrixFromQuat: { args: [['q', 'quat']], result: 'mat3' },
-    quatFromMatrix: { doc: 'm must be a rotation (‖mᵀm − I‖_F ≤ 1e-6, det > 0); the result has w ≥ 0.', args: [['m', 'mat3']], result: 'quat' },
-    matrixFromEuler: { args: [['seq', 'seq'], ['angles', 'vec3']], result: 'mat3' },
-    eulerFromMatrix: { doc: 'First and third angle in (−π, π]; second in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler); gimbalLock within 1e-7 rad of lock (contract v1.2: the angles still reproduce the rotation, the third is 0 only at lock to working precision).', args: [['m', 'mat3'], ['seq', 'seq']], result: 'euler' },
-    quatFromEuler: { args: [['seq', 'seq'], ['angles', 'vec3']], result: 'quat' },
-    eulerFromQuat: { doc: 'As eulerFromMatrix.', args: [['q', 'quat'], ['seq', 'seq']], result: 'euler' },
-    matrixFromAxisAngle: { args: [['axis', 'vec3'], ['angle', 'num']], result: 'mat3' },
+    quatFromMatrix: {
+      doc: 'm must be a rotation (‖mᵀm − I‖_F ≤ 1e-6, det > 0); the result has w ≥ 0.',
+      args: [['m', 'mat3']],
+      result: 'quat',
+    },
+    matrixFromEuler: {
+      args: [
+        ['seq', 'seq'],
+        ['angles', 'vec3'],
+      ],
+      result: 'mat3',
+    },
+    eulerFromMatrix: {
+      doc: 'First and third angle in (−π, π]; second in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler); gimbalLock within 1e-7 rad of lock (contract v1.2: the angles still reproduce the rotation, the third is 0 only at lock to working precision).',
+      args: [
+        ['m', 'mat3'],
+        ['seq', 'seq'],
+      ],
+      result: 'euler',
+    },
+    quatFromEuler: {
+      args: [
+        ['seq', 'seq'],
+        ['angles', 'vec3'],
+      ],
+      result: 'quat',
+    },
+    eulerFromQuat: {
+      doc: 'As eulerFromMatrix.',
+      args: [
+        ['q', 'quat'],
+        ['seq', 'seq'],
+      ],
+      result: 'euler',
+    },
+    matrixFromAxisAngle: {
+      args: [
+        ['axis', 'vec3'],
+        ['angle', 'num'],
+      ],
+      result: 'mat3',
+    },
     axisAngleFromMatrix: { args: [['m', 'mat3']], result: 'axisAngle' },
-    quatFromAxisAngle: { args: [['axis', 'vec3'], ['angle', 'num']], result: 'quat' },
+    quatFromAxisAngle: {
+      args: [
+        ['axis', 'vec3'],
+        ['angle', 'num'],
+      ],
+      result: 'quat',
+    },
     axisAngleFromQuat: { args: [['q', 'quat']], result: 'axisAngle' },
     quatFromRotvec: { args: [['v', 'vec3']], result: 'quat' },
     rotvecFromQuat: { doc: 'Length in [0, π].', args: [['q', 'quat']], result: 'vec3' },
     matrixFromRotvec: { args: [['v', 'vec3']], result: 'mat3' },
     rotvecFromMatrix: { args: [['m', 'mat3']], result: 'vec3' },
 
-    rotateVector: { args: [['q', 'quat'], ['v', 'vec3']], result: 'vec3' },
-    quatMultiply: { doc: 'a b: b applied first, then a. Raw quaternions.', args: [['a', 'quat'], ['b', 'quat']], result: 'quat' },
+    rotateVector: {
+      args: [
+        ['q', 'quat'],
+        ['v', 'vec3'],
+      ],
+      result: 'vec3',
+    },
+    quatMultiply: {
+      doc: 'a b: b applied first, then a. Raw quaternions.',
+      args: [
+        ['a', 'quat'],
+        ['b', 'quat'],
+      ],
+      result: 'quat',
+    },
     quatConjugate: { args: [['q', 'quat']], result: 'quat' },
     quatInverse: { doc: 'q* / |q|² for any non-zero q.', args: [['q', 'quat']], result: 'quat' },
     quatNormalize: { args: [['q', 'quat']], result: 'quat' },
-    rotationBetween: { doc: 'The minimal rotation taking direction a to direction b; a half turn for opposite directions.', args: [['a', 'vec3'], ['b', 'vec3']], result: 'quat' },
-    rodrigues: { args: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3']], result: 'vec3' },
+    rotationBetween: {
+      doc: 'The minimal rotation taking direction a to direction b; a half turn for opposite directions.',
+      args: [
+        ['a', 'vec3'],
+        ['b', 'vec3'],
+      ],
+      result: 'quat',
+    },
+    rodrigues: {
+      args: [
+        ['axis', 'vec3'],
+        ['angle', 'num'],
+        ['v', 'vec3'],
+      ],
+      result: 'vec3',
+    },
 
     checkMatrix: { doc: 'Any finite 3×3.', args: [['m', 'mat3']], result: 'check' },
-    nearestRotation: { doc: 'The rotation closest to m in the Frobenius norm (det +1, also when det m ≤ 0).', args: [['m', 'mat3']], result: 'mat3' },
+    nearestRotation: {
+      doc: 'The rotation closest to m in the Frobenius norm (det +1, also when det m ≤ 0).',
+      args: [['m', 'mat3']],
+      result: 'mat3',
+    },
 
-    slerp: { doc: 'Shorter arc, constant angular speed.', args: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num']], result: 'quat' },
-    nlerp: { args: [['q0', 'quat'], ['q1', 'quat'], ['t', 'num']], result: 'quat' },
-    interpolate: { doc: "options.arc 'longer' sends the quaternion methods and the rotation-vector offset the long way round.",
+    slerp: {
+      doc: 'Shorter arc, constant angular speed.',
+      args: [
+        ['q0', 'quat'],
+        ['q1', 'quat'],
+        ['t', 'num'],
+      ],
+      result: 'quat',
+    },
+    nlerp: {
+      args: [
+        ['q0', 'quat'],
+        ['q1', 'quat'],
+        ['t', 'num'],
+      ],
+      result: 'quat',
+    },
+    interpolate: {
+      doc: "options.arc 'longer' sends the quaternion methods and the rotation-vector offset the long way round.",
       args: [
         ['method', 'method'],
         ['q0', 'quat'],
@@ -185,18 +277,50 @@ module.exports = {
       result: 'interpolated',
     },
 
-    parseNumber: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'num' },
-    parseVector: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'vec3' },
-    parseMatrix: { args: [['text', 'text'], ['options', { unit: ['unit', 'rad'] }]], result: 'mat3' },
-    parseAngle: { doc: 'unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians.', args: [['text', 'text'], ['unit', 'unit']], result: 'num' },
+    parseNumber: {
+      args: [
+        ['text', 'text'],
+        ['options', { unit: ['unit', 'rad'] }],
+      ],
+      result: 'num',
+    },
+    parseVector: {
+      args: [
+        ['text', 'text'],
+        ['options', { unit: ['unit', 'rad'] }],
+      ],
+      result: 'vec3',
+    },
+    parseMatrix: {
+      args: [
+        ['text', 'text'],
+        ['options', { unit: ['unit', 'rad'] }],
+      ],
+      result: 'mat3',
+    },
+    parseAngle: {
+      doc: 'unit is the unit of a plain number; a deg / ° / rad suffix overrides it. Returns radians.',
+      args: [
+        ['text', 'text'],
+        ['unit', 'unit'],
+      ],
+      result: 'num',
+    },
 
     parseRotation: {
       doc: "The link notation (ZYX:72,45,60, quat:w,x,y,z, rotvec:, axis:x,y,z:angle, matrix:) or pasted scipy, three.js, GLM, Eigen, numpy or MATLAB code, as the input of analyze (angles in radians); unit is the unit of the link notation's angles, order its quaternion's; code follows its own language's.",
-      args: [['text', 'text'], ['options', { unit: ['unit', 'deg'], order: ['order', 'wxyz'] }]],
+      args: [
+        ['text', 'text'],
+        ['options', { unit: ['unit', 'deg'], order: ['order', 'wxyz'] }],
+      ],
       result: 'rotationInput',
     },
-    analyze: { doc: 'options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2).',
-      args: [['input', 'input'], ['options', { seq: ['seq', 'XYZ'], digits: ['num'] }]],
+    analyze: {
+      doc: 'options.digits: the significant digits typed (the fewest among the entries), for ROUNDED_ROTATION and NOT_UNIT (v1.2).',
+      args: [
+        ['input', 'input'],
+        ['options', { seq: ['seq', 'XYZ'], digits: ['num'] }],
+      ],
       result: 'analysis',
     },
   },
@@ -213,28 +337,85 @@ module.exports = {
       ],
       result: 'list:curveSample',
     },
-    rodriguesSteps: { args: [['axis', 'vec3'], ['angle', 'num'], ['v', 'vec3']], result: 'steps' },
-    objectToWorld: { args: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3']], result: 'vec3' },
-    worldToObject: { args: [['r', 'quat'], ['t', 'vec3'], ['p', 'vec3']], result: 'vec3' },
-    vectorInfo: { args: [['a', 'vec3'], ['b', 'vec3']], result: 'vectorInfo' },
+    rodriguesSteps: {
+      args: [
+        ['axis', 'vec3'],
+        ['angle', 'num'],
+        ['v', 'vec3'],
+      ],
+      result: 'steps',
+    },
+    objectToWorld: {
+      args: [
+        ['r', 'quat'],
+        ['t', 'vec3'],
+        ['p', 'vec3'],
+      ],
+      result: 'vec3',
+    },
+    worldToObject: {
+      args: [
+        ['r', 'quat'],
+        ['t', 'vec3'],
+        ['p', 'vec3'],
+      ],
+      result: 'vec3',
+    },
+    vectorInfo: {
+      args: [
+        ['a', 'vec3'],
+        ['b', 'vec3'],
+      ],
+      result: 'vectorInfo',
+    },
     skewAxis: { args: [['m', 'mat3']], result: 'skewAxis' },
     quatExp: {
-      doc: 'exp of the pure quaternion (0, v): (cos|v|, sin|v| v/|v|); exactly {w: 1, x: 0, y: 0, z: 0} at v = 0.', args: [['v', 'vec3']], result: 'quat' },
+      doc: 'exp of the pure quaternion (0, v): (cos|v|, sin|v| v/|v|); exactly {w: 1, x: 0, y: 0, z: 0} at v = 0.',
+      args: [['v', 'vec3']],
+      result: 'quat',
+    },
     quatLog: {
-      doc: 'The vector part of log(q/|q|), of q as given (not of its w ≥ 0 representative): length in [0, π], half the rotation angle.', args: [['q', 'quat']], result: 'vec3' },
+      doc: 'The vector part of log(q/|q|), of q as given (not of its w ≥ 0 representative): length in [0, π], half the rotation angle.',
+      args: [['q', 'quat']],
+      result: 'vec3',
+    },
     so3Exp: {
-      doc: 'exp: so(3) → SO(3), Rodrigues; the same as matrixFromRotvec.', args: [['r', 'vec3']], result: 'mat3' },
+      doc: 'exp: so(3) → SO(3), Rodrigues; the same as matrixFromRotvec.',
+      args: [['r', 'vec3']],
+      result: 'mat3',
+    },
     so3Log: { args: [['m', 'mat3']], result: 'so3Log' },
-    angularVelocity: { args: [['q0', 'quat'], ['q1', 'quat'], ['dt', 'num']], result: 'angularVelocity' },
-    swingTwist: { args: [['q', 'quat'], ['axis', 'vec3']], result: 'swingTwist' },
+    angularVelocity: {
+      args: [
+        ['q0', 'quat'],
+        ['q1', 'quat'],
+        ['dt', 'num'],
+      ],
+      result: 'angularVelocity',
+    },
+    swingTwist: {
+      args: [
+        ['q', 'quat'],
+        ['axis', 'vec3'],
+      ],
+      result: 'swingTwist',
+    },
     rotvecLerp: {
       doc: "The lecture's two ways of interpolating rotation vectors at t, and apart, the angle between their rotations (in [0, π]).",
-      args: [['r0', 'vec3'], ['r1', 'vec3'], ['t', 'num']],
+      args: [
+        ['r0', 'vec3'],
+        ['r1', 'vec3'],
+        ['t', 'num'],
+      ],
       result: 'rotvecLerp',
     },
     rotvecPaths: {
       doc: 'Both ways of rotvecLerp over the whole path, at samples evenly spaced t in [0, 1] (default 129, an integer from 2 to 100000): for each the angle turned in total, the least and greatest angular speed (angle per unit t), and the path of probe, a unit vector perpendicular to the axis of R1 R0ᵀ.',
-      args: [['r0', 'vec3'], ['r1', 'vec3'], ['options', { samples: ['num', 129] }]],
+      args: [
+        ['r0', 'vec3'],
+        ['r1', 'vec3'],
+        ['options', { samples: ['num', 129] }],
+      ],
       result: 'rotvecPaths',
     },
     eulerSequences: {

@@ -11,12 +11,19 @@ const fs = require('fs');
 const path = require('path');
 const { makeApi } = require('../../js/api.cjs');
 
-const load = async (dir) => makeApi(await require(path.join(dir, 'rotlab_core.js'))({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }));
+const load = async (dir) =>
+  makeApi(await require(path.join(dir, 'rotlab_core.js'))({ wasmBinary: fs.readFileSync(path.join(dir, 'rotlab_core.wasm')) }));
 
 // The batch results of rl on the inputs, all in one array.
 function allBatch(rl, seqs, E, Q0, Q1, T, V, M) {
   const parts = seqs.map((seq) => rl.batch.quatFromEuler(seq, E));
-  parts.push(rl.batch.matrixFromQuat(Q0), rl.batch.quatFromMatrix(M), rl.batch.slerp(Q0, Q1, T), rl.batch.slerp(Q0, Q1, 0.3), rl.batch.rotateVectors(Q0, V));
+  parts.push(
+    rl.batch.matrixFromQuat(Q0),
+    rl.batch.quatFromMatrix(M),
+    rl.batch.slerp(Q0, Q1, T),
+    rl.batch.slerp(Q0, Q1, 0.3),
+    rl.batch.rotateVectors(Q0, V),
+  );
   return parts.flatMap((p) => Array.from(p));
 }
 
@@ -24,10 +31,22 @@ async function main() {
   const dir = path.resolve(process.argv[2]);
   const rl = await load(dir);
   let s = 7;
-  const rnd = () => ((s = (s * 16807) % 2147483647) / 2147483647);
+  const rnd = () => (s = (s * 16807) % 2147483647) / 2147483647;
   const n = 20001;
   const pick = (xs) => xs[Math.floor(rnd() * xs.length)];
-  const angle = () => pick([() => (2 * rnd() - 1) * Math.PI, () => Math.PI, () => -Math.PI, () => Math.PI / 2 + (rnd() - 0.5) * 1e-3, () => (rnd() - 0.5) * 1e-9, () => 0, () => -0, () => (rnd() - 0.5) * 1e4, () => 1e300, () => Math.PI * 1.5])();
+  const angle = () =>
+    pick([
+      () => (2 * rnd() - 1) * Math.PI,
+      () => Math.PI,
+      () => -Math.PI,
+      () => Math.PI / 2 + (rnd() - 0.5) * 1e-3,
+      () => (rnd() - 0.5) * 1e-9,
+      () => 0,
+      () => -0,
+      () => (rnd() - 0.5) * 1e4,
+      () => 1e300,
+      () => Math.PI * 1.5,
+    ])();
   const quat = () => {
     const q = [rnd() - 0.5, rnd() - 0.5, rnd() - 0.5, rnd() - 0.5];
     const h = Math.hypot(...q);
@@ -35,7 +54,10 @@ async function main() {
     return q.map((x) => (x / h) * k);
   };
   const E = new Float64Array(3 * n).map(angle);
-  const Q0 = new Float64Array(4 * n), Q1 = new Float64Array(4 * n), T = new Float64Array(n), V = new Float64Array(3 * n);
+  const Q0 = new Float64Array(4 * n),
+    Q1 = new Float64Array(4 * n),
+    T = new Float64Array(n),
+    V = new Float64Array(3 * n);
   for (let i = 0; i < n; i++) {
     const a = quat();
     Q0.set(a, 4 * i);
@@ -46,7 +68,8 @@ async function main() {
     V.set([rnd() - 0.5, rnd() - 0.5, (rnd() - 0.5) * 1e10], 3 * i);
   }
   const seqs = ['XYZ', 'zyx', 'ZXZ', 'yxy', 'YZX'];
-  let bad = 0, total = 0;
+  let bad = 0,
+    total = 0;
   const same = (op, i, a, b) => {
     total++;
     for (let k = 0; k < a.length; k++)
@@ -59,7 +82,8 @@ async function main() {
   const fq = (o) => [o.w, o.x, o.y, o.z];
   for (const seq of seqs) {
     const out = rl.batch.quatFromEuler(seq, E);
-    for (let i = 0; i < n; i++) same(`quatFromEuler ${seq}`, i, out.subarray(4 * i, 4 * i + 4), fq(rl.quatFromEuler(seq, Array.from(E.subarray(3 * i, 3 * i + 3)))));
+    for (let i = 0; i < n; i++)
+      same(`quatFromEuler ${seq}`, i, out.subarray(4 * i, 4 * i + 4), fq(rl.quatFromEuler(seq, Array.from(E.subarray(3 * i, 3 * i + 3)))));
   }
   const M = rl.batch.matrixFromQuat(Q0);
   for (let i = 0; i < n; i++) same('matrixFromQuat', i, M.subarray(9 * i, 9 * i + 9), rl.matrixFromQuat(q(Q0, i)).flat());
@@ -75,7 +99,8 @@ async function main() {
   const S1 = rl.batch.slerp(Q0, Q1, 0.3);
   for (let i = 0; i < n; i++) same('slerp t=0.3', i, S1.subarray(4 * i, 4 * i + 4), fq(rl.slerp(q(Q0, i), q(Q1, i), 0.3)));
   const R = rl.batch.rotateVectors(Q0, V);
-  for (let i = 0; i < n; i++) same('rotateVectors', i, R.subarray(3 * i, 3 * i + 3), rl.rotateVector(q(Q0, i), Array.from(V.subarray(3 * i, 3 * i + 3))));
+  for (let i = 0; i < n; i++)
+    same('rotateVectors', i, R.subarray(3 * i, 3 * i + 3), rl.rotateVector(q(Q0, i), Array.from(V.subarray(3 * i, 3 * i + 3))));
   // Errors name the first bad item, also inside a SIMD pair.
   const errs = [];
   const expectThrow = (f, re) => {
@@ -107,12 +132,17 @@ async function main() {
   expectThrow(() => rl.batch.rotateVectors(Q0.slice(0, 40), V2), /vectors item 6 /);
   if (process.argv[3]) {
     const base = path.resolve(process.argv[3]);
-    const a = allBatch(rl, seqs, E, Q0, Q1, T, V, M), b = allBatch(await load(base), seqs, E, Q0, Q1, T, V, M);
+    const a = allBatch(rl, seqs, E, Q0, Q1, T, V, M),
+      b = allBatch(await load(base), seqs, E, Q0, Q1, T, V, M);
     const diff = a.reduce((k, x, i) => k + (Object.is(x, b[i]) ? 0 : 1), 0);
-    console.log(`${path.relative(process.cwd(), dir)} vs ${path.relative(process.cwd(), base)}: ${a.length - diff} of ${a.length} numbers bit-identical`);
+    console.log(
+      `${path.relative(process.cwd(), dir)} vs ${path.relative(process.cwd(), base)}: ${a.length - diff} of ${a.length} numbers bit-identical`,
+    );
     if (diff) errs.push(`${diff} numbers differ from ${base}`);
   }
-  console.log(`${path.relative(process.cwd(), dir)}: ${total - bad} of ${total} batch items bit-identical to the single-item functions; error checks: ${errs.length ? errs.join('; ') : 'all right'}`);
+  console.log(
+    `${path.relative(process.cwd(), dir)}: ${total - bad} of ${total} batch items bit-identical to the single-item functions; error checks: ${errs.length ? errs.join('; ') : 'all right'}`,
+  );
   process.exitCode = bad || errs.length ? 1 : 0;
 }
 main();

@@ -9,7 +9,9 @@ const B = require('../run.cjs');
 
 async function main() {
   const argv = process.argv.slice(2);
-  let n = 1e6, reps = 9, stat = 'median';
+  let n = 1e6,
+    reps = 9,
+    stat = 'median';
   const dirs = [];
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--n') n = Number(argv[++i]);
@@ -19,7 +21,8 @@ async function main() {
     else dirs.push(path.resolve(argv[i]));
   }
   const mods = [];
-  for (const d of dirs) mods.push({ name: path.basename(d) === 'wasm' ? path.basename(path.dirname(d)) : path.basename(d), rl: await B.loadModule(d) });
+  for (const d of dirs)
+    mods.push({ name: path.basename(d) === 'wasm' ? path.basename(path.dirname(d)) : path.basename(d), rl: await B.loadModule(d) });
   const data = B.makeData(n, mods[0].rl);
   const tasks = [];
   for (const [k, m] of mods.entries()) {
@@ -30,7 +33,7 @@ async function main() {
     tasks.push({ name: `${m.name} copies`, impl: cp });
     if (k === 0) for (const key of ['three', 'glmatrix', 'floor']) tasks.push({ name: key, impl: impls.find((i) => i.key === key) });
   }
-  for (const t of tasks) for (const [op] of B.OPS) t.impl.ops[op](), t.impl.ops[op]();
+  for (const t of tasks) for (const [op] of B.OPS) (t.impl.ops[op](), t.impl.ops[op]());
   const samples = tasks.map(() => Object.fromEntries(B.OPS.map(([op]) => [op, []])));
   let seed = 1;
   for (let r = 0; r < reps; r++) {
@@ -47,7 +50,11 @@ async function main() {
   const w = Math.max(...tasks.map((t) => t.name.length));
   console.log(`ns per item, CPU time, ${stat} of ${reps}, n = ${n}; (ratio to ${tasks[0].name})`);
   console.log(''.padEnd(w) + B.OPS.map(([op]) => op.padStart(22)).join(''));
-  tasks.forEach((t, i) => console.log(t.name.padEnd(w) + B.OPS.map(([op]) => `${med[i][op].toFixed(1)} (${(med[i][op] / med[0][op]).toFixed(2)})`.padStart(22)).join('')));
+  tasks.forEach((t, i) =>
+    console.log(
+      t.name.padEnd(w) + B.OPS.map(([op]) => `${med[i][op].toFixed(1)} (${(med[i][op] / med[0][op]).toFixed(2)})`.padStart(22)).join(''),
+    ),
+  );
 }
 main().catch((e) => {
   console.error(e.stack || String(e));

@@ -31,7 +31,12 @@ function args() {
 // Its own loop per (case, build), so each call site stays monomorphic.
 function makeLoop(f, keep) {
   // eslint-disable-next-line no-new-func
-  return new Function('f', 'keep', 'MASK', 'return function run(count) { for (let i = 0; i < count; i++) { const j = i & MASK; keep[j] = f(j); } };')(f, keep, MASK);
+  return new Function(
+    'f',
+    'keep',
+    'MASK',
+    'return function run(count) { for (let i = 0; i < count; i++) { const j = i & MASK; keep[j] = f(j); } };',
+  )(f, keep, MASK);
 }
 
 function cpuNs(run, count) {
@@ -86,13 +91,28 @@ async function main() {
     const [ta, tb] = [0, 1].map((b) => tasks.find((t) => t.key === key && t.b === b));
     const ratios = ta.samples.map((x, r) => tb.samples[r] / x);
     const best = Math.min(...tb.samples) / Math.min(...ta.samples);
-    return { key, label: ta.label, a: median(ta.samples), b: median(tb.samples), ratio: median(ratios), min: Math.min(...ratios), max: Math.max(...ratios), best };
+    return {
+      key,
+      label: ta.label,
+      a: median(ta.samples),
+      b: median(tb.samples),
+      ratio: median(ratios),
+      min: Math.min(...ratios),
+      max: Math.max(...ratios),
+      best,
+    };
   });
-  console.log(`A = ${a.roots[0]}\nB = ${a.roots[1]}\nns per call (CPU, median of ${a.reps}); B / A: median (range), and of the fastest repetitions (steadier on a busy machine)`);
-  for (const r of rows) console.log(`${r.label.padEnd(34)} ${r.a.toFixed(1).padStart(8)} ${r.b.toFixed(1).padStart(8)}   ${r.ratio.toFixed(3)} (${r.min.toFixed(2)}–${r.max.toFixed(2)})   fastest ${r.best.toFixed(3)}`);
+  console.log(
+    `A = ${a.roots[0]}\nB = ${a.roots[1]}\nns per call (CPU, median of ${a.reps}); B / A: median (range), and of the fastest repetitions (steadier on a busy machine)`,
+  );
+  for (const r of rows)
+    console.log(
+      `${r.label.padEnd(34)} ${r.a.toFixed(1).padStart(8)} ${r.b.toFixed(1).padStart(8)}   ${r.ratio.toFixed(3)} (${r.min.toFixed(2)}–${r.max.toFixed(2)})   fastest ${r.best.toFixed(3)}`,
+    );
   const geo = (k) => Math.exp(rows.reduce((s, r) => s + Math.log(r[k]), 0) / rows.length);
   console.log(`geometric mean of B / A: ${geo('ratio').toFixed(3)} (medians), ${geo('best').toFixed(3)} (fastest)`);
-  if (a.json) fs.writeFileSync(a.json, JSON.stringify({ roots: a.roots, reps: a.reps, rows, geo: geo('ratio'), geoFastest: geo('best') }, null, 1));
+  if (a.json)
+    fs.writeFileSync(a.json, JSON.stringify({ roots: a.roots, reps: a.reps, rows, geo: geo('ratio'), geoFastest: geo('best') }, null, 1));
 }
 
 main().catch((e) => {

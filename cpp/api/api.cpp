@@ -261,8 +261,8 @@ Result<Analysis> analyze(RotationInput in, std::string_view inputSeq, std::strin
 }
 
 Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
-                                                   double samples, std::string_view seq, bool longerArc,
-                                                   const Vec3& point) {
+                                                    double samples, std::string_view seq, bool longerArc,
+                                                    const Vec3& point) {
   Check c("interpolationCurve");
   const auto m = c.method(method, "method");
   c.rotation(q0, "q0").rotation(q1, "q1").finite(point, "options.point");
@@ -357,6 +357,8 @@ Result<RotvecPaths> rotvecPaths(const Vec3& r0, const Vec3& r1, double samples) 
   return c.result(rl::rotvecPaths(r0, r1, static_cast<int>(samples)));
 }
 
-Result<std::vector<SequenceInfo>> eulerSequences() { return Result<std::vector<SequenceInfo>>::of(rl::eulerSequences()); }
+Result<std::vector<SequenceInfo>> eulerSequences() {
+  return Result<std::vector<SequenceInfo>>::of(rl::eulerSequences());
+}
 
 }  // namespace rotlab::api

@@ -77,8 +77,8 @@ Result<Analysis> analyze(RotationInput input, std::string_view inputSeq, std::st
 // Beyond contract v1: what the playground's widgets need, so that the page
 // does no rotation math (exposed in JavaScript as rl.playground).
 Result<std::vector<CurveSample>> interpolationCurve(std::string_view method, const Quat& q0, const Quat& q1,
-                                                   double samples, std::string_view seq, bool longerArc,
-                                                   const Vec3& point);
+                                                    double samples, std::string_view seq, bool longerArc,
+                                                    const Vec3& point);
 Result<RodriguesSteps> rodriguesSteps(const Vec3& axis, double angle, const Vec3& v);
 Result<Vec3> objectToWorld(const Quat& r, const Vec3& t, const Vec3& p);
 Result<Vec3> worldToObject(const Quat& r, const Vec3& t, const Vec3& p);

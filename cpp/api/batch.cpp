@@ -11,11 +11,11 @@
 #include "batch.hpp"
 
 #include "check.hpp"
-#include "rotlab/messages.gen.hpp"
-#include "rotlab/kernels.hpp"
 #include "rotlab/euler.hpp"
 #include "rotlab/interpolation.hpp"
+#include "rotlab/kernels.hpp"
 #include "rotlab/matrix.hpp"
+#include "rotlab/messages.gen.hpp"
 #include "rotlab/quaternion.hpp"
 
 namespace rotlab::api::batch {
@@ -104,10 +104,10 @@ using Q2 = kernel::Q4<F64x2>;
 using V2 = kernel::V3<F64x2>;
 
 #ifdef __wasm_simd128__
-inline F64x2 lo(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 0, 2)); }   // (a0, b0)
-inline F64x2 hi(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 1, 3)); }   // (a1, b1)
-inline F64x2 ab(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 0, 3)); }   // (a0, b1)
-inline F64x2 ba(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 1, 2)); }   // (a1, b0)
+inline F64x2 lo(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 0, 2)); }  // (a0, b0)
+inline F64x2 hi(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 1, 3)); }  // (a1, b1)
+inline F64x2 ab(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 0, 3)); }  // (a0, b1)
+inline F64x2 ba(F64x2 a, F64x2 b) { return F64x2(wasm_i64x2_shuffle(a.v, b.v, 1, 2)); }  // (a1, b0)
 inline F64x2 load(const double* p) { return F64x2(wasm_v128_load(p)); }
 inline void store(double* p, F64x2 a) { wasm_v128_store(p, a.v); }
 #else
@@ -154,8 +154,7 @@ inline void storeV2(V2 v, double* p) {
 inline void loadM2(const double* p, F64x2 m[9]) {
   F64x2 raw[9];
   for (int k = 0; k < 9; ++k) raw[k] = load(p + 2 * k);
-  for (int k = 0; k < 9; ++k)
-    m[k] = k % 2 == 0 ? ab(raw[k / 2], raw[(k + 9) / 2]) : ba(raw[k / 2], raw[(k + 9) / 2]);
+  for (int k = 0; k < 9; ++k) m[k] = k % 2 == 0 ? ab(raw[k / 2], raw[(k + 9) / 2]) : ba(raw[k / 2], raw[(k + 9) / 2]);
 }
 // Of a rotation matrix 1 + d: its diagonal 1 + d_ii is never -0 (a sum is
 // -0 only when both terms are), so only the off-diagonal entries get the + 0.
@@ -220,12 +219,14 @@ bool quatFromMatrixPair(const double* matrices, double* quats) {
 bool slerpPair(const double* q0s, const double* q1s, const double* ts, double t1, double* quats) {
   const Q2 q0 = loadQ2(q0s), q1 = loadQ2(q1s);
   const F64x2 t = ts ? load(ts) : F64x2(t1);
-  M64x2 ok = lanes::both(lanes::both(kernel::normalRange(kernel::sumSquares(q0)), kernel::normalRange(kernel::sumSquares(q1))), finite(t));
+  M64x2 ok = lanes::both(
+      lanes::both(kernel::normalRange(kernel::sumSquares(q0)), kernel::normalRange(kernel::sumSquares(q1))), finite(t));
   if (!lanes::all(ok)) return false;
   // chooseArc (interpolation.cpp): both unit, b onto a's hemisphere.
   const Q2 a = kernel::unit(q0), b0 = kernel::unit(q1);
   const M64x2 flip = kernel::dot(a, b0) < F64x2(0);
-  const Q2 b = {lanes::flipSign(flip, b0.w), lanes::flipSign(flip, b0.x), lanes::flipSign(flip, b0.y), lanes::flipSign(flip, b0.z)};
+  const Q2 b = {lanes::flipSign(flip, b0.w), lanes::flipSign(flip, b0.x), lanes::flipSign(flip, b0.y),
+                lanes::flipSign(flip, b0.z)};
   const F64x2 d2 = kernel::sumSquares(Q2{a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z});
   const F64x2 p2 = kernel::sumSquares(Q2{a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z});
   ok = lanes::both(kernel::normalRange(d2), kernel::normalRange(p2));

@@ -33,7 +33,8 @@ void Check::notFinite(const Quat& q, const char* name) {
 void Check::notFinite(const Mat3& m, const char* name) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (!finite1(at(m, i, j))) return fail(msg::notFinite(function_, component(name, i) + "[" + std::to_string(j) + "]"));
+      if (!finite1(at(m, i, j)))
+        return fail(msg::notFinite(function_, component(name, i) + "[" + std::to_string(j) + "]"));
 }
 
 void Check::zeroQuaternion(const char* name) { fail(msg::zeroQuaternion(function_, name)); }

@@ -134,7 +134,9 @@ class Check {
   // range; checkMatrix then reports it as infinite rather than failing.
   static bool allFinite(const MatrixCheck&) { return true; }
   static bool allFinite(const Interpolated& i) { return allFinite(i.matrix) && allFinite(i.norm); }
-  static bool allFinite(const RodriguesSteps& s) { return allFinite(s.parallel) && allFinite(s.turned) && allFinite(s.result); }
+  static bool allFinite(const RodriguesSteps& s) {
+    return allFinite(s.parallel) && allFinite(s.turned) && allFinite(s.result);
+  }
   template <typename T>
   static bool allFinite(const std::vector<T>& v) {
     for (const auto& x : v)
@@ -145,8 +147,8 @@ class Check {
     return allFinite(s.at) && allFinite(s.point) && allFinite(s.angularSpeed) && allFinite(s.determinant);
   }
   static bool allFinite(const VectorInfo& v) {
-    return allFinite(v.dot) && allFinite(v.cross) && allFinite(v.crossNorm) && allFinite(v.normA) && allFinite(v.normB) &&
-           allFinite(v.angle) && allFinite(v.projection) && allFinite(v.rejection);
+    return allFinite(v.dot) && allFinite(v.cross) && allFinite(v.crossNorm) && allFinite(v.normA) &&
+           allFinite(v.normB) && allFinite(v.angle) && allFinite(v.projection) && allFinite(v.rejection);
   }
   static bool allFinite(const SkewAxis& s) {
     return allFinite(s.skew) && allFinite(s.vector) && allFinite(s.sinAngle) && allFinite(s.cosAngle) &&

@@ -36,8 +36,8 @@ EMSCRIPTEN_KEEPALIVE int rl_batchMatrixFromQuat(std::uintptr_t q, std::uintptr_t
 EMSCRIPTEN_KEEPALIVE int rl_batchQuatFromMatrix(std::uintptr_t m, std::uintptr_t q, double n) {
   return status(batch::quatFromMatrix(in(m), out(q), n));
 }
-EMSCRIPTEN_KEEPALIVE int rl_batchSlerp(std::uintptr_t q0, std::uintptr_t q1, std::uintptr_t ts, double t, std::uintptr_t q,
-                                       double n) {
+EMSCRIPTEN_KEEPALIVE int rl_batchSlerp(std::uintptr_t q0, std::uintptr_t q1, std::uintptr_t ts, double t,
+                                       std::uintptr_t q, double n) {
   return status(batch::slerp(in(q0), in(q1), ts ? in(ts) : nullptr, t, out(q), n));
 }
 EMSCRIPTEN_KEEPALIVE int rl_batchRotateVectors(std::uintptr_t q, std::uintptr_t v, std::uintptr_t o, double n) {

@@ -29,13 +29,19 @@ TypedInput Reader::input() {
   p += 9;
   auto& v = in.value;
   switch (v.kind) {
-    case Kind::Matrix: v.matrix = rotlab::fromRowMajor(numbers); break;
-    case Kind::Quat: v.quat = Quat(numbers[0], numbers[1], numbers[2], numbers[3]); break;
+    case Kind::Matrix:
+      v.matrix = rotlab::fromRowMajor(numbers);
+      break;
+    case Kind::Quat:
+      v.quat = Quat(numbers[0], numbers[1], numbers[2], numbers[3]);
+      break;
     case Kind::AxisAngle:
       v.vec = Vec3(numbers[0], numbers[1], numbers[2]);
       v.angle = numbers[3];
       break;
-    default: v.vec = Vec3(numbers[0], numbers[1], numbers[2]); break;
+    default:
+      v.vec = Vec3(numbers[0], numbers[1], numbers[2]);
+      break;
   }
   in.seq = choice(kSequences);
   return in;
@@ -106,4 +112,3 @@ EMSCRIPTEN_KEEPALIVE std::uintptr_t rl_textArena(double n) {
 }
 
 }  // extern "C"
-

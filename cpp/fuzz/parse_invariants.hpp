@@ -36,8 +36,7 @@ inline bool mentionsNonFinite(std::string_view message) {
   std::string lower(message);
   for (char& c : lower)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return lower.find("nan") != std::string::npos ||
-         lower.find("inf") != std::string::npos;
+  return lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
 }
 
 // The length in bytes of the character at s[i] as the parser counts columns
@@ -77,8 +76,7 @@ inline Extent extentOf(std::string_view text) {
   size_t column = 0;
   for (size_t i = 0; i < text.size();) {
     if (text[i] == '\r' || text[i] == '\n') {
-      i +=
-          text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n' ? 2 : 1;
+      i += text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n' ? 2 : 1;
       ++e.lines;
       column = 0;
       continue;
@@ -100,12 +98,10 @@ inline bool within(const Extent& e, double line, double column) {
 // multiline (wire/codes/text.cjs); PARSE_UNCLOSED has the opener's line and
 // column after its expected token.
 inline const char* checkPlaces(const Message& m, std::string_view text) {
-  if (m.code == Code::PARSE_EMPTY)
-    return m.count() == 1 ? nullptr : "PARSE_EMPTY with a place";
+  if (m.code == Code::PARSE_EMPTY) return m.count() == 1 ? nullptr : "PARSE_EMPTY with a place";
   if (m.count() < 3) return "a PARSE_ error without line, column and multiline";
   const Extent e = extentOf(text);
-  if (!within(e, m.number(0), m.number(1)))
-    return "an error whose line or column is outside the text";
+  if (!within(e, m.number(0), m.number(1))) return "an error whose line or column is outside the text";
   if (m.number(2) != 0 && m.number(2) != 1) return "multiline is not a bool";
   if (m.code == Code::PARSE_UNCLOSED && !within(e, m.number(4), m.number(5)))
     return "an opener whose line or column is outside the text";
@@ -113,8 +109,7 @@ inline const char* checkPlaces(const Message& m, std::string_view text) {
 }
 
 inline bool sameMessage(const Message& a, const Message& b) {
-  if (a.code != b.code || a.count() != b.count() || a.texts() != b.texts())
-    return false;
+  if (a.code != b.code || a.count() != b.count() || a.texts() != b.texts()) return false;
   for (int i = 0; i < a.count(); ++i)
     if (a.number(i) != b.number(i)) return false;
   return true;
@@ -129,23 +124,16 @@ const char* checkResult(const Result<T>& r, std::string_view text) {
   if (texts.size() < 2) return "an error without function and argument";
   for (size_t i = 0; i < texts.size(); ++i) {
     if (!isValidUtf8(texts[i])) return "a text param that is not UTF-8";
-    if (i >= 2 && mentionsNonFinite(texts[i]))
-      return "a text param that says NaN or Infinity";
+    if (i >= 2 && mentionsNonFinite(texts[i])) return "a text param that says NaN or Infinity";
   }
   return checkPlaces(r.error, text);
 }
 
 inline bool finite(double v) { return std::isfinite(v); }
-inline bool finite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-inline bool finite(const Mat3& m) {
-  return finite(m[0]) && finite(m[1]) && finite(m[2]);
-}
+inline bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+inline bool finite(const Mat3& m) { return finite(m[0]) && finite(m[1]) && finite(m[2]); }
 
-inline bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
+inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // T's parentheses never close more than T opened, so "(T)" keeps T inside.
 inline bool staysInside(std::string_view text) {
@@ -158,15 +146,13 @@ inline bool staysInside(std::string_view text) {
 inline bool tooDeep(const Message& m) { return m.code == Code::PARSE_TOO_DEEP; }
 
 // "0,0,(T)" and "0 0 0;0 0 0;0 0 (T)" against parseNumber(T).
-inline const char* checkOneGrammar(std::string_view text, AngleUnit unit,
-                                   const Result<double>& n) {
+inline const char* checkOneGrammar(std::string_view text, AngleUnit unit, const Result<double>& n) {
   if (!staysInside(text)) return nullptr;
   const std::string t(text);
   const Result<Vec3> v = parseVector("0,0,(" + t + ")", unit);
   if (!(n.ok() && !v.ok() && tooDeep(v.error))) {
     if (v.ok() != n.ok()) return "an entry (T) and parseNumber(T) disagree";
-    if (v.ok() && !sameBits(v.value.z, n.value))
-      return "an entry (T) has another value than parseNumber(T)";
+    if (v.ok() && !sameBits(v.value.z, n.value)) return "an entry (T) has another value than parseNumber(T)";
   }
   const Result<Mat3> m = parseMatrix("0 0 0;0 0 0;0 0 (" + t + ")", unit);
   if (!(n.ok() && !m.ok() && tooDeep(m.error))) {
@@ -192,12 +178,10 @@ inline const char* violatedInvariant(std::string_view text) {
     const Result<Vec3> v = parseVector(text, unit);
     const Result<Vec3> av = parseAngleVector(text, unit);
     const Result<Mat3> m = parseMatrix(text, unit);
-    for (const char* problem : {checkAccepted(n, text), checkAccepted(a, text),
-                                checkAccepted(v, text), checkAccepted(av, text),
-                                checkAccepted(m, text)})
+    for (const char* problem : {checkAccepted(n, text), checkAccepted(a, text), checkAccepted(v, text),
+                                checkAccepted(av, text), checkAccepted(m, text)})
       if (problem) return problem;
-    if (a.ok() != n.ok() || !sameMessage(a.error, n.error))
-      return "parseAngle and parseNumber disagree on one unit";
+    if (a.ok() != n.ok() || !sameMessage(a.error, n.error)) return "parseAngle and parseNumber disagree on one unit";
     if (av.ok() != v.ok() || !sameMessage(av.error, v.error))
       return "parseAngleVector and parseVector disagree on one unit";
     if (const char* problem = checkOneGrammar(text, unit, n)) return problem;

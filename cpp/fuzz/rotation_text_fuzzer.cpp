@@ -33,15 +33,12 @@ void check(bool condition) {
   if (!condition) std::abort();
 }
 
-bool finite(const rotlab::Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool finite(const rotlab::Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 bool mentionsNonFinite(const std::string& text) {
   std::string lower;
   for (char c : text) lower += (c >= 'A' && c <= 'Z') ? c - 'A' + 'a' : c;
-  return lower.find("nan") != std::string::npos ||
-         lower.find("inf") != std::string::npos;
+  return lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
 }
 
 void checkValue(const RotationText& r) {
@@ -66,8 +63,7 @@ void checkValue(const RotationText& r) {
       break;
   }
   const rotlab::Analysis a = rotlab::analyze(r, *rotlab::parseEulerSeq("XYZ"));
-  check(std::isfinite(a.quat.w) && std::isfinite(a.quat.x) &&
-        std::isfinite(a.quat.y) && std::isfinite(a.quat.z));
+  check(std::isfinite(a.quat.w) && std::isfinite(a.quat.x) && std::isfinite(a.quat.y) && std::isfinite(a.quat.z));
 }
 
 // Is (line, column) inside text, or just after the end of a line of it?
@@ -83,8 +79,7 @@ bool inText(std::string_view text, double line, double column) {
       ++length;
     }
   }
-  return line >= 1 && line <= static_cast<double>(lines) && column >= 1 &&
-         column <= static_cast<double>(length) + 1;
+  return line >= 1 && line <= static_cast<double>(lines) && column >= 1 && column <= static_cast<double>(length) + 1;
 }
 
 void checkError(std::string_view text, const rotlab::Message& m) {
@@ -97,8 +92,7 @@ void checkError(std::string_view text, const rotlab::Message& m) {
     check(inText(text, m.number(0), m.number(1)));
     if (m.code == rotlab::Code::PARSE_UNCLOSED) {
       check(m.count() >= 6 && inText(text, m.number(4), m.number(5)));
-      check(m.number(4) < m.number(0) ||
-            (m.number(4) == m.number(0) && m.number(5) < m.number(1)));
+      check(m.number(4) < m.number(0) || (m.number(4) == m.number(0) && m.number(5) < m.number(1)));
     }
   }
   for (const std::string& t : m.texts()) {
@@ -112,8 +106,7 @@ void checkError(std::string_view text, const rotlab::Message& m) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   for (rotlab::AngleUnit unit : {rotlab::AngleUnit::Deg, rotlab::AngleUnit::Rad}) {
-    const auto order = unit == rotlab::AngleUnit::Deg ? rotlab::QuatOrder::Wxyz
-                                                      : rotlab::QuatOrder::Xyzw;
+    const auto order = unit == rotlab::AngleUnit::Deg ? rotlab::QuatOrder::Wxyz : rotlab::QuatOrder::Xyzw;
     const Result<RotationText> r = rotlab::parseRotation(text, unit, order);
     if (r.ok())
       checkValue(r.value);

@@ -12,9 +12,9 @@
 namespace rotlab {
 
 // Thresholds of the warnings (radians unless said otherwise).
-constexpr double kAxisTolerance = 1e-7;             // AXIS_UNDEFINED, AXIS_SIGN_AMBIGUOUS
-constexpr double kNearGimbalLock = 2 * kPi / 180;   // NEAR_GIMBAL_LOCK: within 2 degrees
-constexpr double kUnitTolerance = 1e-9;             // NOT_UNIT: | |q| - 1 | above this
+constexpr double kAxisTolerance = 1e-7;            // AXIS_UNDEFINED, AXIS_SIGN_AMBIGUOUS
+constexpr double kNearGimbalLock = 2 * kPi / 180;  // NEAR_GIMBAL_LOCK: within 2 degrees
+constexpr double kUnitTolerance = 1e-9;            // NOT_UNIT: | |q| - 1 | above this
 
 struct Analysis {
   Mat3 matrix;

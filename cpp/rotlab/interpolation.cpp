@@ -117,8 +117,7 @@ double angleBetween(const Quat& a, const Quat& b) { return axisAngleFromQuat(con
 
 }  // namespace
 
-Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq,
-                         bool longerArc) {
+Interpolated interpolate(Method method, const Quat& q0, const Quat& q1, double t, const EulerSeq& seq, bool longerArc) {
   return interpolateArc(method, q0, q1, t, seq, longerArc ? Arc::Longer : Arc::Shorter);
 }
 

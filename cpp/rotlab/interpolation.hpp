@@ -27,8 +27,8 @@ std::optional<Method> parseMethod(std::string_view name);
 
 struct Interpolated {
   Mat3 matrix;
-  bool isRotation;  // by checkMatrix's rule
-  double norm;      // length of the un-normalised quaternion (QuatLerp only)
+  bool isRotation;       // by checkMatrix's rule
+  double norm;           // length of the un-normalised quaternion (QuatLerp only)
   bool hasNorm = false;  // QuatLerp
 };
 

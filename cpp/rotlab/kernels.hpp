@@ -78,10 +78,12 @@ template <class F>
 Q4<F> canonical(const Q4<F>& q) {
   using lanes::both, lanes::either, lanes::flipSign;
   const F zero(0);
-  const auto flip =
-      either(q.w < zero, both(q.w == zero, either(q.x < zero, both(q.x == zero, either(q.y < zero, both(q.y == zero, q.z < zero))))));
+  const auto flip = either(
+      q.w < zero,
+      both(q.w == zero, either(q.x < zero, both(q.x == zero, either(q.y < zero, both(q.y == zero, q.z < zero))))));
   // Adding +0 turns a -0 into +0 and leaves every other value alone.
-  return {flipSign(flip, q.w) + zero, flipSign(flip, q.x) + zero, flipSign(flip, q.y) + zero, flipSign(flip, q.z) + zero};
+  return {flipSign(flip, q.w) + zero, flipSign(flip, q.x) + zero, flipSign(flip, q.y) + zero,
+          flipSign(flip, q.z) + zero};
 }
 
 // The Hamilton product p q, in GLM's order of operations.
@@ -272,19 +274,22 @@ Mask<F> sincos(F x, F& s, F& c) {
   using lanes::either, lanes::select;
   const F toInt(0x1.8p52);
   const F fn = (x * F(6.36619772367581382433e-01) + toInt) - toInt;  // nearest integer to x / (pi/2)
-  const F r1 = x - fn * F(1.57079632673412561417e+00);                // pio2_1: exact
-  const F w1 = fn * F(6.07710050630396597660e-11);                     // pio2_2: exact
+  const F r1 = x - fn * F(1.57079632673412561417e+00);               // pio2_1: exact
+  const F w1 = fn * F(6.07710050630396597660e-11);                   // pio2_2: exact
   const F r2 = r1 - w1;
   const F w2 = fn * F(2.02226624879595063154e-21) - ((r1 - r2) - w1);  // pio2_2t
   const F y0 = r2 - w2, y1 = (r2 - y0) - w2;
   // __sin(y0, y1, 1) and __cos(y0, y1)
   const F z = y0 * y0, w = z * z;
-  const F rs = F(8.33333333332248946124e-03) + z * (F(-1.98412698298579493134e-04) + z * F(2.75573137070700676789e-06)) +
+  const F rs = F(8.33333333332248946124e-03) +
+               z * (F(-1.98412698298579493134e-04) + z * F(2.75573137070700676789e-06)) +
                z * w * (F(-2.50507602534068634195e-08) + z * F(1.58969099521155010221e-10));
   const F v = z * y0;
   const F sn = y0 - ((z * (F(0.5) * y1 - v * rs) - y1) - v * F(-1.66666666666666324348e-01));
-  const F rc = z * (F(4.16666666666666019037e-02) + z * (F(-1.38888888888741095749e-03) + z * F(2.48015872894767294178e-05))) +
-               w * w * (F(-2.75573143513906633035e-07) + z * (F(2.08757232129817482790e-09) + z * F(-1.13596475577881948265e-11)));
+  const F rc =
+      z * (F(4.16666666666666019037e-02) + z * (F(-1.38888888888741095749e-03) + z * F(2.48015872894767294178e-05))) +
+      w * w *
+          (F(-2.75573143513906633035e-07) + z * (F(2.08757232129817482790e-09) + z * F(-1.13596475577881948265e-11)));
   const F hz = F(0.5) * z, wc = F(1) - hz;
   const F cs = wc + (((F(1) - wc) - hz) + (z * rc - y0 * y1));
   // The quadrant fn mod 4, as n = fn - 4 round(fn / 4) in {-2, ..., 2}:
@@ -312,10 +317,12 @@ F atanUnit(F r) {
   const F s1 = z * (F(3.33333333333329318027e-01) +
                     w * (F(1.42857142725034663711e-01) +
                          w * (F(9.09088713343650656196e-02) +
-                              w * (F(6.66107313738753120669e-02) + w * (F(4.97687799461593236017e-02) + w * F(1.62858201153657823623e-02))))));
+                              w * (F(6.66107313738753120669e-02) +
+                                   w * (F(4.97687799461593236017e-02) + w * F(1.62858201153657823623e-02))))));
   const F s2 = w * (F(-1.99999999998764832476e-01) +
                     w * (F(-1.11111104054623557880e-01) +
-                         w * (F(-7.69187620504482999495e-02) + w * (F(-5.83357013379057348645e-02) + w * F(-3.65315727442169155270e-02)))));
+                         w * (F(-7.69187620504482999495e-02) +
+                              w * (F(-5.83357013379057348645e-02) + w * F(-3.65315727442169155270e-02)))));
   const F hi = select(id1, F(7.85398163397448278999e-01), F(4.63647609000806093515e-01));
   const F lo = select(id1, F(3.06161699786838301793e-17), F(2.26987774529616870924e-17));
   return select(id0, hi - ((x * (s1 + s2) - lo) - x), x - x * (s1 + s2));

@@ -78,8 +78,7 @@ So3Log so3Log(const Mat3& m) {
   So3Log l;
   l.rotvec = rotvecFromMatrix(m);
   l.hat = hat(l.rotvec);
-  if (nearHalfTurn(norm(l.rotvec)))
-    l.warnings.push_back(msg::logHalfTurn(kAxisTolerance));
+  if (nearHalfTurn(norm(l.rotvec))) l.warnings.push_back(msg::logHalfTurn(kAxisTolerance));
   return l;
 }
 
@@ -90,8 +89,7 @@ AngularVelocity angularVelocity(const Quat& q0, const Quat& q1, double dt) {
   v.world = rotvecFromQuat(world) / dt;
   v.body = rotvecFromQuat(body) / dt;
   v.angle = axisAngleFromQuat(world).angle;
-  if (nearHalfTurn(v.angle))
-    v.warnings.push_back(msg::velocityHalfTurn(kAxisTolerance));
+  if (nearHalfTurn(v.angle)) v.warnings.push_back(msg::velocityHalfTurn(kAxisTolerance));
   return v;
 }
 
@@ -117,8 +115,7 @@ SwingTwist swingTwist(const Quat& q0, const Vec3& axis) {
   r.twist = Quat(w, p * d.x, p * d.y, p * d.z);
   r.swing = multiply(q, conjugate(r.twist));
   r.swingAngle = axisAngleFromQuat(r.swing).angle;
-  if (nearHalfTurn(r.swingAngle))
-    r.warnings.push_back(msg::twistNearUndefined(kAxisTolerance, 2e-16 / n));
+  if (nearHalfTurn(r.swingAngle)) r.warnings.push_back(msg::twistNearUndefined(kAxisTolerance, 2e-16 / n));
   return r;
 }
 

@@ -5,8 +5,8 @@
 // core holds no prose.
 //
 // Params travel in the order wire/codes lists them: numbers (angles in
-// radians, sequences as their wire number) by put(), strings by text(). Make a message with the maker of its code (messages.gen.hpp),
-// which takes the params in that order.
+// radians, sequences as their wire number) by put(), strings by text(). Make a message with the maker of its code
+// (messages.gen.hpp), which takes the params in that order.
 #pragma once
 
 #include <array>

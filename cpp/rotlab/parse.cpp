@@ -28,9 +28,7 @@ using text::decodeUtf8;
 using text::isSpace;
 using text::lineBreakAt;
 
-char lower(char c) {
-  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-}
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -97,16 +95,7 @@ struct Token {
 // comparisons. Other: an ASCII byte the grammar has no place for; Utf8: a
 // byte from 0x80 on, which starts a UTF-8 sequence (decoded off the hot
 // path: Unicode spaces, −, ×, π, ...).
-enum class Start : unsigned char {
-  Other,
-  Utf8,
-  Space,
-  LineBreak,
-  Digit,
-  Letter,
-  Dot,
-  Symbol
-};
+enum class Start : unsigned char { Other, Utf8, Space, LineBreak, Digit, Letter, Dot, Symbol };
 
 struct ByteTable {
   Start start[256];
@@ -122,15 +111,12 @@ constexpr ByteTable makeByteTable() {
   for (const char c : {' ', '\t', '\v', '\f'}) t.start[int{c}] = Start::Space;
   t.start[int{'\r'}] = t.start[int{'\n'}] = Start::LineBreak;
   for (int c = '0'; c <= '9'; ++c) t.start[c] = Start::Digit;
-  for (int c = 'a'; c <= 'z'; ++c)
-    t.start[c] = t.start[c - 'a' + 'A'] = Start::Letter;
+  for (int c = 'a'; c <= 'z'; ++c) t.start[c] = t.start[c - 'a' + 'A'] = Start::Letter;
   t.start[int{'_'}] = Start::Letter;
   t.start[int{'.'}] = Start::Dot;
   const char symbols[] = "+-*/^()[],;";
-  const Tok tokens[] = {Tok::Plus,   Tok::Minus,    Tok::Star,
-                        Tok::Slash,  Tok::Caret,    Tok::LParen,
-                        Tok::RParen, Tok::LBracket, Tok::RBracket,
-                        Tok::Comma,  Tok::Semicolon};
+  const Tok tokens[] = {Tok::Plus,   Tok::Minus,    Tok::Star,     Tok::Slash, Tok::Caret,    Tok::LParen,
+                        Tok::RParen, Tok::LBracket, Tok::RBracket, Tok::Comma, Tok::Semicolon};
   for (int i = 0; symbols[i] != '\0'; ++i) {
     t.start[int{symbols[i]}] = Start::Symbol;
     t.symbol[int{symbols[i]}] = tokens[i];
@@ -140,9 +126,7 @@ constexpr ByteTable makeByteTable() {
 
 constexpr ByteTable kBytes = makeByteTable();
 
-inline Start startOf(char c) {
-  return kBytes.start[static_cast<unsigned char>(c)];
-}
+inline Start startOf(char c) { return kBytes.start[static_cast<unsigned char>(c)]; }
 
 // The hot path works on locals (the text's bytes, its size and a position)
 // rather than on members, which every store into a Token could alias.
@@ -245,9 +229,8 @@ inline size_t skipSpace(std::string_view s, size_t i) {
 // copy and its big-number code (musl's, in wasm, computes in software quad
 // precision); anything else is left to strtod (numberLiteral).
 size_t scanNumber(std::string_view s, size_t i, Token& t) {
-  static constexpr double kPowers[] = {
-      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   const size_t n = s.size();
   const auto digitAt = [&](size_t k) { return k < n && isDigit(s[k]); };
   // The significant digits run from the first nonzero one; past 15 the
@@ -263,8 +246,7 @@ size_t scanNumber(std::string_view s, size_t i, Token& t) {
   };
   const auto significant = [&] {
     const size_t from = i;
-    for (; digitAt(i); ++i)
-      mantissa = mantissa * 10 + static_cast<uint64_t>(s[i] - '0');
+    for (; digitAt(i); ++i) mantissa = mantissa * 10 + static_cast<uint64_t>(s[i] - '0');
     digits += i - from;
     return i - from;
   };
@@ -328,9 +310,7 @@ void Lexer::next(Token& t) {
       i = scanNumber(s, i, t);
       break;
     case Start::Letter:
-      for (++i; i < s.size() && (startOf(s[i]) == Start::Letter ||
-                                 startOf(s[i]) == Start::Digit);)
-        ++i;
+      for (++i; i < s.size() && (startOf(s[i]) == Start::Letter || startOf(s[i]) == Start::Digit);) ++i;
       t.kind = Tok::Name;
       break;
     case Start::LineBreak:
@@ -350,8 +330,7 @@ void Lexer::next(Token& t) {
       i += scanSymbol(s, i, t.kind);
   }
   t.text = s.substr(t.offset, i - t.offset);
-  if (t.kind == Tok::Plus || t.kind == Tok::Minus)
-    t.spaceAfter = spaceLength(s, i) > 0 || lineBreakAt(s, i) > 0;
+  if (t.kind == Tok::Plus || t.kind == Tok::Minus) t.spaceAfter = spaceLength(s, i) > 0 || lineBreakAt(s, i) > 0;
   offset_ = i;
 }
 
@@ -400,24 +379,19 @@ bool hasSeveralLines(std::string_view text) {
 const std::string_view kPiSign = "\xCF\x80";            // π
 const std::string_view kInfinitySign = "\xE2\x88\x9E";  // ∞
 
-bool isUnitName(std::string_view name) {
-  return equalsIgnoreCase(name, "deg") || equalsIgnoreCase(name, "rad");
-}
+bool isUnitName(std::string_view name) { return equalsIgnoreCase(name, "deg") || equalsIgnoreCase(name, "rad"); }
 
 // Asked after every operand, so the common "no" is decided inline.
 [[gnu::always_inline]] inline bool isUnit(const Token& t) {
-  return t.kind == Tok::Degree ||
-         (t.kind == Tok::Name && t.text.size() == 3 && isUnitName(t.text));
+  return t.kind == Tok::Degree || (t.kind == Tok::Name && t.text.size() == 3 && isUnitName(t.text));
 }
 
-bool isDegrees(const Token& t) {
-  return t.kind == Tok::Degree || equalsIgnoreCase(t.text, "deg");
-}
+bool isDegrees(const Token& t) { return t.kind == Tok::Degree || equalsIgnoreCase(t.text, "deg"); }
 
 // Names that mean a value JavaScript would print as NaN or Infinity.
 bool isNonFiniteName(std::string_view name) {
-  return equalsIgnoreCase(name, "nan") || equalsIgnoreCase(name, "inf") ||
-         equalsIgnoreCase(name, "infinity") || name == kInfinitySign;
+  return equalsIgnoreCase(name, "nan") || equalsIgnoreCase(name, "inf") || equalsIgnoreCase(name, "infinity") ||
+         name == kInfinitySign;
 }
 
 enum class Fn { Sqrt, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Abs };
@@ -429,9 +403,8 @@ struct Function {
 };
 
 constexpr Function kFunctions[] = {
-    {"sqrt", Fn::Sqrt, 1}, {"sin", Fn::Sin, 1},     {"cos", Fn::Cos, 1},
-    {"tan", Fn::Tan, 1},   {"asin", Fn::Asin, 1},   {"acos", Fn::Acos, 1},
-    {"atan", Fn::Atan, 1}, {"atan2", Fn::Atan2, 2}, {"abs", Fn::Abs, 1},
+    {"sqrt", Fn::Sqrt, 1}, {"sin", Fn::Sin, 1},   {"cos", Fn::Cos, 1},     {"tan", Fn::Tan, 1}, {"asin", Fn::Asin, 1},
+    {"acos", Fn::Acos, 1}, {"atan", Fn::Atan, 1}, {"atan2", Fn::Atan2, 2}, {"abs", Fn::Abs, 1},
 };
 
 const Function* findFunction(std::string_view name) {
@@ -459,8 +432,7 @@ const Function* findFunction(std::string_view name) {
 // ---------------------------------------------------------------- degrees
 
 // pi/180 as a double-double (hi + lo to about 106 bits).
-constexpr dd::DD kRadiansPerDegree = {0x1.1df46a2529d39p-6,
-                                      0x1.5c1d8becdd291p-62};
+constexpr dd::DD kRadiansPerDegree = {0x1.1df46a2529d39p-6, 0x1.5c1d8becdd291p-62};
 
 struct SinCos {
   double sin, cos;
@@ -608,12 +580,8 @@ class Parser {
   // matrix row; otherwise line breaks are white space. plainIsAngle: the
   // result, or each entry, is an angle, and a plain one is in `unit`
   // (parseAngle).
-  Parser(std::string_view text, bool newlinesEndRows, AngleUnit unit,
-         bool plainIsAngle = false)
-      : lexer_(text),
-        unit_(unit),
-        newlinesEndRows_(newlinesEndRows),
-        plainIsAngle_(plainIsAngle) {
+  Parser(std::string_view text, bool newlinesEndRows, AngleUnit unit, bool plainIsAngle = false)
+      : lexer_(text), unit_(unit), newlinesEndRows_(newlinesEndRows), plainIsAngle_(plainIsAngle) {
     advance();
   }
 
@@ -652,14 +620,10 @@ class Parser {
   bool factorAfter(Value& out, bool coefficient) {
     if (!coefficient || out.isAngle()) return true;
     const Token& next = peek();
-    return next.spaceBefore ||
-           !(next.kind == Tok::LParen ||
-             (next.kind == Tok::Name && !isUnit(next))) ||
+    return next.spaceBefore || !(next.kind == Tok::LParen || (next.kind == Tok::Name && !isUnit(next))) ||
            readFactor(out);
   }
-  bool exponentAfter(Value& out) {
-    return peek().kind != Tok::Caret || readExponent(out);
-  }
+  bool exponentAfter(Value& out) { return peek().kind != Tok::Caret || readExponent(out); }
   bool unitAfter(Value& out) { return !isUnit(peek()) || readUnit(out); }
   bool readFactor(Value& out);
   bool readExponent(Value& out);
@@ -677,9 +641,7 @@ class Parser {
   bool divide(Value& quotient, const Value& rhs, size_t at);
   bool raise(Value& base, const Value& exponent, size_t op, size_t exponentAt);
   double result(const Value& x) const;
-  bool finite(double v, size_t at) {
-    return std::isfinite(v) || fail(Problem::ResultTooLarge, at);
-  }
+  bool finite(double v, size_t at) { return std::isfinite(v) || fail(Problem::ResultTooLarge, at); }
 
   bool row(Vec3& out, size_t& count, size_t& extra);
   bool rows(Mat3& out, size_t& count, size_t& extra);
@@ -687,12 +649,10 @@ class Parser {
   // Out of line and string-free, so that the recursive rules' frames stay
   // small: 200 levels then fit in a 64 KiB wasm stack.
   [[gnu::noinline]] bool fail(Problem problem, size_t offset);
-  [[gnu::noinline]] bool failFound(Problem problem, const Token& t,
-                                   Expected expected = Expected::End);
+  [[gnu::noinline]] bool failFound(Problem problem, const Token& t, Expected expected = Expected::End);
   // value: the argument a domain error names; count: how many arguments
   // an arity error found.
-  [[gnu::noinline]] bool failFunction(Problem problem, const Function& f,
-                                      size_t at, double value = 0,
+  [[gnu::noinline]] bool failFunction(Problem problem, const Function& f, size_t at, double value = 0,
                                       size_t count = 0);
   bool failEntries(size_t count, size_t rowNumber, size_t end, size_t extra);
   bool failRows(size_t count, size_t end, size_t extra);
@@ -709,8 +669,7 @@ class Parser {
 
 // Line breaks are white space except where they end matrix rows.
 void Parser::skipSoftNewlines() {
-  while (tok_.kind == Tok::Newline && !(newlinesEndRows_ && groupDepth_ == 0))
-    advance();
+  while (tok_.kind == Tok::Newline && !(newlinesEndRows_ && groupDepth_ == 0)) advance();
 }
 
 // Only white space and line breaks (called before anything is read).
@@ -735,9 +694,7 @@ void Parser::openGroup() {
 // opener: where the bracket or parenthesis that this closes was opened.
 bool Parser::close(Tok kind, size_t opener, bool group) {
   if (peek().kind != kind) {
-    failFound(
-        Problem::Unclosed, tok_,
-        kind == Tok::RParen ? Expected::CloseParen : Expected::CloseBracket);
+    failFound(Problem::Unclosed, tok_, kind == Tok::RParen ? Expected::CloseParen : Expected::CloseBracket);
     failure_.other = opener;
     return false;
   }
@@ -750,8 +707,7 @@ bool Parser::expectEnd(Expected expected) {
   skipNewlines();
   const Token& t = peek();
   if (t.kind == Tok::End) return true;
-  if (t.kind == Tok::RParen || t.kind == Tok::RBracket)
-    return failFound(Problem::ClosesNothing, t);
+  if (t.kind == Tok::RParen || t.kind == Tok::RBracket) return failFound(Problem::ClosesNothing, t);
   return failFound(Problem::Unexpected, t, expected);
 }
 
@@ -766,14 +722,12 @@ bool Parser::wrapper(size_t& open) {
     return t;
   };
   Token name = tok_;
-  if (equalsIgnoreCase(name.text, "np") ||
-      equalsIgnoreCase(name.text, "numpy")) {
+  if (equalsIgnoreCase(name.text, "np") || equalsIgnoreCase(name.text, "numpy")) {
     if (nextToken().kind != Tok::Dot) return false;
     name = nextToken();
   }
   const bool known =
-      name.kind == Tok::Name && (equalsIgnoreCase(name.text, "array") ||
-                                 equalsIgnoreCase(name.text, "asarray") ||
+      name.kind == Tok::Name && (equalsIgnoreCase(name.text, "array") || equalsIgnoreCase(name.text, "asarray") ||
                                  equalsIgnoreCase(name.text, "matrix"));
   if (!known) return false;
   const Token paren = nextToken();
@@ -798,8 +752,7 @@ bool Parser::failFound(Problem problem, const Token& t, Expected expected) {
   return false;
 }
 
-bool Parser::failFunction(Problem problem, const Function& f, size_t at,
-                          double value, size_t count) {
+bool Parser::failFunction(Problem problem, const Function& f, size_t at, double value, size_t count) {
   fail(problem, at);
   failure_.function = &f;
   failure_.value = value;
@@ -809,8 +762,7 @@ bool Parser::failFunction(Problem problem, const Function& f, size_t at,
 
 // count > 3: extra is where entry 4 starts; otherwise end is where the row
 // ended.
-bool Parser::failEntries(size_t count, size_t rowNumber, size_t end,
-                         size_t extra) {
+bool Parser::failEntries(size_t count, size_t rowNumber, size_t end, size_t extra) {
   fail(Problem::EntryCount, count > 3 ? extra : end);
   failure_.count = count;
   failure_.row = rowNumber;
@@ -848,8 +800,7 @@ bool Parser::add(Value& sum, const Value& rhs, bool plus, size_t at) {
   if (sum.isAngle() || rhs.isAngle()) {
     const Value a = asAngle(sum), b = asAngle(rhs);
     const bool degrees = a.kind == Kind::Deg && b.kind == Kind::Deg;
-    const double x = degrees ? a.v : a.radians(),
-                 y = degrees ? b.v : b.radians();
+    const double x = degrees ? a.v : a.radians(), y = degrees ? b.v : b.radians();
     sum = {plus ? x + y : x - y, degrees ? Kind::Deg : Kind::Rad, false};
   } else {
     sum = {plus ? sum.v + rhs.v : sum.v - rhs.v, Kind::Plain, false};
@@ -874,8 +825,7 @@ bool Parser::expression(Value& out, bool rowEntry) {
 }
 
 bool Parser::multiply(Value& product, const Value& rhs, size_t at) {
-  if (product.isAngle() && rhs.isAngle())
-    return fail(Problem::AngleProduct, at);
+  if (product.isAngle() && rhs.isAngle()) return fail(Problem::AngleProduct, at);
   const Kind kind = product.isAngle() ? product.kind : rhs.kind;
   product = {product.v * rhs.v, kind, false};
   return finite(product.v, at);
@@ -888,8 +838,7 @@ bool Parser::divide(Value& quotient, const Value& rhs, size_t at) {
     quotient = {a.v / rhs.v, a.kind, false};
   } else if (a.isAngle()) {  // a ratio of angles is the same in every unit
     const bool degrees = a.kind == Kind::Deg && rhs.kind == Kind::Deg;
-    quotient = {degrees ? a.v / rhs.v : a.radians() / rhs.radians(),
-                Kind::Plain, false};
+    quotient = {degrees ? a.v / rhs.v : a.radians() / rhs.radians(), Kind::Plain, false};
   } else if (rhs.suffix) {  // pi/2 rad is (pi/2) rad
     quotient = {a.v / rhs.v, rhs.kind, false};
   } else {
@@ -907,8 +856,7 @@ bool Parser::term(Value& out) {
     advance();
     Value rhs;
     if (!unary(rhs, true)) return false;
-    if (!(kind == Tok::Star ? multiply(out, rhs, at) : divide(out, rhs, at)))
-      return false;
+    if (!(kind == Tok::Star ? multiply(out, rhs, at) : divide(out, rhs, at))) return false;
   }
 }
 
@@ -923,10 +871,8 @@ bool Parser::unary(Value& out, bool juxtapose) {
   // Most operands typed are numbers: juxtaposed(), without the rules
   // between.
   if (kind == Tok::Number)
-    return numberLiteral(out) && unitAfter(out) && exponentAfter(out) &&
-           factorAfter(out, juxtapose);
-  if (kind != Tok::Plus && kind != Tok::Minus)
-    return juxtaposed(out, juxtapose);
+    return numberLiteral(out) && unitAfter(out) && exponentAfter(out) && factorAfter(out, juxtapose);
+  if (kind != Tok::Plus && kind != Tok::Minus) return juxtaposed(out, juxtapose);
   advance();
   if (!unary(out, juxtapose)) return false;
   if (kind == Tok::Minus) out.v = -out.v;
@@ -949,13 +895,11 @@ bool Parser::readFactor(Value& out) {
   return true;
 }
 
-bool Parser::raise(Value& base, const Value& exponent, size_t op,
-                   size_t exponentAt) {
+bool Parser::raise(Value& base, const Value& exponent, size_t op, size_t exponentAt) {
   if (exponent.isAngle()) return fail(Problem::AngleExponent, exponentAt);
   const double b = base.v, e = exponent.v;
   if (b == 0 && e < 0) return fail(Problem::ZeroToNegativePower, op);
-  if (b < 0 && e != std::floor(e))
-    return fail(Problem::NegativeToFractionalPower, op);
+  if (b < 0 && e != std::floor(e)) return fail(Problem::NegativeToFractionalPower, op);
   base = {std::pow(b, e), Kind::Plain, false};
   return finite(base.v, op);
 }
@@ -1063,19 +1007,15 @@ bool Parser::trigonometry(Fn fn, const Value& angle, size_t at, Value& out) {
     const SinCos sc = sinCosDegrees(a.v);
     v = fn == Fn::Sin ? sc.sin : fn == Fn::Cos ? sc.cos : sc.sin / sc.cos;
   } else {
-    v = fn == Fn::Sin   ? std::sin(a.v)
-        : fn == Fn::Cos ? std::cos(a.v)
-                        : std::tan(a.v);
+    v = fn == Fn::Sin ? std::sin(a.v) : fn == Fn::Cos ? std::cos(a.v) : std::tan(a.v);
   }
   out = {v, Kind::Plain, false};
   return finite(v, at);
 }
 
-bool Parser::evaluate(const Function& f, const Value* args, size_t at,
-                      Value& out) {
+bool Parser::evaluate(const Function& f, const Value* args, size_t at, Value& out) {
   const Value& a = args[0];
-  const bool angleArgument =
-      f.fn == Fn::Atan2 ? a.isAngle() || args[1].isAngle() : a.isAngle();
+  const bool angleArgument = f.fn == Fn::Atan2 ? a.isAngle() || args[1].isAngle() : a.isAngle();
   switch (f.fn) {
     case Fn::Sin:
     case Fn::Cos:
@@ -1098,8 +1038,7 @@ bool Parser::evaluate(const Function& f, const Value* args, size_t at,
       return true;
     case Fn::Asin:
     case Fn::Acos:
-      if (x < -1 || x > 1)
-        return failFunction(Problem::OutsideUnitRange, f, at, x);
+      if (x < -1 || x > 1) return failFunction(Problem::OutsideUnitRange, f, at, x);
       out = {f.fn == Fn::Asin ? std::asin(x) : std::acos(x), Kind::Rad, false};
       return true;
     case Fn::Atan:
@@ -1129,8 +1068,7 @@ bool Parser::row(Vec3& out, size_t& count, size_t& extra) {
         if (count > 0) advance();
         break;
       default:
-        if (count > 0 && !tok_.spaceBefore)
-          return failFound(Problem::Unexpected, tok_, Expected::Separator);
+        if (count > 0 && !tok_.spaceBefore) return failFound(Problem::Unexpected, tok_, Expected::Separator);
     }
     if (count == 3) extra = peek().offset;
     Value v;
@@ -1173,8 +1111,7 @@ bool Parser::rows(Mat3& out, size_t& count, size_t& extra) {
   skipNewlines();
   for (;;) {
     const Tok first = peek().kind;
-    if (first == Tok::End || first == Tok::RBracket || first == Tok::RParen)
-      return true;
+    if (first == Tok::End || first == Tok::RBracket || first == Tok::RParen) return true;
     const size_t start = tok_.offset;
     const bool bracketed = first == Tok::LBracket;
     if (bracketed) openGroup();
@@ -1207,8 +1144,7 @@ bool Parser::matrix(Mat3& out, bool enclosed) {
   skipNewlines();
   const size_t open = peek().offset;
   if (wrapped || enclosed) {
-    if (tok_.kind != Tok::LBracket)
-      return failFound(Problem::Unexpected, tok_, Expected::OpenBracket);
+    if (tok_.kind != Tok::LBracket) return failFound(Problem::Unexpected, tok_, Expected::OpenBracket);
     // Not a group: inside the outer bracket a line break still ends a row,
     // as in MATLAB's [1 0 0
     //                 0 1 0 ...].
@@ -1242,15 +1178,12 @@ struct Found {
 Found describeCharacter(std::string_view text) {
   char32_t cp;
   decodeUtf8(text, 0, cp);
-  if (cp == kNotUtf8)
-    return {token_found::kByte, hex(static_cast<unsigned char>(text[0]), 2)};
-  if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0))
-    return {token_found::kControl, hex(cp, 4)};
+  if (cp == kNotUtf8) return {token_found::kByte, hex(static_cast<unsigned char>(text[0]), 2)};
+  if (cp < 0x20 || (cp >= 0x7F && cp < 0xA0)) return {token_found::kControl, hex(cp, 4)};
   // Combining marks, direction overrides and the like would garble the text
   // around them.
-  const bool invisible = (cp >= 0x300 && cp <= 0x36F) ||
-                         (cp >= 0x2000 && cp <= 0x206F) ||
-                         (cp >= 0xFE00 && cp <= 0xFE0F) || cp >= 0xE000;
+  const bool invisible =
+      (cp >= 0x300 && cp <= 0x36F) || (cp >= 0x2000 && cp <= 0x206F) || (cp >= 0xFE00 && cp <= 0xFE0F) || cp >= 0xE000;
   if (invisible) return {token_found::kInvisible, hex(cp, 4)};
   return {token_found::kText, std::string(text)};
 }
@@ -1268,8 +1201,7 @@ Found describe(const Token& t) {
     case Tok::Name:
     case Tok::Number: {
       const std::string_view shown = t.text.substr(0, 41);
-      if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf"))
-        return {token_found::kHiddenName, ""};
+      if (containsIgnoreCase(shown, "nan") || containsIgnoreCase(shown, "inf")) return {token_found::kHiddenName, ""};
       return {token_found::kText, std::string(shown)};
     }
     case Tok::Bad:
@@ -1306,18 +1238,13 @@ Message foundMessage(const Failure& f, const Where& w, std::string_view text) {
   switch (f.problem) {
     case Problem::Unexpected:
       if (f.expected == Expected::OpenParenAfterFunction)
-        return msg::parseCallWithoutParen("", "", l, c, m, f.function->name,
-                                          found.kind, found.text);
-      return msg::parseUnexpected("", "", l, c, m, expectedToken(f.expected),
-                                  found.kind, found.text);
+        return msg::parseCallWithoutParen("", "", l, c, m, f.function->name, found.kind, found.text);
+      return msg::parseUnexpected("", "", l, c, m, expectedToken(f.expected), found.kind, found.text);
     case Problem::Unclosed: {
       const LineColumn open = locate(text, f.other);
-      const int closer = f.expected == Expected::CloseParen
-                             ? token_closer::kCloseParen
-                             : token_closer::kCloseBracket;
-      return msg::parseUnclosed(
-          "", "", l, c, m, closer, static_cast<double>(open.line),
-          static_cast<double>(open.column), found.kind, found.text);
+      const int closer = f.expected == Expected::CloseParen ? token_closer::kCloseParen : token_closer::kCloseBracket;
+      return msg::parseUnclosed("", "", l, c, m, closer, static_cast<double>(open.line),
+                                static_cast<double>(open.column), found.kind, found.text);
     }
     case Problem::ClosesNothing:
       return msg::parseClosesNothing("", "", l, c, m, found.text);
@@ -1338,18 +1265,15 @@ Message countedMessage(const Failure& f, const Where& w) {
   const auto count = static_cast<double>(f.count);
   switch (f.problem) {
     case Problem::Arity:
-      return msg::parseArity("", "", l, c, m, f.function->name,
-                             static_cast<double>(f.function->arity), count);
+      return msg::parseArity("", "", l, c, m, f.function->name, static_cast<double>(f.function->arity), count);
     case Problem::SqrtOfNegative:
       return msg::parseSqrtOfNegative("", "", l, c, m, f.value);
     case Problem::OutsideUnitRange:
-      return msg::parseOutsideUnitRange("", "", l, c, m, f.function->name,
-                                        f.value);
+      return msg::parseOutsideUnitRange("", "", l, c, m, f.function->name, f.value);
     case Problem::AngleArgument:
       return msg::parseAngleArgument("", "", l, c, m, f.function->name);
     case Problem::EntryCount:
-      return msg::parseEntryCount("", "", l, c, m, count,
-                                  static_cast<double>(f.row));
+      return msg::parseEntryCount("", "", l, c, m, count, static_cast<double>(f.row));
     default:  // RowCount
       return msg::parseRowCount("", "", l, c, m, count);
   }
@@ -1398,11 +1322,9 @@ int readingToken(Reading reading) {
 }
 
 Message message(const Failure& f, std::string_view text, Reading reading) {
-  if (f.problem == Problem::Empty)
-    return msg::parseEmpty("", "", readingToken(reading));
+  if (f.problem == Problem::Empty) return msg::parseEmpty("", "", readingToken(reading));
   const LineColumn p = locate(text, f.offset);
-  const Where w{static_cast<double>(p.line), static_cast<double>(p.column),
-                hasSeveralLines(text)};
+  const Where w{static_cast<double>(p.line), static_cast<double>(p.column), hasSeveralLines(text)};
   switch (f.problem) {
     case Problem::Unexpected:
     case Problem::Unclosed:
@@ -1444,8 +1366,7 @@ Result<T> failed(const Parser& p, std::string_view text, Reading reading) {
 // has none. At most one reading succeeds; when neither does, the one that got
 // further has the more useful message.
 template <typename T, typename Read>
-Result<T> eitherReading(std::string_view text, bool newlinesEndRows,
-                        AngleUnit unit, bool plainIsAngle, Reading reading,
+Result<T> eitherReading(std::string_view text, bool newlinesEndRows, AngleUnit unit, bool plainIsAngle, Reading reading,
                         Read read) {
   Parser a(text, newlinesEndRows, unit, plainIsAngle);
   T value{};
@@ -1456,59 +1377,39 @@ Result<T> eitherReading(std::string_view text, bool newlinesEndRows,
   return failed<T>(further ? b : a, text, reading);
 }
 
-Result<Vec3> readVector(std::string_view text, AngleUnit unit,
-                        bool plainIsAngle) {
-  const auto read = [](Parser& p, Vec3& v, bool enclosed) {
-    return p.vector(v, enclosed);
-  };
+Result<Vec3> readVector(std::string_view text, AngleUnit unit, bool plainIsAngle) {
+  const auto read = [](Parser& p, Vec3& v, bool enclosed) { return p.vector(v, enclosed); };
   const Tok first = firstToken(text);
-  if (first == Tok::LParen)
-    return eitherReading<Vec3>(text, false, unit, plainIsAngle, Reading::Vector,
-                               read);
+  if (first == Tok::LParen) return eitherReading<Vec3>(text, false, unit, plainIsAngle, Reading::Vector, read);
   Parser parser(text, false, unit, plainIsAngle);
   Vec3 value{};
-  if (!parser.vector(value, first == Tok::LBracket))
-    return failed<Vec3>(parser, text, Reading::Vector);
+  if (!parser.vector(value, first == Tok::LBracket)) return failed<Vec3>(parser, text, Reading::Vector);
   return Result<Vec3>::of(value);
 }
 
-Result<double> readNumber(std::string_view text, AngleUnit unit,
-                          bool plainIsAngle) {
+Result<double> readNumber(std::string_view text, AngleUnit unit, bool plainIsAngle) {
   Parser parser(text, false, unit, plainIsAngle);
   double value = 0;
-  if (!parser.number(value))
-    return failed<double>(parser, text, Reading::Number);
+  if (!parser.number(value)) return failed<double>(parser, text, Reading::Number);
   return Result<double>::of(value);
 }
 
 }  // namespace
 
-Result<double> parseNumber(std::string_view text, AngleUnit unit) {
-  return readNumber(text, unit, false);
-}
+Result<double> parseNumber(std::string_view text, AngleUnit unit) { return readNumber(text, unit, false); }
 
-Result<double> parseAngle(std::string_view text, AngleUnit unit) {
-  return readNumber(text, unit, true);
-}
+Result<double> parseAngle(std::string_view text, AngleUnit unit) { return readNumber(text, unit, true); }
 
-Result<Vec3> parseVector(std::string_view text, AngleUnit unit) {
-  return readVector(text, unit, false);
-}
+Result<Vec3> parseVector(std::string_view text, AngleUnit unit) { return readVector(text, unit, false); }
 
-Result<Vec3> parseAngleVector(std::string_view text, AngleUnit unit) {
-  return readVector(text, unit, true);
-}
+Result<Vec3> parseAngleVector(std::string_view text, AngleUnit unit) { return readVector(text, unit, true); }
 
 Result<Mat3> parseMatrix(std::string_view text, AngleUnit unit) {
-  const auto read = [](Parser& p, Mat3& m, bool enclosed) {
-    return p.matrix(m, enclosed);
-  };
-  if (firstToken(text) == Tok::LBracket)
-    return eitherReading<Mat3>(text, true, unit, false, Reading::Matrix, read);
+  const auto read = [](Parser& p, Mat3& m, bool enclosed) { return p.matrix(m, enclosed); };
+  if (firstToken(text) == Tok::LBracket) return eitherReading<Mat3>(text, true, unit, false, Reading::Matrix, read);
   Parser parser(text, true, unit);
   Mat3 value{};
-  if (!parser.matrix(value, false))
-    return failed<Mat3>(parser, text, Reading::Matrix);
+  if (!parser.matrix(value, false)) return failed<Mat3>(parser, text, Reading::Matrix);
   return Result<Mat3>::of(value);
 }
 

@@ -94,15 +94,13 @@ enum class AngleUnit { Deg, Rad };
 // unit of a plain number where an angle is needed (see Units above); the
 // result is an angle in radians or a plain number as it is:
 // parseNumber("90deg") is pi/2, parseNumber("cos(60)", Deg) is 0.5.
-Result<double> parseNumber(std::string_view text,
-                           AngleUnit unit = AngleUnit::Rad);
+Result<double> parseNumber(std::string_view text, AngleUnit unit = AngleUnit::Rad);
 
 // One row of 3 entries, optionally in [ ] or ( ), or wrapped as numpy prints
 // it: "1, 0, 0", "[1 0 0]", "(1, 2, 3)", "np.array([1, 2, 3])". Line breaks
 // are white space, so a column typed one entry a line works too. Each entry
 // as parseNumber reads it.
-Result<Vec3> parseVector(std::string_view text,
-                         AngleUnit unit = AngleUnit::Rad);
+Result<Vec3> parseVector(std::string_view text, AngleUnit unit = AngleUnit::Rad);
 
 // 3 rows, at(m, i, j) = row i, column j as typed. Rows are separated by ';'
 // or line breaks ("1 0 0; 0 1 0; 0 0 1", one row a line), or each in
@@ -112,8 +110,7 @@ Result<Vec3> parseVector(std::string_view text,
 // trailing white space are fine; a trailing ';' is allowed. Each entry as
 // parseNumber reads it: with Deg, "1 0 0; 0 cos(30) -sin(30); ..." is a
 // rotation by 30° about x.
-Result<Mat3> parseMatrix(std::string_view text,
-                         AngleUnit unit = AngleUnit::Rad);
+Result<Mat3> parseMatrix(std::string_view text, AngleUnit unit = AngleUnit::Rad);
 
 // An angle in radians: as parseNumber, but a plain result is read in `unit`.
 // With Deg, "90", "45+45", "90°", "pi/2 rad", "45 + 45deg" are pi/2,

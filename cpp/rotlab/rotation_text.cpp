@@ -28,25 +28,17 @@ constexpr size_t kNone = static_cast<size_t>(-1);
 
 // The parser's functions, in one place, so that the units of v1.2 (a `unit`
 // for plain numbers, whose cos(30) follows it) change one line each.
-Result<double> plainNumber(std::string_view text, AngleUnit unit) {
-  return parseNumber(text, unit);
-}
-Result<double> angleNumber(std::string_view text, AngleUnit unit) {
-  return parseAngle(text, unit);
-}
-Result<Vec3> plainVector(std::string_view text, AngleUnit unit) {
-  return parseVector(text, unit);
-}
-Result<Mat3> plainMatrix(std::string_view text, AngleUnit unit) {
-  return parseMatrix(text, unit);
-}
+Result<double> plainNumber(std::string_view text, AngleUnit unit) { return parseNumber(text, unit); }
+Result<double> angleNumber(std::string_view text, AngleUnit unit) { return parseAngle(text, unit); }
+Result<Vec3> plainVector(std::string_view text, AngleUnit unit) { return parseVector(text, unit); }
+Result<Mat3> plainMatrix(std::string_view text, AngleUnit unit) { return parseMatrix(text, unit); }
 
 // ---------------------------------------------------------------- positions
 
 // Characters as the parser reads them (text_chars.hpp), so that columns
 // agree with the parser's.
-using text::kNotUtf8;
 using text::isSpace;
+using text::kNotUtf8;
 using text::lineBreakAt;
 inline size_t decode(std::string_view s, size_t i, char32_t& cp) { return text::decodeUtf8(s, i, cp); }
 
@@ -128,18 +120,14 @@ size_t readDigits(const std::string& s, size_t& i) {
   return value;
 }
 
-bool startsWith(const std::string& s, size_t i, std::string_view word) {
-  return s.compare(i, word.size(), word) == 0;
-}
+bool startsWith(const std::string& s, size_t i, std::string_view word) { return s.compare(i, word.size(), word) == 0; }
 
 // ---------------------------------------------------------------- words
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
-    const auto lower = [](char c) {
-      return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-    };
+    const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
     if (lower(a[i]) != lower(b[i])) return false;
   }
   return true;
@@ -151,9 +139,7 @@ bool containsIgnoreCase(std::string_view text, std::string_view word) {
   return false;
 }
 
-bool isLetter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 template <size_t N>
@@ -235,8 +221,7 @@ int elementaryAxis(const RotationInput& r, double& angle) {
 // Euler angles of `letters` (1 to 3 axes, consecutive ones different):
 // fewer than 3 are completed by the axis not yet named with angle 0, so
 // Rz(a) Ry(b) is intrinsic ZYX (a, b, 0) and one axis is an axis-angle.
-bool eulerOfAxes(const int* axes, const double* angles, size_t n,
-                 bool intrinsic, RotationInput& out) {
+bool eulerOfAxes(const int* axes, const double* angles, size_t n, bool intrinsic, RotationInput& out) {
   for (size_t k = 1; k < n; ++k)
     if (axes[k] == axes[k - 1]) return false;
   if (n == 1) {
@@ -275,8 +260,7 @@ RotationInput inverted(RotationInput r) {
 }
 
 bool isIdentity(const RotationInput& r) {
-  if (r.kind == RotationInput::Kind::Quat)
-    return r.quat.w != 0 && r.quat.x == 0 && r.quat.y == 0 && r.quat.z == 0;
+  if (r.kind == RotationInput::Kind::Quat) return r.quat.w != 0 && r.quat.x == 0 && r.quat.y == 0 && r.quat.z == 0;
   if (r.kind == RotationInput::Kind::Matrix) return r.matrix == Mat3(1.0);
   return false;
 }
@@ -305,13 +289,11 @@ struct Cleaned {
 
 size_t skipString(std::string_view s, size_t i) {
   const char quote = s[i];
-  const bool triple =
-      i + 2 < s.size() && s[i + 1] == quote && s[i + 2] == quote;
+  const bool triple = i + 2 < s.size() && s[i + 1] == quote && s[i + 2] == quote;
   for (size_t j = i + (triple ? 3 : 1); j < s.size(); ++j) {
     if (s[j] == '\\') {
       ++j;
-    } else if (triple ? s.compare(j, 3, std::string(3, quote)) == 0
-                      : s[j] == quote) {
+    } else if (triple ? s.compare(j, 3, std::string(3, quote)) == 0 : s[j] == quote) {
       return j + (triple ? 3 : 1);
     } else if (!triple && lineBreakAt(s, j)) {
       return kNone;
@@ -335,8 +317,7 @@ Cleaned clean(std::string_view s) {
       if (end == kNone) {
         c.errorAt = i;
         const bool triple = s.compare(i, 3, std::string(3, ch)) == 0;
-        c.error =
-            ch == '"' ? (triple ? "\"\"\"" : "\"") : (triple ? "'''" : "'");
+        c.error = ch == '"' ? (triple ? "\"\"\"" : "\"") : (triple ? "'''" : "'");
         return c;
       }
       i = end;
@@ -368,11 +349,8 @@ Cleaned clean(std::string_view s) {
 size_t scanName(std::string_view s, size_t i) {
   for (;;) {
     while (i < s.size() && (isLetter(s[i]) || isDigit(s[i]))) ++i;
-    const size_t joint = s.compare(i, 2, "::") == 0    ? 2
-                         : i < s.size() && s[i] == '.' ? 1
-                                                       : 0;
-    if (joint == 0 || i + joint >= s.size() || !isLetter(s[i + joint]))
-      return i;
+    const size_t joint = s.compare(i, 2, "::") == 0 ? 2 : i < s.size() && s[i] == '.' ? 1 : 0;
+    if (joint == 0 || i + joint >= s.size() || !isLetter(s[i + joint])) return i;
     i += joint;
   }
 }
@@ -383,18 +361,14 @@ size_t scanNumber(std::string_view s, size_t i) {
   if (i < s.size() && s[i] == '.') ++i;
   while (i < s.size() && isDigit(s[i])) ++i;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    const size_t sign =
-        i + 1 < s.size() && (s[i + 1] == '+' || s[i + 1] == '-');
+    const size_t sign = i + 1 < s.size() && (s[i + 1] == '+' || s[i + 1] == '-');
     if (i + 1 + sign < s.size() && isDigit(s[i + 1 + sign])) {
       i += 1 + sign;
       while (i < s.size() && isDigit(s[i])) ++i;
     }
   }
-  const bool suffix = i < s.size() && (s[i] == 'f' || s[i] == 'F' ||
-                                       s[i] == 'l' || s[i] == 'L');
-  if (suffix &&
-      !(i + 1 < s.size() && (isLetter(s[i + 1]) || isDigit(s[i + 1]))))
-    ++i;
+  const bool suffix = i < s.size() && (s[i] == 'f' || s[i] == 'F' || s[i] == 'l' || s[i] == 'L');
+  if (suffix && !(i + 1 < s.size() && (isLetter(s[i + 1]) || isDigit(s[i + 1])))) ++i;
   return i;
 }
 
@@ -412,13 +386,12 @@ std::vector<Tok> tokenize(std::string_view s) {
     const char c = s[i];
     if (isLetter(c)) {
       t = {K::Name, i, scanName(s, i), t.lineBefore};
-    } else if (isDigit(c) ||
-               (c == '.' && i + 1 < s.size() && isDigit(s[i + 1]))) {
+    } else if (isDigit(c) || (c == '.' && i + 1 < s.size() && isDigit(s[i + 1]))) {
       t = {K::Number, i, scanNumber(s, i), t.lineBefore};
     } else if (c == '\'' || c == '"') {
       t = {K::String, i, skipString(s, i), t.lineBefore};
-    } else if (s.compare(i, 2, "<<") == 0 || s.compare(i, 2, "**") == 0 ||
-               s.compare(i, 2, "::") == 0 || s.compare(i, 2, "==") == 0) {
+    } else if (s.compare(i, 2, "<<") == 0 || s.compare(i, 2, "**") == 0 || s.compare(i, 2, "::") == 0 ||
+               s.compare(i, 2, "==") == 0) {
       t = {K::Punct, i, i + 2, t.lineBefore};
     } else if (static_cast<unsigned char>(c) < 0x80) {
       t.kind = K::Punct;
@@ -486,17 +459,14 @@ std::string_view lastPart(std::string_view name) {
 }
 
 bool isArrayName(std::string_view name) {
-  static const char* const k[] = {"array",       "asarray",     "matrix",
-                                  "Matrix",      "np.array",    "np.asarray",
-                                  "np.matrix",   "numpy.array", "numpy.asarray",
-                                  "numpy.matrix"};
+  static const char* const k[] = {"array",      "asarray",   "matrix",      "Matrix",        "np.array",
+                                  "np.asarray", "np.matrix", "numpy.array", "numpy.asarray", "numpy.matrix"};
   return oneOf(name, k);
 }
 
 bool isVectorName(std::string_view last) {
-  static const char* const k[] = {"vec3",     "dvec3",    "fvec3",
-                                  "Vector3d", "Vector3f", "Vector3",
-                                  "vec4",     "dvec4",    "Vector4d"};
+  static const char* const k[] = {"vec3",    "dvec3", "fvec3", "Vector3d", "Vector3f",
+                                  "Vector3", "vec4",  "dvec4", "Vector4d"};
   return oneOf(last, k);
 }
 
@@ -551,11 +521,9 @@ const char* functionFor(std::string_view name) {
     const char* grammar;
   };
   static const Pair k[] = {
-      {"sqrt", "sqrt"},   {"sin", "sin"},      {"cos", "cos"},
-      {"tan", "tan"},     {"asin", "asin"},    {"acos", "acos"},
-      {"atan", "atan"},   {"atan2", "atan2"},  {"abs", "abs"},
-      {"fabs", "abs"},    {"absolute", "abs"}, {"arcsin", "asin"},
-      {"arccos", "acos"}, {"arctan", "atan"},  {"arctan2", "atan2"},
+      {"sqrt", "sqrt"},    {"sin", "sin"},     {"cos", "cos"},     {"tan", "tan"},     {"asin", "asin"},
+      {"acos", "acos"},    {"atan", "atan"},   {"atan2", "atan2"}, {"abs", "abs"},     {"fabs", "abs"},
+      {"absolute", "abs"}, {"arcsin", "asin"}, {"arccos", "acos"}, {"arctan", "atan"}, {"arctan2", "atan2"},
   };
   const std::string_view last = lastPart(name);
   for (const Pair& p : k)
@@ -564,24 +532,20 @@ const char* functionFor(std::string_view name) {
 }
 
 bool isGlmQuatName(std::string_view f) {
-  static const char* const k[] = {"quat",       "dquat",       "fquat",
-                                  "qua",        "highp_dquat", "mediump_dquat",
-                                  "lowp_dquat", "highp_quat",  "mediump_quat",
-                                  "lowp_quat"};
+  static const char* const k[] = {"quat",          "dquat",      "fquat",      "qua",          "highp_dquat",
+                                  "mediump_dquat", "lowp_dquat", "highp_quat", "mediump_quat", "lowp_quat"};
   return oneOf(f, k);
 }
 
 bool isGlmMatrixName(std::string_view f) {
-  static const char* const k[] = {"mat3",    "dmat3",  "fmat3", "mat3x3",
-                                  "dmat3x3", "mat4",   "dmat4", "fmat4",
-                                  "mat4x4",  "dmat4x4"};
+  static const char* const k[] = {"mat3", "dmat3", "fmat3", "mat3x3", "dmat3x3",
+                                  "mat4", "dmat4", "fmat4", "mat4x4", "dmat4x4"};
   return oneOf(f, k);
 }
 
 class Reader {
  public:
-  Reader(std::string_view text, AngleUnit unit, QuatOrder order)
-      : text_(text), unit_(unit), order_(order) {}
+  Reader(std::string_view text, AngleUnit unit, QuatOrder order) : text_(text), unit_(unit), order_(order) {}
   Result<RotationText> read();
 
  private:
@@ -595,9 +559,7 @@ class Reader {
   template <typename Make, typename... Params>
   bool fail(size_t offset, Make make, Params&&... params) {
     const LineColumn p = position(offset);
-    error_ =
-        make("", "", static_cast<double>(p.line), static_cast<double>(p.column),
-             std::forward<Params>(params)...);
+    error_ = make("", "", static_cast<double>(p.line), static_cast<double>(p.column), std::forward<Params>(params)...);
     return false;
   }
   template <typename Make, typename... Params>
@@ -615,8 +577,7 @@ class Reader {
   // ---- the link notation
   bool link(size_t headBegin, size_t headEnd, size_t colon);
   bool linkEuler(std::string_view head, size_t headBegin, size_t body);
-  bool linkList(size_t begin, size_t end, size_t count, bool angles, int items,
-                double* out);
+  bool linkList(size_t begin, size_t end, size_t count, bool angles, int items, double* out);
   bool linkEntry(size_t begin, size_t end, bool angle, double& out);
   bool linkAxis(size_t body);
 
@@ -634,48 +595,36 @@ class Reader {
   Got factor(size_t& i, size_t end, RotationInput& out);
   Got name(size_t& i, size_t end, RotationInput& out);
   Got methods(size_t& i, size_t end, RotationInput& out);
-  Got method(std::string_view m, size_t at, const std::vector<Arg>& args,
-             RotationInput& out);
+  Got method(std::string_view m, size_t at, const std::vector<Arg>& args, RotationInput& out);
   Got threeSet(size_t at, const std::vector<Arg>& args, RotationInput& out);
-  Got call(size_t nameTok, size_t open, const std::vector<Arg>& args,
-           RotationInput& out);
-  Got scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
-            RotationInput& out);
+  Got call(size_t nameTok, size_t open, const std::vector<Arg>& args, RotationInput& out);
+  Got scipy(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out);
   Got scipyEuler(size_t at, const std::vector<Arg>& args, RotationInput& out);
-  Got three(std::string_view f, size_t at, const std::vector<Arg>& args,
-            RotationInput& out);
-  Got glm(std::string_view f, size_t at, const std::vector<Arg>& args,
-          RotationInput& out);
+  Got three(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out);
+  Got glm(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out);
   Got glmQuat(size_t at, const std::vector<Arg>& args, RotationInput& out);
-  Got glmEuler(std::string_view letters, size_t at,
-               const std::vector<Arg>& args, RotationInput& out);
+  Got glmEuler(std::string_view letters, size_t at, const std::vector<Arg>& args, RotationInput& out);
   Got glmMatrix(size_t at, const std::vector<Arg>& args, RotationInput& out);
-  Got eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
-            RotationInput& out);
+  Got eigen(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out);
   Got quaternion(const Quat& q, size_t at, RotationInput& out);
-  Got axisAngle(const Vec3& axis, double angle, Range axisRange,
-                RotationInput& out);
-  Got compose(const std::vector<RotationInput>& factors,
-              const std::vector<size_t>& at, RotationInput& out);
+  Got axisAngle(const Vec3& axis, double angle, Range axisRange, RotationInput& out);
+  Got compose(const std::vector<RotationInput>& factors, const std::vector<size_t>& at, RotationInput& out);
   bool quatOf(const RotationInput& r, size_t at, Quat& q);
 
   // ---- code: arguments
   std::vector<Arg> arguments(size_t open);
-  const Arg* argument(const std::vector<Arg>& args, size_t position,
-                      std::string_view key);
-  bool checkArity(std::string_view f, size_t at, const std::vector<Arg>& args,
-                  size_t least, size_t most, const char* signature);
+  const Arg* argument(const std::vector<Arg>& args, size_t position, std::string_view key);
+  bool checkArity(std::string_view f, size_t at, const std::vector<Arg>& args, size_t least, size_t most,
+                  const char* signature);
   bool required(const Arg* a, size_t at, int expected);
   Got rotationArg(const Arg* a, size_t at, RotationInput& out);
   Got matrixArg(const Arg* a, size_t at, RotationInput& out);
   const Variable* variable(Range r);
   bool number(Range r, bool angle, AngleUnit unit, double& out);
   bool matrixText(Range r, AngleUnit unit, Mat3& out);
-  bool numbers(Range r, size_t least, size_t most, bool angles, AngleUnit unit,
-               int items, std::vector<double>& out);
+  bool numbers(Range r, size_t least, size_t most, bool angles, AngleUnit unit, int items, std::vector<double>& out);
   bool vec3(Range r, bool angles, AngleUnit unit, Vec3& out);
-  bool listItems(Range r, bool angles, AngleUnit unit,
-                 std::vector<double>& out);
+  bool listItems(Range r, bool angles, AngleUnit unit, std::vector<double>& out);
   bool listCall(Range r, bool angles, AngleUnit unit, std::vector<double>& out);
   bool string(Range r, std::string_view& out);
   bool flag(const Arg* a, bool& out);
@@ -690,9 +639,7 @@ class Reader {
   bool isPunct(size_t i, std::string_view p) const {
     return i < toks_.size() && toks_[i].kind == K::Punct && tokText(i) == p;
   }
-  size_t offsetOfTok(size_t i) const {
-    return i < toks_.size() ? toks_[i].begin : text_.size();
-  }
+  size_t offsetOfTok(size_t i) const { return i < toks_.size() ? toks_[i].begin : text_.size(); }
 
   std::string_view text_;
   AngleUnit unit_;
@@ -733,8 +680,7 @@ Found Reader::found(size_t tok) const {
   const Tok& t = toks_[tok];
   std::string_view text = text_.substr(t.begin, t.end - t.begin);
   if (t.kind == K::String) {
-    const size_t q =
-        text.size() >= 6 && text[1] == text[0] && text[2] == text[0] ? 3 : 1;
+    const size_t q = text.size() >= 6 && text[1] == text[0] && text[2] == text[0] ? 3 : 1;
     text = text.substr(q, text.size() - 2 * q);
   }
   if (!showable(text)) return Found{token_rotationSeen::kOther, ""};
@@ -752,13 +698,9 @@ bool Reader::failExpected(size_t offset, int expected, const Found& f) {
   return fail(offset, msg::rotationExpected, expected, f.seen, f.text);
 }
 
-bool Reader::failAtToken(size_t tok, int expected) {
-  return failExpected(offsetOfTok(tok), expected, found(tok));
-}
+bool Reader::failAtToken(size_t tok, int expected) { return failExpected(offsetOfTok(tok), expected, found(tok)); }
 
-bool Reader::failTooDeep(size_t offset) {
-  return fail(offset, msg::rotationTooDeep, static_cast<double>(kMaxDepth));
-}
+bool Reader::failTooDeep(size_t offset) { return fail(offset, msg::rotationTooDeep, static_cast<double>(kMaxDepth)); }
 
 // The parser's message about `sub` (a part of the text, or a rewriting of
 // one), with its code and params, every position in it moved to the whole
@@ -767,16 +709,13 @@ bool Reader::failTooDeep(size_t offset) {
 // sub to one in the text. An empty entry (PARSE_EMPTY: no position) is
 // placed where sub starts, as ROTATION_NUMBER.
 template <typename Map>
-bool Reader::failFromParser(const Message& parser, std::string_view sub,
-                            Map toWhole) {
+bool Reader::failFromParser(const Message& parser, std::string_view sub, Map toWhole) {
   if (soft_ > 0) return fail(0, msg::rotationNumber, "");
-  if (parser.code == Code::PARSE_EMPTY || parser.count() < 3)
-    return fail(toWhole(0), msg::rotationNumber, "");
+  if (parser.code == Code::PARSE_EMPTY || parser.count() < 3) return fail(toWhole(0), msg::rotationNumber, "");
   if (severalLines_ < 0) severalLines_ = hasSeveralLines(text_) ? 1 : 0;
   error_ = parser;
   auto move = [&](int lineAt) {
-    const LineColumn inSub{static_cast<size_t>(parser.number(lineAt)),
-                           static_cast<size_t>(parser.number(lineAt + 1))};
+    const LineColumn inSub{static_cast<size_t>(parser.number(lineAt)), static_cast<size_t>(parser.number(lineAt + 1))};
     const size_t offset = offsetOf(sub, inSub);
     const LineColumn p = position(toWhole(offset == kNone ? sub.size() : offset));
     error_.setNumber(lineAt, static_cast<double>(p.line));
@@ -803,8 +742,7 @@ size_t skipBlanks(std::string_view s, size_t i, size_t end) {
 // The end of s[begin, end) without the white space after it.
 size_t trimEnd(std::string_view s, size_t begin, size_t end) {
   size_t last = begin;
-  if (end > begin && blankAt(s, end - 1) == 0 &&
-      static_cast<unsigned char>(s[end - 1]) < 0x80)
+  if (end > begin && blankAt(s, end - 1) == 0 && static_cast<unsigned char>(s[end - 1]) < 0x80)
     return end;  // ends in printable ASCII: nothing to trim
   for (size_t i = begin; i < end;) {
     const size_t n = blankAt(s, i);
@@ -838,32 +776,24 @@ bool Reader::link(size_t headBegin, size_t headEnd, size_t colon) {
   if (isAxisLetters(head)) return linkEuler(head, headBegin, body);
   double v[4];
   if (equalsIgnoreCase(head, "rotvec")) {
-    if (!linkList(body, end, 3, true, token_rotationItems::kAngles, v))
-      return false;
+    if (!linkList(body, end, 3, true, token_rotationItems::kAngles, v)) return false;
     result_ = rotvecInput(Vec3(v[0], v[1], v[2]));
     return true;
   }
   if (equalsIgnoreCase(head, "axis")) return linkAxis(body);
   if (equalsIgnoreCase(head, "matrix")) {
     const size_t b = skipBlanks(text_, body, end), e = trimEnd(text_, b, end);
-    if (b == e)
-      return failExpected(b, token_rotationExpected::kMatrix, foundAt(b));
+    if (b == e) return failExpected(b, token_rotationExpected::kMatrix, foundAt(b));
     const std::string_view sub = text_.substr(b, e - b);
     const Result<Mat3> m = plainMatrix(sub, unit_);
-    if (!m.ok())
-      return failFromParser(m.error, sub, [b](size_t o) { return b + o; });
+    if (!m.ok()) return failFromParser(m.error, sub, [b](size_t o) { return b + o; });
     result_ = matrixInput(m.value);
     return true;
   }
-  if (!linkList(body, end, 4, false, token_rotationItems::kNumbers, v))
-    return false;
-  const bool xyzw =
-      equalsIgnoreCase(head, "xyzw") ||
-      (equalsIgnoreCase(head, "quat") && order_ == QuatOrder::Xyzw);
-  const Quat q =
-      xyzw ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
-  if (isZero(q))
-    return fail(skipBlanks(text_, body, end), msg::rotationZeroQuaternion);
+  if (!linkList(body, end, 4, false, token_rotationItems::kNumbers, v)) return false;
+  const bool xyzw = equalsIgnoreCase(head, "xyzw") || (equalsIgnoreCase(head, "quat") && order_ == QuatOrder::Xyzw);
+  const Quat q = xyzw ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
+  if (isZero(q)) return fail(skipBlanks(text_, body, end), msg::rotationZeroQuaternion);
   result_ = quatInput(q);
   return true;
 }
@@ -875,8 +805,7 @@ bool Reader::linkEuler(std::string_view head, size_t headBegin, size_t body) {
   const std::optional<EulerSeq> seq = parseEulerSeq(head);
   if (!seq) return fail(headBegin, msg::rotationNotASequence, head);
   double v[3];
-  if (!linkList(body, text_.size(), 3, true, token_rotationItems::kAngles, v))
-    return false;
+  if (!linkList(body, text_.size(), 3, true, token_rotationItems::kAngles, v)) return false;
   result_ = eulerInput(*seq, Vec3(v[0], v[1], v[2]));
   return true;
 }
@@ -893,15 +822,13 @@ struct Entries {
 
 Entries splitEntries(std::string_view s, size_t b, size_t e) {
   const char first = s[b];
-  if ((first == '[' || first == '(') &&
-      s[e - 1] == (first == '[' ? ']' : ')')) {
+  if ((first == '[' || first == '(') && s[e - 1] == (first == '[' ? ']' : ')')) {
     // Enclosed only when the first bracket is the one that closes last.
     int depth = 0;
     size_t close = kNone;
     for (size_t i = b; i < e && close == kNone; ++i) {
       if (isOpener(s[i])) ++depth;
-      if ((s[i] == ')' || s[i] == ']' || s[i] == '}') && --depth == 0)
-        close = i;
+      if ((s[i] == ')' || s[i] == ']' || s[i] == '}') && --depth == 0) close = i;
     }
     if (close == e - 1) ++b, --e;
   }
@@ -930,31 +857,24 @@ Entries splitEntries(std::string_view s, size_t b, size_t e) {
 // `count` (at most 4) expressions separated by commas.
 // The count is wrong where the list ends (too few) or where the entry one
 // too many starts.
-bool Reader::linkList(size_t begin, size_t end, size_t count, bool angles,
-                      int items, double* out) {
+bool Reader::linkList(size_t begin, size_t end, size_t count, bool angles, int items, double* out) {
   const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
   const double n = static_cast<double>(count);
   if (b == e) return fail(b, msg::rotationCount, n, n, 0.0, items);
   const Entries entries = splitEntries(text_, b, e);
   for (size_t k = 0; k < entries.count && k < count; ++k)
-    if (!linkEntry(entries.begin[k], entries.end[k], angles, out[k]))
-      return false;
+    if (!linkEntry(entries.begin[k], entries.end[k], angles, out[k])) return false;
   if (entries.count == count) return true;
-  const size_t at =
-      entries.count < count ? e : skipBlanks(text_, entries.begin[count], e);
-  return fail(at, msg::rotationCount, n, n, static_cast<double>(entries.count),
-              items);
+  const size_t at = entries.count < count ? e : skipBlanks(text_, entries.begin[count], e);
+  return fail(at, msg::rotationCount, n, n, static_cast<double>(entries.count), items);
 }
 
 bool Reader::linkEntry(size_t begin, size_t end, bool angle, double& out) {
   const size_t b = skipBlanks(text_, begin, end), e = trimEnd(text_, b, end);
-  if (b == e)
-    return failExpected(b, token_rotationExpected::kNumber, foundAt(b));
+  if (b == e) return failExpected(b, token_rotationExpected::kNumber, foundAt(b));
   const std::string_view sub = text_.substr(b, e - b);
-  const Result<double> r =
-      angle ? angleNumber(sub, unit_) : plainNumber(sub, unit_);
-  if (!r.ok())
-    return failFromParser(r.error, sub, [b](size_t o) { return b + o; });
+  const Result<double> r = angle ? angleNumber(sub, unit_) : plainNumber(sub, unit_);
+  if (!r.ok()) return failFromParser(r.error, sub, [b](size_t o) { return b + o; });
   out = r.value;
   return true;
 }
@@ -970,8 +890,7 @@ bool Reader::linkAxis(size_t body) {
   if (b == e) return failExpected(b, token_rotationExpected::kAxis, foundAt(b));
   const std::string_view sub = text_.substr(b, e - b);
   const Result<Vec3> axis = plainVector(sub, unit_);
-  if (!axis.ok())
-    return failFromParser(axis.error, sub, [b](size_t o) { return b + o; });
+  if (!axis.ok()) return failFromParser(axis.error, sub, [b](size_t o) { return b + o; });
   if (isZero(axis.value)) return fail(b, msg::rotationZeroAxis);
   double angle;
   if (!linkEntry(colon + 1, end, true, angle)) return false;
@@ -984,12 +903,9 @@ bool Reader::linkAxis(size_t body) {
 // Does the line break between tokens a and b leave the statement open? After
 // an operator or a comma, and before one (the next line starts with '* ...'
 // or '.method()'), it does.
-bool continues(std::string_view prev, K prevKind, std::string_view next,
-               K nextKind) {
-  static const char* const kAfter[] = {",", "=",  "*", "+",  "-",
-                                       "/", "<<", ".", "**", "::"};
-  static const char* const kBefore[] = {"*", ".",  "+", "-", "/", "<<",
-                                        ",", "**", ")", "]", "}"};
+bool continues(std::string_view prev, K prevKind, std::string_view next, K nextKind) {
+  static const char* const kAfter[] = {",", "=", "*", "+", "-", "/", "<<", ".", "**", "::"};
+  static const char* const kBefore[] = {"*", ".", "+", "-", "/", "<<", ",", "**", ")", "]", "}"};
   if (prevKind == K::Punct && oneOf(prev, kAfter)) return true;
   if (prevKind == K::Name && prev == "new") return true;
   return nextKind == K::Punct && oneOf(next, kBefore);
@@ -1000,16 +916,12 @@ bool Reader::code() {
   if (cleaned.error) {
     const bool comment = text_[cleaned.errorAt] == '/';
     return fail(cleaned.errorAt, msg::rotationUnterminated,
-                comment ? token_rotationUnterminated::kComment
-                        : token_rotationUnterminated::kString,
-                cleaned.error);
+                comment ? token_rotationUnterminated::kComment : token_rotationUnterminated::kString, cleaned.error);
   }
   clean_ = std::move(cleaned.text);
   toks_ = tokenize(clean_);
   if (toks_.empty())
-    return fail(0, msg::rotationEmpty,
-                hasSeveralLines(clean_) ||
-                    skipBlanks(text_, 0, text_.size()) < text_.size());
+    return fail(0, msg::rotationEmpty, hasSeveralLines(clean_) || skipBlanks(text_, 0, text_.size()) < text_.size());
   match_.assign(toks_.size(), kNone);
   std::vector<size_t> open;
   for (size_t i = 0; i < toks_.size(); ++i) {
@@ -1017,8 +929,7 @@ bool Reader::code() {
     const char c = tokText(i)[0];
     if (isOpener(c)) {
       open.push_back(i);
-    } else if ((c == ')' || c == ']' || c == '}') && !open.empty() &&
-               closerOf(tokText(open.back())[0]) == c) {
+    } else if ((c == ')' || c == ']' || c == '}') && !open.empty() && closerOf(tokText(open.back())[0]) == c) {
       match_[open.back()] = i;
       open.pop_back();
     }
@@ -1040,8 +951,7 @@ bool Reader::statements() {
   };
   for (size_t i = 0; i < toks_.size(); ++i) {
     if (i > start && depth == 0 && toks_[i].lineBefore &&
-        !continues(tokText(i - 1), toks_[i - 1].kind, tokText(i),
-                   toks_[i].kind)) {
+        !continues(tokText(i - 1), toks_[i - 1].kind, tokText(i), toks_[i].kind)) {
       if (!run(i)) return false;
       start = i;
     }
@@ -1069,20 +979,16 @@ bool Reader::wholeMatrix() {
   rewrite(Range{0, toks_.size()}, rw, 0);
   rw.from.push_back(toks_.back().end);
   const Result<Mat3> m = plainMatrix(rw.text, unit_);
-  if (!m.ok())
-    return failFromParser(m.error, rw.text,
-                          [&rw](size_t o) { return rw.from[o]; });
+  if (!m.ok()) return failFromParser(m.error, rw.text, [&rw](size_t o) { return rw.from[o]; });
   result_ = matrixInput(m.value);
   return true;
 }
 
 Got Reader::statement(Range r) {
-  static const char* const kKeywords[] = {"const",  "let",    "var",
-                                          "auto",   "static", "constexpr",
-                                          "export", "final",  "return"};
+  static const char* const kKeywords[] = {"const",     "let",    "var",   "auto",  "static",
+                                          "constexpr", "export", "final", "return"};
   size_t i = r.begin;
-  while (i < r.end && toks_[i].kind == K::Name && oneOf(tokText(i), kKeywords))
-    ++i;
+  while (i < r.end && toks_[i].kind == K::Name && oneOf(tokText(i), kKeywords)) ++i;
   if (i >= r.end) return Got::None;
   if (toks_[i].kind == K::Name) {
     if (isPunct(i + 1, "=")) return assignment(tokText(i), Range{i + 2, r.end});
@@ -1090,8 +996,7 @@ Got Reader::statement(Range r) {
     // Python's annotated assignment, r: Rotation = ...
     if (isPunct(i + 1, ":"))
       for (size_t j = i + 2; j < r.end && toks_[j].kind == K::Name; ++j)
-        if (isPunct(j + 1, "="))
-          return assignment(tokText(i), Range{j + 2, r.end});
+        if (isPunct(j + 1, "=")) return assignment(tokText(i), Range{j + 2, r.end});
     const size_t name = skipTemplate(i + 1, r.end);
     if (name < r.end && toks_[name].kind == K::Name && tokText(i) != "new") {
       const Got g = declaration(Range{i, r.end}, name);
@@ -1136,9 +1041,7 @@ Got Reader::declaration(Range r, size_t name) {
     declared_ = true;
     return assignment(var, Range{after + 1, r.end});
   }
-  if (!(isPunct(after, "(") || isPunct(after, "{")) ||
-      closing(after, r.end) != r.end - 1)
-    return Got::None;
+  if (!(isPunct(after, "(") || isPunct(after, "{")) || closing(after, r.end) != r.end - 1) return Got::None;
   declared_ = true;
   RotationInput out;
   const Got g = call(r.begin, after, arguments(after), out);
@@ -1161,13 +1064,9 @@ Got Reader::declaration(Range r, size_t name) {
 // before (Eigen::Matrix3d m;): the entries row by row.
 Got Reader::commaInitializer(size_t name, Range list) {
   const auto v = vars_.find(tokText(name));
-  if (v == vars_.end() ||
-      v->second.type.find("Matrix") == std::string_view::npos)
-    return Got::None;
+  if (v == vars_.end() || v->second.type.find("Matrix") == std::string_view::npos) return Got::None;
   std::vector<double> e;
-  if (!numbers(list, 9, 9, false, AngleUnit::Rad, token_rotationItems::kEntries,
-               e))
-    return Got::Failed;
+  if (!numbers(list, 9, 9, false, AngleUnit::Rad, token_rotationItems::kEntries, e)) return Got::Failed;
   Mat3 m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) at(m, i, j) = e[3 * i + j];
@@ -1184,10 +1083,8 @@ Got Reader::assignment(std::string_view target, Range value) {
   v.begin = value.begin;
   v.end = value.end;
   const size_t first = value.begin;
-  const bool list = isPunct(first, "[") ||
-                    (toks_[first].kind == K::Name &&
-                     isArrayName(tokText(first)) && isPunct(first + 1, "(") &&
-                     closing(first + 1, value.end) == value.end - 1);
+  const bool list = isPunct(first, "[") || (toks_[first].kind == K::Name && isArrayName(tokText(first)) &&
+                                            isPunct(first + 1, "(") && closing(first + 1, value.end) == value.end - 1);
   RotationInput out;
   Got g = Got::None;
   if (list) {
@@ -1245,15 +1142,13 @@ bool Reader::failUnclosed(size_t open, size_t end) {
   const char* closer = kClosers[o == '(' ? 0 : o == '[' ? 1 : 2];
   const LineColumn opened = position(toks_[open].begin);
   const Found f = found(end);
-  return fail(offsetOfTok(end), msg::rotationUnclosed, closer,
-              static_cast<double>(opened.line),
+  return fail(offsetOfTok(end), msg::rotationUnclosed, closer, static_cast<double>(opened.line),
               static_cast<double>(opened.column), f.seen, f.text);
 }
 
 Got Reader::factor(size_t& i, size_t end, RotationInput& out) {
   const Level level(depth_);
-  if (level.tooDeep())
-    return failTooDeep(offsetOfTok(i)) ? Got::None : Got::Failed;
+  if (level.tooDeep()) return failTooDeep(offsetOfTok(i)) ? Got::None : Got::Failed;
   if (i >= end) return Got::None;
   if (isPunct(i, "(")) {
     const size_t close = closing(i, end);
@@ -1286,16 +1181,12 @@ Got Reader::name(size_t& i, size_t end, RotationInput& out) {
   const size_t nameTok = i;
   const std::string_view qn = tokText(i);
   const size_t dot = qn.rfind('.');
-  const auto receiver = dot == std::string_view::npos
-                            ? vars_.end()
-                            : vars_.find(qn.substr(0, dot));
-  const bool onVariable =
-      receiver != vars_.end() && receiver->second.isRotation;
+  const auto receiver = dot == std::string_view::npos ? vars_.end() : vars_.find(qn.substr(0, dot));
+  const bool onVariable = receiver != vars_.end() && receiver->second.isRotation;
   const size_t open = skipTemplate(i + 1, end);
   if (open < end && (isPunct(open, "(") || isPunct(open, "{"))) {
     const size_t close = closing(open, end);
-    if (close == kNone)
-      return failUnclosed(open, end) ? Got::None : Got::Failed;
+    if (close == kNone) return failUnclosed(open, end) ? Got::None : Got::Failed;
     const std::vector<Arg> args = arguments(open);
     Got g = Got::None;
     if (onVariable) {
@@ -1333,8 +1224,7 @@ Got Reader::methods(size_t& i, size_t end, RotationInput& out) {
       continue;
     }
     const size_t close = closing(i + 2, end);
-    if (close == kNone)
-      return failUnclosed(i + 2, end) ? Got::None : Got::Failed;
+    if (close == kNone) return failUnclosed(i + 2, end) ? Got::None : Got::Failed;
     const Got g = method(m, at, arguments(i + 2), out);
     if (g != Got::Rotation) return g;
     i = close + 1;
@@ -1344,19 +1234,15 @@ Got Reader::methods(size_t& i, size_t end, RotationInput& out) {
 
 // Methods that give the same rotation in another form, its inverse, or (the
 // setters of three.js) a new rotation from their arguments.
-Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
-                   RotationInput& out) {
-  static const char* const kSame[] = {
-      "as_quat", "as_matrix", "as_dcm",     "as_rotvec",        "as_euler",
-      "as_mrp",  "normalize", "normalized", "toRotationMatrix", "matrix",
-      "clone",   "eval",      "finished"};
-  static const char* const kInverse[] = {"inv",       "inverse",    "invert",
-                                         "conjugate", "conjugated", "transpose",
-                                         "transposed"};
-  static const char* const kFromRotation[] = {
-      "setFromEuler",          "setFromQuaternion",
-      "setFromRotationMatrix", "makeRotationFromQuaternion",
-      "makeRotationFromEuler", "copy"};
+Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args, RotationInput& out) {
+  static const char* const kSame[] = {"as_quat", "as_matrix", "as_dcm",     "as_rotvec",        "as_euler",
+                                      "as_mrp",  "normalize", "normalized", "toRotationMatrix", "matrix",
+                                      "clone",   "eval",      "finished"};
+  static const char* const kInverse[] = {"inv",        "inverse",   "invert",    "conjugate",
+                                         "conjugated", "transpose", "transposed"};
+  static const char* const kFromRotation[] = {"setFromEuler",          "setFromQuaternion",
+                                              "setFromRotationMatrix", "makeRotationFromQuaternion",
+                                              "makeRotationFromEuler", "copy"};
   if (oneOf(m, kSame)) return Got::Rotation;
   if (oneOf(m, kInverse)) {
     out = inverted(out);
@@ -1370,15 +1256,13 @@ Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
     if (!checkArity(m, at, args, 2, 2, "(axis, angle)")) return Got::Failed;
     Vec3 axis;
     double angle;
-    if (!vec3(args[0].range, false, AngleUnit::Rad, axis) ||
-        !number(args[1].range, true, AngleUnit::Rad, angle))
+    if (!vec3(args[0].range, false, AngleUnit::Rad, axis) || !number(args[1].range, true, AngleUnit::Rad, angle))
       return Got::Failed;
     return axisAngle(axis, angle, args[0].range, out);
   }
   if (m == "makeRotationX" || m == "makeRotationY" || m == "makeRotationZ") {
     double angle;
-    if (!checkArity(m, at, args, 1, 1, "(angle)") ||
-        !number(args[0].range, true, AngleUnit::Rad, angle))
+    if (!checkArity(m, at, args, 1, 1, "(angle)") || !number(args[0].range, true, AngleUnit::Rad, angle))
       return Got::Failed;
     out = axisAngleInput(basis(m.back() - 'X'), angle);
     return Got::Rotation;
@@ -1389,8 +1273,7 @@ Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
     const Got g = rotationArg(argument(args, 0, ""), at, other);
     if (g != Got::Rotation) return g;
     const std::vector<RotationInput> f =
-        m == "multiply" ? std::vector<RotationInput>{out, other}
-                        : std::vector<RotationInput>{other, out};
+        m == "multiply" ? std::vector<RotationInput>{out, other} : std::vector<RotationInput>{other, out};
     return compose(f, {at, at}, out);
   }
   return Got::None;
@@ -1398,18 +1281,15 @@ Got Reader::method(std::string_view m, size_t at, const std::vector<Arg>& args,
 
 // three.js set(): a quaternion's x, y, z, w or a Matrix3's 9 entries row by
 // row.
-Got Reader::threeSet(size_t pos, const std::vector<Arg>& args,
-                     RotationInput& out) {
+Got Reader::threeSet(size_t pos, const std::vector<Arg>& args, RotationInput& out) {
   if (args.size() != 4 && args.size() != 9) {
-    checkArity("set", pos, args, 4, 9,
-               "(x, y, z, w) or (9 entries, row by row)");
+    checkArity("set", pos, args, 4, 9, "(x, y, z, w) or (9 entries, row by row)");
     return Got::Failed;
   }
   std::vector<double> v(args.size());
   for (size_t k = 0; k < args.size(); ++k)
     if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
-  if (args.size() == 4)
-    return quaternion(Quat(v[3], v[0], v[1], v[2]), pos, out);
+  if (args.size() == 4) return quaternion(Quat(v[3], v[0], v[1], v[2]), pos, out);
   Mat3 m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) at(m, i, j) = v[3 * i + j];
@@ -1423,38 +1303,29 @@ Got Reader::quaternion(const Quat& q, size_t at, RotationInput& out) {
   return Got::Rotation;
 }
 
-Got Reader::axisAngle(const Vec3& axis, double angle, Range axisRange,
-                      RotationInput& out) {
-  if (isZero(axis))
-    return failed(offsetOfTok(axisRange.begin), msg::rotationZeroAxis);
+Got Reader::axisAngle(const Vec3& axis, double angle, Range axisRange, RotationInput& out) {
+  if (isZero(axis)) return failed(offsetOfTok(axisRange.begin), msg::rotationZeroAxis);
   out = axisAngleInput(axis, angle);
   return Got::Rotation;
 }
 
 // ---------------------------------------------------------------- libraries
 
-Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args,
-                 RotationInput& out) {
+Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args, RotationInput& out) {
   const std::string_view qn = tokText(nameTok), f = lastPart(qn);
   const size_t at = toks_[nameTok].begin;
-  const bool eigenStyle =
-      qn.find("::") != std::string_view::npos || isPunct(nameTok + 1, "<");
-  if (f.compare(0, 5, "from_") == 0 || f == "identity" || f == "Identity")
-    return scipy(f, at, args, out);
-  if ((f == "Quaternion" && !eigenStyle) || f == "Euler" || f == "Matrix3" ||
-      f == "Matrix4")
+  const bool eigenStyle = qn.find("::") != std::string_view::npos || isPunct(nameTok + 1, "<");
+  if (f.compare(0, 5, "from_") == 0 || f == "identity" || f == "Identity") return scipy(f, at, args, out);
+  if ((f == "Quaternion" && !eigenStyle) || f == "Euler" || f == "Matrix3" || f == "Matrix4")
     return three(f, at, args, out);
-  static const char* const kEigen[] = {
-      "Quaternion", "Quaterniond", "Quaternionf", "AngleAxis",
-      "AngleAxisd", "AngleAxisf",  "Matrix3d",    "Matrix3f"};
-  if (oneOf(f, kEigen) || (f == "Matrix" && eigenStyle))
-    return eigen(f, at, args, out);
+  static const char* const kEigen[] = {"Quaternion", "Quaterniond", "Quaternionf", "AngleAxis",
+                                       "AngleAxisd", "AngleAxisf",  "Matrix3d",    "Matrix3f"};
+  if (oneOf(f, kEigen) || (f == "Matrix" && eigenStyle)) return eigen(f, at, args, out);
   const Got g = glm(f, at, args, out);
   if (g != Got::None) return g;
   if (isArrayName(qn)) {
     Mat3 m;
-    if (!matrixText(Range{nameTok, match_[open] + 1}, AngleUnit::Rad, m))
-      return Got::Failed;
+    if (!matrixText(Range{nameTok, match_[open] + 1}, AngleUnit::Rad, m)) return Got::Failed;
     out = matrixInput(m);
     return Got::Rotation;
   }
@@ -1473,10 +1344,8 @@ Got Reader::call(size_t nameTok, size_t open, const std::vector<Arg>& args,
   return soft_ > 0 ? passed : rotationArg(&args[0], at, out);
 }
 
-Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
-                  RotationInput& out) {
-  if (f == "identity" || f == "Identity")
-    return quaternion(Quat(1, 0, 0, 0), at, out);
+Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out) {
+  if (f == "identity" || f == "Identity") return quaternion(Quat(1, 0, 0, 0), at, out);
   if (f == "from_euler") return scipyEuler(at, args, out);
   bool degrees = false;
   std::vector<double> v;
@@ -1484,14 +1353,10 @@ Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
     bool scalarFirst = false;
     const Arg* q = argument(args, 0, "quat");
     if (!checkArity(f, at, args, 1, 2, "(quat, scalar_first=False)") ||
-        !required(q, at, token_rotationExpected::kList) ||
-        !flag(argument(args, kNone, "scalar_first"), scalarFirst) ||
-        !numbers(q->range, 4, 4, false, AngleUnit::Rad,
-                 token_rotationItems::kNumbers, v))
+        !required(q, at, token_rotationExpected::kList) || !flag(argument(args, kNone, "scalar_first"), scalarFirst) ||
+        !numbers(q->range, 4, 4, false, AngleUnit::Rad, token_rotationItems::kNumbers, v))
       return Got::Failed;
-    return quaternion(scalarFirst ? Quat(v[0], v[1], v[2], v[3])
-                                  : Quat(v[3], v[0], v[1], v[2]),
-                      at, out);
+    return quaternion(scalarFirst ? Quat(v[0], v[1], v[2], v[3]) : Quat(v[3], v[0], v[1], v[2]), at, out);
   }
   if (f == "from_matrix" || f == "from_dcm") {
     if (!checkArity(f, at, args, 1, 1, "(matrix)")) return Got::Failed;
@@ -1499,12 +1364,9 @@ Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
   }
   if (f == "from_rotvec") {
     const Arg* r = argument(args, 0, "rotvec");
-    if (!checkArity(f, at, args, 1, 2, "(rotvec, degrees=False)") ||
-        !required(r, at, token_rotationExpected::kList) ||
+    if (!checkArity(f, at, args, 1, 2, "(rotvec, degrees=False)") || !required(r, at, token_rotationExpected::kList) ||
         !flag(argument(args, 1, "degrees"), degrees) ||
-        !numbers(r->range, 3, 3, true,
-                 degrees ? AngleUnit::Deg : AngleUnit::Rad,
-                 token_rotationItems::kNumbers, v))
+        !numbers(r->range, 3, 3, true, degrees ? AngleUnit::Deg : AngleUnit::Rad, token_rotationItems::kNumbers, v))
       return Got::Failed;
     out = rotvecInput(Vec3(v[0], v[1], v[2]));
     return Got::Rotation;
@@ -1514,18 +1376,14 @@ Got Reader::scipy(std::string_view f, size_t at, const std::vector<Arg>& args,
 
 // R.from_euler(seq, angles, degrees=False): 1 to 3 axes, all lower case
 // (extrinsic) or all upper case (intrinsic), as scipy reads them.
-Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
-                       RotationInput& out) {
+Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args, RotationInput& out) {
   const Arg* s = argument(args, 0, "seq");
   const Arg* a = argument(args, 1, "angles");
   bool degrees = false;
   std::string_view letters;
-  if (!checkArity("from_euler", at, args, 2, 3,
-                  "(seq, angles, degrees=False)") ||
-      !required(s, at, token_rotationExpected::kString) ||
-      !required(a, at, token_rotationExpected::kList) ||
-      !flag(argument(args, 2, "degrees"), degrees) ||
-      !string(s->range, letters))
+  if (!checkArity("from_euler", at, args, 2, 3, "(seq, angles, degrees=False)") ||
+      !required(s, at, token_rotationExpected::kString) || !required(a, at, token_rotationExpected::kList) ||
+      !flag(argument(args, 2, "degrees"), degrees) || !string(s->range, letters))
     return Got::Failed;
   int axes[3];
   bool upper = true, lower = true;
@@ -1533,8 +1391,7 @@ Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
     const char c = letters[k];
     (c >= 'X' && c <= 'Z' ? lower : upper) = false;
     axes[k] = c >= 'x' ? c - 'x' : c - 'X';
-    if (!((c >= 'x' && c <= 'z') || (c >= 'X' && c <= 'Z')))
-      upper = lower = false;
+    if (!((c >= 'x' && c <= 'z') || (c >= 'X' && c <= 'Z'))) upper = lower = false;
   }
   const size_t where0 = offsetOfTok(s->range.begin);
   const Found f = found(s->range.begin);
@@ -1542,16 +1399,14 @@ Got Reader::scipyEuler(size_t at, const std::vector<Arg>& args,
     return failed(where0, msg::rotationScipyAxes, f.seen, f.text);
   std::vector<double> v;
   const AngleUnit unit = degrees ? AngleUnit::Deg : AngleUnit::Rad;
-  if (!numbers(a->range, letters.size(), letters.size(), true, unit,
-               token_rotationItems::kAngles, v))
+  if (!numbers(a->range, letters.size(), letters.size(), true, unit, token_rotationItems::kAngles, v))
     return Got::Failed;
   if (!eulerOfAxes(axes, v.data(), letters.size(), upper, out))
     return failed(where0, msg::rotationNotASequence, f.text);
   return Got::Rotation;
 }
 
-Got Reader::three(std::string_view f, size_t at, const std::vector<Arg>& args,
-                  RotationInput& out) {
+Got Reader::three(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out) {
   std::vector<double> v(4, 0.0);
   if (f == "Matrix3" || f == "Matrix4") {
     if (!args.empty()) return Got::None;
@@ -1560,44 +1415,34 @@ Got Reader::three(std::string_view f, size_t at, const std::vector<Arg>& args,
   }
   if (f == "Quaternion") {
     if (args.empty()) return quaternion(Quat(1, 0, 0, 0), at, out);
-    if (!checkArity("THREE.Quaternion", at, args, 4, 4, "(x, y, z, w)"))
-      return Got::Failed;
+    if (!checkArity("THREE.Quaternion", at, args, 4, 4, "(x, y, z, w)")) return Got::Failed;
     for (size_t k = 0; k < 4; ++k)
-      if (!number(args[k].range, false, AngleUnit::Rad, v[k]))
-        return Got::Failed;
+      if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
     return quaternion(Quat(v[3], v[0], v[1], v[2]), at, out);
   }
   // THREE.Euler(x, y, z, order): the angles about x, y and z whatever the
   // order, which is intrinsic.
-  if (!checkArity("THREE.Euler", at, args, 0, 4, "(x, y, z, order)"))
-    return Got::Failed;
+  if (!checkArity("THREE.Euler", at, args, 0, 4, "(x, y, z, order)")) return Got::Failed;
   for (size_t k = 0; k < 3 && k < args.size(); ++k)
     if (!number(args[k].range, true, AngleUnit::Rad, v[k])) return Got::Failed;
   std::string_view order = "XYZ";
   if (args.size() == 4 && !string(args[3].range, order)) return Got::Failed;
-  static const char* const kOrders[] = {"XYZ", "YXZ", "ZXY",
-                                        "ZYX", "YZX", "XZY"};
+  static const char* const kOrders[] = {"XYZ", "YXZ", "ZXY", "ZYX", "YZX", "XZY"};
   if (!oneOf(order, kOrders)) {
     const Found f = found(args[3].range.begin);
-    return failed(offsetOfTok(args[3].range.begin), msg::rotationThreeOrder,
-                  f.seen, f.text);
+    return failed(offsetOfTok(args[3].range.begin), msg::rotationThreeOrder, f.seen, f.text);
   }
   const EulerSeq seq = *parseEulerSeq(order);
   out = eulerInput(seq, Vec3(v[seq.axes[0]], v[seq.axes[1]], v[seq.axes[2]]));
   return Got::Rotation;
 }
 
-Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args,
-                RotationInput& out) {
-  static const char* const kSame[] = {"mat3_cast", "toMat3",    "quat_cast",
-                                      "toQuat",    "mat4_cast", "toMat4",
-                                      "normalize"};
-  static const char* const kInverse[] = {"inverse", "conjugate", "transpose",
-                                         "inv"};
+Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out) {
+  static const char* const kSame[] = {"mat3_cast", "toMat3", "quat_cast", "toQuat", "mat4_cast", "toMat4", "normalize"};
+  static const char* const kInverse[] = {"inverse", "conjugate", "transpose", "inv"};
   if (isGlmQuatName(f)) return glmQuat(at, args, out);
   if (isGlmMatrixName(f)) return glmMatrix(at, args, out);
-  if (f.compare(0, 10, "eulerAngle") == 0)
-    return glmEuler(f.substr(10), at, args, out);
+  if (f.compare(0, 10, "eulerAngle") == 0) return glmEuler(f.substr(10), at, args, out);
   if (f == "yawPitchRoll") return glmEuler("YXZ", at, args, out);
   if (f == "angleAxis" || f == "rotate") {
     // angleAxis(angle, axis); rotate(m, angle, axis) is m times that.
@@ -1613,8 +1458,7 @@ Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args,
     if (!number(args[n - 2].range, true, AngleUnit::Rad, angle) ||
         !vec3(args[n - 1].range, false, AngleUnit::Rad, axis))
       return Got::Failed;
-    if (axisAngle(axis, angle, args[n - 1].range, turn) != Got::Rotation)
-      return Got::Failed;
+    if (axisAngle(axis, angle, args[n - 1].range, turn) != Got::Rotation) return Got::Failed;
     return compose({base, turn}, {at, at}, out);
   }
   const bool same = oneOf(f, kSame), inverse = oneOf(f, kInverse);
@@ -1626,8 +1470,7 @@ Got Reader::glm(std::string_view f, size_t at, const std::vector<Arg>& args,
 
 // glm::dquat(w, x, y, z), (w, axis part), (a rotation), or (dvec3 angles):
 // GLM's quaternion of Euler angles, Rz(z) Ry(y) Rx(x), extrinsic xyz.
-Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
-                    RotationInput& out) {
+Got Reader::glmQuat(size_t at, const std::vector<Arg>& args, RotationInput& out) {
   std::vector<double> v(4);
   switch (args.size()) {
     case 0:
@@ -1636,22 +1479,19 @@ Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
       const Got g = rotationArg(&args[0], at, out);
       if (g != Got::None) return g;
       Vec3 angles;
-      if (!vec3(args[0].range, true, AngleUnit::Rad, angles))
-        return Got::Failed;
+      if (!vec3(args[0].range, true, AngleUnit::Rad, angles)) return Got::Failed;
       out = eulerInput(*parseEulerSeq("xyz"), angles);
       return Got::Rotation;
     }
     case 2: {
       Vec3 u;
-      if (!number(args[0].range, false, AngleUnit::Rad, v[0]) ||
-          !vec3(args[1].range, false, AngleUnit::Rad, u))
+      if (!number(args[0].range, false, AngleUnit::Rad, v[0]) || !vec3(args[1].range, false, AngleUnit::Rad, u))
         return Got::Failed;
       return quaternion(Quat(v[0], u.x, u.y, u.z), at, out);
     }
     case 4:
       for (size_t k = 0; k < 4; ++k)
-        if (!number(args[k].range, false, AngleUnit::Rad, v[k]))
-          return Got::Failed;
+        if (!number(args[k].range, false, AngleUnit::Rad, v[k])) return Got::Failed;
       return quaternion(Quat(v[0], v[1], v[2], v[3]), at, out);
     default:
       checkArity("glm::dquat", at, args, 4, 4, "(w, x, y, z)");
@@ -1662,29 +1502,25 @@ Got Reader::glmQuat(size_t at, const std::vector<Arg>& args,
 // glm::eulerAngleYXZ(a, b, c) is Ry(a) Rx(b) Rz(c) (GLM 0.9.9,
 // gtx/euler_angles.hpp): intrinsic, angles in the name's order; the names
 // of one and two axes too.
-Got Reader::glmEuler(std::string_view letters, size_t at,
-                     const std::vector<Arg>& args, RotationInput& out) {
+Got Reader::glmEuler(std::string_view letters, size_t at, const std::vector<Arg>& args, RotationInput& out) {
   int axes[3];
   if (letters.empty() || letters.size() > 3) return Got::None;
   for (size_t k = 0; k < letters.size(); ++k) {
     if (letters[k] < 'X' || letters[k] > 'Z') return Got::None;
     axes[k] = letters[k] - 'X';
   }
-  if (!checkArity("glm::eulerAngle" + std::string(letters), at, args,
-                  letters.size(), letters.size(), "(angles)"))
+  if (!checkArity("glm::eulerAngle" + std::string(letters), at, args, letters.size(), letters.size(), "(angles)"))
     return Got::Failed;
   double angles[3];
   for (size_t k = 0; k < letters.size(); ++k)
-    if (!number(args[k].range, true, AngleUnit::Rad, angles[k]))
-      return Got::Failed;
+    if (!number(args[k].range, true, AngleUnit::Rad, angles[k])) return Got::Failed;
   if (!eulerOfAxes(axes, angles, letters.size(), true, out)) return Got::None;
   return Got::Rotation;
 }
 
 // GLM's matrices are column-major: 3 dvec3 are columns, 9 numbers go column
 // by column; one number s is s I; a mat4's rotation is its upper left 3x3.
-Got Reader::glmMatrix(size_t pos, const std::vector<Arg>& args,
-                      RotationInput& out) {
+Got Reader::glmMatrix(size_t pos, const std::vector<Arg>& args, RotationInput& out) {
   Mat3 m(1.0);
   if (args.size() == 1) {
     const Got g = rotationArg(&args[0], pos, out);
@@ -1699,28 +1535,24 @@ Got Reader::glmMatrix(size_t pos, const std::vector<Arg>& args,
     const size_t rows = args.size() == 9 ? 3 : 4;
     for (size_t j = 0; j < 3; ++j)
       for (size_t i = 0; i < 3; ++i)
-        if (!number(args[rows * j + i].range, false, AngleUnit::Rad,
-                    at(m, static_cast<int>(i), static_cast<int>(j))))
+        if (!number(args[rows * j + i].range, false, AngleUnit::Rad, at(m, static_cast<int>(i), static_cast<int>(j))))
           return Got::Failed;
   } else if (!args.empty()) {
-    checkArity("glm::dmat3", pos, args, 3, 3,
-               "(3 columns, or 9 numbers column by column)");
+    checkArity("glm::dmat3", pos, args, 3, 3, "(3 columns, or 9 numbers column by column)");
     return Got::Failed;
   }
   out = matrixInput(m);
   return Got::Rotation;
 }
 
-Got Reader::eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
-                  RotationInput& out) {
+Got Reader::eigen(std::string_view f, size_t at, const std::vector<Arg>& args, RotationInput& out) {
   if (args.size() == 1) return rotationArg(&args[0], at, out);
   if (args.empty()) return Got::None;  // declared, set later
   std::vector<double> v(4);
   if (f.compare(0, 9, "AngleAxis") == 0) {
     if (!checkArity(f, at, args, 2, 2, "(angle, axis)")) return Got::Failed;
     Vec3 axis;
-    if (!number(args[0].range, true, AngleUnit::Rad, v[0]) ||
-        !vec3(args[1].range, false, AngleUnit::Rad, axis))
+    if (!number(args[0].range, true, AngleUnit::Rad, v[0]) || !vec3(args[1].range, false, AngleUnit::Rad, axis))
       return Got::Failed;
     return axisAngle(axis, v[0], args[1].range, out);
   }
@@ -1735,8 +1567,7 @@ Got Reader::eigen(std::string_view f, size_t at, const std::vector<Arg>& args,
 // factors drop out (glm::rotate(glm::dmat4(1.0), ..)); up to three
 // rotations about coordinate axes that form a sequence are those Euler
 // angles, intrinsic; anything else is the product of the quaternions.
-Got Reader::compose(const std::vector<RotationInput>& factors,
-                    const std::vector<size_t>& at, RotationInput& out) {
+Got Reader::compose(const std::vector<RotationInput>& factors, const std::vector<size_t>& at, RotationInput& out) {
   std::vector<size_t> kept;
   for (size_t k = 0; k < factors.size(); ++k)
     if (!isIdentity(factors[k])) kept.push_back(k);
@@ -1754,8 +1585,7 @@ Got Reader::compose(const std::vector<RotationInput>& factors,
       if (axes[n] < 0) break;
       ++n;
     }
-    if (n == kept.size() && eulerOfAxes(axes, angles, n, true, out))
-      return Got::Rotation;
+    if (n == kept.size() && eulerOfAxes(axes, angles, n, true, out)) return Got::Rotation;
   }
   Quat q(1, 0, 0, 0);
   for (size_t k : kept) {
@@ -1770,8 +1600,7 @@ Got Reader::compose(const std::vector<RotationInput>& factors,
 bool Reader::quatOf(const RotationInput& r, size_t at, Quat& q) {
   switch (r.kind) {
     case RotationInput::Kind::Matrix:
-      if (!checkMatrix(r.matrix).isRotation)
-        return fail(at, msg::rotationFactorNotRotation);
+      if (!checkMatrix(r.matrix).isRotation) return fail(at, msg::rotationFactorNotRotation);
       q = quatFromMatrix(r.matrix);
       return true;
     case RotationInput::Kind::Quat:
@@ -1800,8 +1629,7 @@ std::vector<Arg> Reader::arguments(size_t open) {
   const auto add = [&](size_t b, size_t e) {
     Arg a{Range{b, e}, ""};
     const std::string_view first = b < e ? tokText(b) : "";
-    if (e - b >= 2 && toks_[b].kind == K::Name &&
-        first.find_first_of(".:") == std::string_view::npos &&
+    if (e - b >= 2 && toks_[b].kind == K::Name && first.find_first_of(".:") == std::string_view::npos &&
         isPunct(b + 1, "=")) {
       a.key = first;
       a.range.begin = b + 2;
@@ -1822,8 +1650,7 @@ std::vector<Arg> Reader::arguments(size_t open) {
 }
 
 // A keyword argument named `key`, or else the positional one at `position`.
-const Arg* Reader::argument(const std::vector<Arg>& args, size_t position,
-                            std::string_view key) {
+const Arg* Reader::argument(const std::vector<Arg>& args, size_t position, std::string_view key) {
   for (const Arg& a : args)
     if (!key.empty() && a.key == key) return &a;
   size_t k = 0;
@@ -1834,27 +1661,23 @@ const Arg* Reader::argument(const std::vector<Arg>& args, size_t position,
   return nullptr;
 }
 
-bool Reader::checkArity(std::string_view f, size_t at,
-                        const std::vector<Arg>& args, size_t least, size_t most,
+bool Reader::checkArity(std::string_view f, size_t at, const std::vector<Arg>& args, size_t least, size_t most,
                         const char* signature) {
   if (args.size() >= least && args.size() <= most) return true;
-  return fail(at, msg::rotationArguments, showable(f) ? f : "",
-              static_cast<double>(least), static_cast<double>(most),
+  return fail(at, msg::rotationArguments, showable(f) ? f : "", static_cast<double>(least), static_cast<double>(most),
               static_cast<double>(args.size()), signature);
 }
 
 // A positional or keyword argument that must be there (R.from_euler(x=1)).
 bool Reader::required(const Arg* a, size_t at, int expected) {
-  return a != nullptr ||
-         failExpected(at, expected, Found{token_rotationSeen::kOther, ""});
+  return a != nullptr || failExpected(at, expected, Found{token_rotationSeen::kOther, ""});
 }
 
 // An argument that is a rotation: a call, a variable, a product, a matrix
 // written as a nested list.
 Got Reader::rotationArg(const Arg* a, size_t at, RotationInput& out) {
   if (a == nullptr || a->range.empty()) {
-    failExpected(at, token_rotationExpected::kRotation,
-                 Found{token_rotationSeen::kOther, ""});
+    failExpected(at, token_rotationExpected::kRotation, Found{token_rotationSeen::kOther, ""});
     return Got::Failed;
   }
   size_t j = a->range.begin;
@@ -1880,9 +1703,7 @@ Got Reader::matrixArg(const Arg* a, size_t at, RotationInput& out) {
 const Variable* Reader::variable(Range r) {
   if (r.end != r.begin + 1 || toks_[r.begin].kind != K::Name) return nullptr;
   const auto v = vars_.find(tokText(r.begin));
-  if (v == vars_.end() || v->second.isRotation ||
-      v->second.end <= v->second.begin)
-    return nullptr;
+  if (v == vars_.end() || v->second.isRotation || v->second.end <= v->second.begin) return nullptr;
   return &v->second;
 }
 
@@ -1890,8 +1711,7 @@ bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
   const Level level(depth_);
   if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
   if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kNumber);
-  if (const Variable* v = variable(r))
-    return number(Range{v->begin, v->end}, angle, unit, out);
+  if (const Variable* v = variable(r)) return number(Range{v->begin, v->end}, angle, unit, out);
   Rewritten rw;
   rewrite(r, rw, 0);
   rw.from.push_back(toks_[r.end - 1].end);
@@ -1902,12 +1722,8 @@ bool Reader::number(Range r, bool angle, AngleUnit unit, double& out) {
   // sin 30 degrees and arctan2(1, 1) as 45 degrees. In radians the two
   // agree. x / 180 * pi is the parser's own conversion of degrees.
   const bool degrees = angle && unit == AngleUnit::Deg;
-  const Result<double> x = angle && !degrees
-                               ? angleNumber(rw.text, unit)
-                               : plainNumber(rw.text, AngleUnit::Rad);
-  if (!x.ok())
-    return failFromParser(x.error, rw.text,
-                          [&rw](size_t o) { return rw.from[o]; });
+  const Result<double> x = angle && !degrees ? angleNumber(rw.text, unit) : plainNumber(rw.text, AngleUnit::Rad);
+  if (!x.ok()) return failFromParser(x.error, rw.text, [&rw](size_t o) { return rw.from[o]; });
   out = degrees ? x.value / 180 * kPi : x.value;
   return true;
 }
@@ -1916,34 +1732,29 @@ bool Reader::matrixText(Range r, AngleUnit unit, Mat3& out) {
   const Level level(depth_);
   if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
   if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kMatrix);
-  if (const Variable* v = variable(r))
-    return matrixText(Range{v->begin, v->end}, unit, out);
+  if (const Variable* v = variable(r)) return matrixText(Range{v->begin, v->end}, unit, out);
   Rewritten rw;
   rewrite(r, rw, 0);
   rw.from.push_back(toks_[r.end - 1].end);
   const Result<Mat3> m = plainMatrix(rw.text, unit);
-  if (!m.ok())
-    return failFromParser(m.error, rw.text,
-                          [&rw](size_t o) { return rw.from[o]; });
+  if (!m.ok()) return failFromParser(m.error, rw.text, [&rw](size_t o) { return rw.from[o]; });
   out = m.value;
   return true;
 }
 
 // Between `least` and `most` numbers.
-bool Reader::numbers(Range r, size_t least, size_t most, bool angles,
-                     AngleUnit unit, int items, std::vector<double>& out) {
+bool Reader::numbers(Range r, size_t least, size_t most, bool angles, AngleUnit unit, int items,
+                     std::vector<double>& out) {
   out.clear();
   if (!listItems(r, angles, unit, out)) return false;
   if (out.size() >= least && out.size() <= most) return true;
-  return fail(offsetOfTok(r.begin), msg::rotationCount,
-              static_cast<double>(least), static_cast<double>(most),
+  return fail(offsetOfTok(r.begin), msg::rotationCount, static_cast<double>(least), static_cast<double>(most),
               static_cast<double>(out.size()), items);
 }
 
 bool Reader::vec3(Range r, bool angles, AngleUnit unit, Vec3& out) {
   std::vector<double> v;
-  const int items =
-      angles ? token_rotationItems::kAngles : token_rotationItems::kNumbers;
+  const int items = angles ? token_rotationItems::kAngles : token_rotationItems::kNumbers;
   if (!numbers(r, 3, 3, angles, unit, items, v)) return false;
   out = Vec3(v[0], v[1], v[2]);
   return true;
@@ -1953,13 +1764,11 @@ bool Reader::vec3(Range r, bool angles, AngleUnit unit, Vec3& out) {
 // np.array([..]); np.deg2rad([..]) (its numbers in degrees);
 // glm::dvec3(..), Eigen::Vector3d(..), new THREE.Vector3(..);
 // Eigen::Vector3d::UnitZ(); v.normalized(); a variable; or one number.
-bool Reader::listItems(Range r, bool angles, AngleUnit unit,
-                       std::vector<double>& out) {
+bool Reader::listItems(Range r, bool angles, AngleUnit unit, std::vector<double>& out) {
   const Level level(depth_);
   if (level.tooDeep()) return failTooDeep(offsetOfTok(r.begin));
   if (r.empty()) return failAtToken(r.begin, token_rotationExpected::kList);
-  if (const Variable* v = variable(r))
-    return listItems(Range{v->begin, v->end}, angles, unit, out);
+  if (const Variable* v = variable(r)) return listItems(Range{v->begin, v->end}, angles, unit, out);
   std::vector<Range> items;
   size_t start = r.begin;
   for (size_t j = r.begin; j < r.end; ++j) {
@@ -1983,8 +1792,7 @@ bool Reader::listItems(Range r, bool angles, AngleUnit unit,
   if ((isPunct(b, "[") || isPunct(b, "(")) && closing(b, e) == e - 1)
     return b + 1 == e - 1 || listItems(Range{b + 1, e - 1}, angles, unit, out);
   // v.normalized(): the direction is what counts
-  if (e - b >= 4 && isPunct(e - 4, ".") &&
-      (tokText(e - 3) == "normalized" || tokText(e - 3) == "normalize") &&
+  if (e - b >= 4 && isPunct(e - 4, ".") && (tokText(e - 3) == "normalized" || tokText(e - 3) == "normalize") &&
       isPunct(e - 2, "(") && isPunct(e - 1, ")"))
     return listItems(Range{b, e - 4}, angles, unit, out);
   if (toks_[b].kind == K::Name) return listCall(r, angles, unit, out);
@@ -1994,35 +1802,29 @@ bool Reader::listItems(Range r, bool angles, AngleUnit unit,
   return true;
 }
 
-bool Reader::listCall(Range r, bool angles, AngleUnit unit,
-                      std::vector<double>& out) {
+bool Reader::listCall(Range r, bool angles, AngleUnit unit, std::vector<double>& out) {
   size_t k = r.begin;
   if (tokText(k) == "new" && k + 1 < r.end) ++k;
   const std::string_view qn = tokText(k), last = lastPart(qn);
   const size_t open = skipTemplate(k + 1, r.end);
   const bool call = isPunct(open, "(") && closing(open, r.end) == r.end - 1;
   const auto v = vars_.find(qn.substr(0, qn.size() - last.size() - 1));
-  if (call && open == r.end - 2 &&
-      (last == "UnitX" || last == "UnitY" || last == "UnitZ")) {
+  if (call && open == r.end - 2 && (last == "UnitX" || last == "UnitY" || last == "UnitZ")) {
     const Vec3 u = basis(last.back() - 'X');
     out.insert(out.end(), {u.x, u.y, u.z});
     return true;
   }
-  if (call && (last == "normalized" || last == "normalize") &&
-      last.size() < qn.size() && v != vars_.end() && !v->second.isRotation)
+  if (call && (last == "normalized" || last == "normalize") && last.size() < qn.size() && v != vars_.end() &&
+      !v->second.isRotation)
     return listItems(Range{v->second.begin, v->second.end}, angles, unit, out);
   if (call) {
     const std::vector<Arg> args = arguments(open);
-    const bool wrapper = isArrayName(qn) || last == "normalize" ||
-                         last == "tuple" || last == "list";
+    const bool wrapper = isArrayName(qn) || last == "normalize" || last == "tuple" || last == "list";
     if ((wrapper || isDegToRad(qn)) && !args.empty()) {
-      if (isDegToRad(qn))
-        return listItems(args[0].range, true, AngleUnit::Deg, out);
+      if (isDegToRad(qn)) return listItems(args[0].range, true, AngleUnit::Deg, out);
       return listItems(args[0].range, angles, unit, out);
     }
-    if (isVectorName(last))
-      return open + 1 == r.end - 1 ||
-             listItems(Range{open + 1, r.end - 1}, angles, unit, out);
+    if (isVectorName(last)) return open + 1 == r.end - 1 || listItems(Range{open + 1, r.end - 1}, angles, unit, out);
   }
   double x;
   if (!number(r, angles, unit, x)) return false;
@@ -2032,23 +1834,20 @@ bool Reader::listCall(Range r, bool angles, AngleUnit unit,
 
 bool Reader::string(Range r, std::string_view& out) {
   const Level level(depth_);
-  if (!level.tooDeep() && r.end == r.begin + 1 &&
-      toks_[r.begin].kind == K::String) {
+  if (!level.tooDeep() && r.end == r.begin + 1 && toks_[r.begin].kind == K::String) {
     const std::string_view s = tokText(r.begin);
     const size_t q = s.size() >= 6 && s[1] == s[0] && s[2] == s[0] ? 3 : 1;
     out = s.substr(q, s.size() - 2 * q);
     return true;
   }
   if (!level.tooDeep())
-    if (const Variable* v = variable(r))
-      return string(Range{v->begin, v->end}, out);
+    if (const Variable* v = variable(r)) return string(Range{v->begin, v->end}, out);
   return failAtToken(r.begin, token_rotationExpected::kString);
 }
 
 bool Reader::flag(const Arg* a, bool& out) {
   if (a == nullptr) return true;
-  const std::string_view s =
-      a->range.end == a->range.begin + 1 ? tokText(a->range.begin) : "";
+  const std::string_view s = a->range.end == a->range.begin + 1 ? tokText(a->range.begin) : "";
   if (s == "True" || s == "true" || s == "1") {
     out = true;
   } else if (s == "False" || s == "false" || s == "0") {
@@ -2075,8 +1874,7 @@ void Reader::rewrite(Range r, Rewritten& out, int depth) {
       if (const char* c = constantFor(s)) {
         out.add(c, t.begin);
         const size_t k = skipTemplate(j + 1, r.end);  // glm::pi<double>()
-        if (k > j + 1 && k + 1 < r.end && isPunct(k, "(") &&
-            isPunct(k + 1, ")")) {
+        if (k > j + 1 && k + 1 < r.end && isPunct(k, "(") && isPunct(k + 1, ")")) {
           j = k + 1;
           pos = toks_[j].end;
         }
@@ -2120,9 +1918,7 @@ size_t Reader::skipTemplate(size_t i, size_t end) {
   if (!isPunct(i, "<")) return i;
   for (size_t k = i + 1; k < end && k < i + 16; ++k) {
     if (isPunct(k, ">")) return k + 1;
-    if (!(toks_[k].kind == K::Name || toks_[k].kind == K::Number ||
-          isPunct(k, ",")))
-      return i;
+    if (!(toks_[k].kind == K::Name || toks_[k].kind == K::Number || isPunct(k, ","))) return i;
   }
   return i;
 }
@@ -2133,14 +1929,10 @@ Result<RotationText> Reader::read() {
   // A link's head: a word, then ':' that is not '::'.
   const size_t headBegin = skipBlanks(text_, 0, text_.size());
   size_t headEnd = headBegin;
-  while (headEnd < text_.size() &&
-         (isLetter(text_[headEnd]) || isDigit(text_[headEnd])))
-    ++headEnd;
+  while (headEnd < text_.size() && (isLetter(text_[headEnd]) || isDigit(text_[headEnd]))) ++headEnd;
   size_t colon = headEnd;
-  while (colon < text_.size() && (text_[colon] == ' ' || text_[colon] == '\t'))
-    ++colon;
-  const bool head = headEnd > headBegin && isLetter(text_[headBegin]) &&
-                    colon < text_.size() && text_[colon] == ':' &&
+  while (colon < text_.size() && (text_[colon] == ' ' || text_[colon] == '\t')) ++colon;
+  const bool head = headEnd > headBegin && isLetter(text_[headBegin]) && colon < text_.size() && text_[colon] == ':' &&
                     text_.compare(colon, 2, "::") != 0;
   bool ok;
   if (head) {
@@ -2161,8 +1953,7 @@ Result<RotationText> Reader::read() {
 
 }  // namespace
 
-Result<RotationText> parseRotation(std::string_view text, AngleUnit unit,
-                                   QuatOrder order) {
+Result<RotationText> parseRotation(std::string_view text, AngleUnit unit, QuatOrder order) {
   return Reader(text, unit, order).read();
 }
 

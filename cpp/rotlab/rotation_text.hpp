@@ -64,7 +64,6 @@ enum class QuatOrder { Wxyz, Xyzw };
 // value is valid input for analyze (finite; quaternion and axis non-zero).
 using RotationText = RotationInput;
 
-Result<RotationText> parseRotation(std::string_view text, AngleUnit unit,
-                                   QuatOrder order);
+Result<RotationText> parseRotation(std::string_view text, AngleUnit unit, QuatOrder order);
 
 }  // namespace rotlab

@@ -7,8 +7,8 @@ namespace rotlab {
 SequenceInfo sequenceInfo(const EulerSeq& seq) {
   const bool proper = seq.proper();
   const double half = kPi / 2;
-  return {seq, seq.intrinsic, proper, proper ? 0.0 : half, proper ? kPi : -half, proper ? 0.0 : -half,
-          proper ? kPi : half};
+  return {
+      seq, seq.intrinsic, proper, proper ? 0.0 : half, proper ? kPi : -half, proper ? 0.0 : -half, proper ? kPi : half};
 }
 
 std::vector<SequenceInfo> eulerSequences() {

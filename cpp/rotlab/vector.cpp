@@ -54,8 +54,7 @@ double norm(const Vec3& v) {
 }
 
 Vec3 crossAccurate(const Vec3& a, const Vec3& b) {
-  return {diffOfProducts(a.y, b.z, a.z, b.y), diffOfProducts(a.z, b.x, a.x, b.z),
-          diffOfProducts(a.x, b.y, a.y, b.x)};
+  return {diffOfProducts(a.y, b.z, a.z, b.y), diffOfProducts(a.z, b.x, a.x, b.z), diffOfProducts(a.x, b.y, a.y, b.x)};
 }
 
 ScaledPair scaledPair(const Vec3& a0, const Vec3& b0) {

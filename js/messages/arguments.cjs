@@ -19,7 +19,7 @@ module.exports = {
       zh: '{function}：{argument} 太长（{length} 个字符；最多 {max} 个）',
     },
     INPUT_UNKNOWN_KEY: {
-      en: "{function}: {argument} has an unknown key {key|quoted}; use one of matrix, quat, euler, axisAngle, rotvec",
+      en: '{function}: {argument} has an unknown key {key|quoted}; use one of matrix, quat, euler, axisAngle, rotvec',
       zh: '{function}：{argument} 含有未知的键 {key|quoted}；请使用以下键之一：matrix、quat、euler、axisAngle、rotvec',
     },
     INPUT_KEY_COUNT: {

@@ -19,8 +19,7 @@ const LANGUAGES = ['en', 'zh'];
 // code → {template: {en, zh}, phrases}
 const CATALOGUE = {};
 for (const subject of Object.values(SUBJECTS))
-  for (const [code, template] of Object.entries(subject.templates))
-    CATALOGUE[code] = { template, phrases: subject.phrases || {} };
+  for (const [code, template] of Object.entries(subject.templates)) CATALOGUE[code] = { template, phrases: subject.phrases || {} };
 
 // The function's name that starts an Error's sentence ("quatFromMatrix: ");
 // a page leaves it out, a student did not call the function.

@@ -4,8 +4,7 @@
 
 const ZERO_B =
   'the zero vector, which has no direction: the angle between a and b is undefined and shown as 0, and there is no direction to project a onto, so the projection is shown as 0 and the rejection is a.';
-const ZERO_B_ZH =
-  '零向量，没有方向：a 与 b 的夹角没有定义，显示为 0；也没有可以把 a 投影上去的方向，所以投影显示为 0，垂直分量就是 a。';
+const ZERO_B_ZH = '零向量，没有方向：a 与 b 的夹角没有定义，显示为 0；也没有可以把 a 投影上去的方向，所以投影显示为 0，垂直分量就是 a。';
 
 module.exports = {
   templates: {
@@ -38,10 +37,7 @@ module.exports = {
     },
     SKEW_ZERO: {
       en: [
-        [
-          (p) => !p.halfTurn,
-          'R − Rᵀ = 0 and the angle is 0: no rotation at all, every axis describes it, so there is no axis to read.',
-        ],
+        [(p) => !p.halfTurn, 'R − Rᵀ = 0 and the angle is 0: no rotation at all, every axis describes it, so there is no axis to read.'],
         [
           null,
           "R − Rᵀ = 0 although the angle is 180°: a half turn is its own inverse (R = Rᵀ), so R − Rᵀ vanishes and cannot show the axis. The axis is still there (up to its sign): every non-zero column of R + I points along it, which is how RotLab's axisAngleFromMatrix finds it (through the largest diagonal entry).",

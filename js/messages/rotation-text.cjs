@@ -29,8 +29,7 @@ function placed(lang, text, when = null) {
       ]
     : [[null, '']];
   for (const [atLine, place] of places)
-    for (const [shown, found] of founds)
-      cases.push([allOf(when, atLine, shown), text.replace('{place}', place).replace('{found}', found)]);
+    for (const [shown, found] of founds) cases.push([allOf(when, atLine, shown), text.replace('{place}', place).replace('{found}', found)]);
   return cases;
 }
 
@@ -82,13 +81,29 @@ module.exports = {
     ),
     ROTATION_COUNT: {
       en: [
-        ...placed('en', '{function}: {argument}: expected {expected} {items|phrase}, found {count}: the list ends {place}', (p) => p.expected === p.most && p.count < p.expected),
-        ...placed('en', '{function}: {argument}: expected {expected} {items|phrase}, found {count}: one too many starts {place}', (p) => p.expected === p.most),
+        ...placed(
+          'en',
+          '{function}: {argument}: expected {expected} {items|phrase}, found {count}: the list ends {place}',
+          (p) => p.expected === p.most && p.count < p.expected,
+        ),
+        ...placed(
+          'en',
+          '{function}: {argument}: expected {expected} {items|phrase}, found {count}: one too many starts {place}',
+          (p) => p.expected === p.most,
+        ),
         ...placed('en', '{function}: {argument} {place}: expected {expected} to {most} {items|phrase}, found {count}'),
       ],
       zh: [
-        ...placed('zh', '{function}：{argument}：应当有 {expected} 个{items|phrase}，实际有 {count} 个：列表{place}结束', (p) => p.expected === p.most && p.count < p.expected),
-        ...placed('zh', '{function}：{argument}：应当有 {expected} 个{items|phrase}，实际有 {count} 个：多出的一项{place}开始', (p) => p.expected === p.most),
+        ...placed(
+          'zh',
+          '{function}：{argument}：应当有 {expected} 个{items|phrase}，实际有 {count} 个：列表{place}结束',
+          (p) => p.expected === p.most && p.count < p.expected,
+        ),
+        ...placed(
+          'zh',
+          '{function}：{argument}：应当有 {expected} 个{items|phrase}，实际有 {count} 个：多出的一项{place}开始',
+          (p) => p.expected === p.most,
+        ),
         ...placed('zh', '{function}：{argument} {place}：应当有 {expected} 到 {most} 个{items|phrase}，实际有 {count} 个'),
       ],
     },

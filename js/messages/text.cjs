@@ -34,9 +34,7 @@ function placed(en, zh) {
 function cases(list) {
   const out = { en: [], zh: [] };
   for (const [when, en, zh] of list)
-    for (const lang of ['en', 'zh'])
-      for (const [where, text] of placed(en, zh)[lang])
-        out[lang].push([allOf(when, where), text]);
+    for (const lang of ['en', 'zh']) for (const [where, text] of placed(en, zh)[lang]) out[lang].push([allOf(when, where), text]);
   return out;
 }
 

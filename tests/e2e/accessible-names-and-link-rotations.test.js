@@ -22,7 +22,10 @@ afterEach(async () => {
 // placeholder. Inside aria-labelledby and labels, a nested control counts by
 // its aria-label, an image by its alt text.
 function accessibleNames() {
-  const squash = (s) => String(s || '').replace(/\s+/g, ' ').trim();
+  const squash = (s) =>
+    String(s || '')
+      .replace(/\s+/g, ' ')
+      .trim();
   const textOf = (node, skip) => {
     if (node === skip) return '';
     if (node.nodeType === Node.TEXT_NODE) return node.textContent;

@@ -38,8 +38,12 @@ describe('on the page', () => {
   test('Copy as code follows the converter: the lecture example in all four libraries', async () => {
     await page.evaluate((d) => window.rotlabWidgets.converter.setEuler('ZYX', [72 * d, 45 * d, 60 * d]), DEG);
     expect(await code('scipy', '#code')).toContain("r = R.from_euler('ZYX', [72, 45, 60], degrees=True)");
-    expect(await code('scipy', '#code')).toMatch(/r2 = R\.from_quat\(\[0\.17891711005074\d*, 0\.5396405956138\d*, 0\.3154901289317\d*, 0\.7597648806330\d*\]\)/);
-    expect(await code('three', '#code')).toContain("new THREE.Euler(THREE.MathUtils.degToRad(60), THREE.MathUtils.degToRad(45), THREE.MathUtils.degToRad(72), 'ZYX')");
+    expect(await code('scipy', '#code')).toMatch(
+      /r2 = R\.from_quat\(\[0\.17891711005074\d*, 0\.5396405956138\d*, 0\.3154901289317\d*, 0\.7597648806330\d*\]\)/,
+    );
+    expect(await code('three', '#code')).toContain(
+      "new THREE.Euler(THREE.MathUtils.degToRad(60), THREE.MathUtils.degToRad(45), THREE.MathUtils.degToRad(72), 'ZYX')",
+    );
     expect(await code('glm', '#code')).toMatch(/glm::dquat q\(0\.7597648806330\d*, 0\.1789171100507\d*,/);
     expect(await code('eigen', '#code')).toMatch(/Eigen::Quaterniond q\(0\.7597648806330\d*,/);
     expect(await page.textContent('#code .code-summary')).toMatch(/Euler angles ZYX = \(72°, 45°, 60°\)/);
@@ -96,7 +100,10 @@ describe('on the page', () => {
     expect(text).toMatch(/Xposition 1\.5, Yposition 90, Zposition -3/);
     expect(await page.getAttribute('#bvh .widget', 'data-seq')).toBe('ZXY');
     await page.getByRole('button', { name: 'Use in converter', exact: true }).click();
-    const [joint, conv] = await page.evaluate(() => [window.rotlabWidgets.bvh.joint.analysis.quat, window.rotlabWidgets.converter.analysis.quat]);
+    const [joint, conv] = await page.evaluate(() => [
+      window.rotlabWidgets.bvh.joint.analysis.quat,
+      window.rotlabWidgets.converter.analysis.quat,
+    ]);
     for (const k of ['w', 'x', 'y', 'z']) expect(conv[k]).toBeCloseTo(joint[k], 12);
     expect(await page.textContent('#bvh')).toContain('Sent to the converter.');
     // The code widget follows the converter, so it now shows the joint.
@@ -196,7 +203,10 @@ describe('alone, under the widget contract', () => {
     await page.close();
     await open('widget=code&seq=<b>x</b>&unit=furlongs');
     expect(await code('scipy')).toContain("R.from_euler('ZYX', [72, 45, 60], degrees=True)"); // the preset
-    expect(await harness(() => window.harness.mounted.ignored)).toEqual(['seq: "<b>x</b>" is not an Euler sequence (such as ZYX or zyx)', 'unit: "furlongs" is neither deg nor rad']);
+    expect(await harness(() => window.harness.mounted.ignored)).toEqual([
+      'seq: "<b>x</b>" is not an Euler sequence (such as ZYX or zyx)',
+      'unit: "furlongs" is neither deg nor rad',
+    ]);
     expect(await harness(() => window.harness.mounted.getState())).toEqual([]);
     expect(await page.$$('b')).toHaveLength(0);
   });
@@ -208,7 +218,9 @@ describe('alone, under the widget contract', () => {
   });
 
   test('bvh: state in and out, a bad state falls back to the preset and is named, Use in converter', async () => {
-    await open(`widget=bvh&converter&channels=${encodeURIComponent('CHANNELS 3 Yrotation Xrotation Zrotation')}&values=${encodeURIComponent('10 20 30')}`);
+    await open(
+      `widget=bvh&converter&channels=${encodeURIComponent('CHANNELS 3 Yrotation Xrotation Zrotation')}&values=${encodeURIComponent('10 20 30')}`,
+    );
     expect(await page.textContent('.bvh-widget .formula')).toBe('R = Ry(10°) · Rx(20°) · Rz(30°)');
     expect(await harness(() => window.harness.mounted.getState())).toEqual([
       ['channels', 'CHANNELS 3 Yrotation Xrotation Zrotation'],
@@ -219,7 +231,9 @@ describe('alone, under the widget contract', () => {
     expect(sent).toEqual([q]);
     await page.close();
     await open(`widget=bvh&channels=${encodeURIComponent('<script>window.__pwned=1</script>')}`);
-    expect(await harness(() => window.harness.mounted.ignored)).toEqual([expect.stringMatching(/^channels: Unknown channel "<script>window\.__pwned=1…": a BVH channel is one of/)]);
+    expect(await harness(() => window.harness.mounted.ignored)).toEqual([
+      expect.stringMatching(/^channels: Unknown channel "<script>window\.__pwned=1…": a BVH channel is one of/),
+    ]);
     expect(await page.textContent('.bvh-widget .formula')).toBe('R = Rz(72°) · Ry(45°) · Rx(60°)');
     expect(await harness(() => window.__pwned)).toBeUndefined();
     expect(await harness(() => window.harness.mounted.getState())).toEqual([]);
@@ -232,7 +246,9 @@ describe('alone, under the widget contract', () => {
     await byLabel('BVH frame values').fill('30 90 10');
     const note = page.locator('.bvh-widget .case');
     expect(await note.getAttribute('data-case')).toBe('lock');
-    expect(await note.textContent()).toMatch(/^Gimbal lock: the second angle is at 90°, so the first and third axes lie along one line, pointing opposite ways, and only the difference/);
+    expect(await note.textContent()).toMatch(
+      /^Gimbal lock: the second angle is at 90°, so the first and third axes lie along one line, pointing opposite ways, and only the difference/,
+    );
     expect(await page.textContent('.bvh-widget')).toContain('(20°, 90°, 0°)');
     await screenshot(page, 'bvh-gimbal-lock', { fullPage: true });
     await byLabel('BVH CHANNELS line').fill('CHANNELS 2 Zrotation Xrotation');

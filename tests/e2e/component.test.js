@@ -52,7 +52,12 @@ test('two elements on one page keep their own state, language and order', async 
   await widgetsSettled(page, 3);
   expect(await stateOf(page, '#a')).toContainEqual(['euler', 'ZYX:72,45,30']);
   // b: x,y,z,w = 0,0,0,1 is the identity.
-  expect(await page.$eval('#b', (e) => e.shadowRoot.querySelector('select[aria-label]') && [...e.shadowRoot.querySelectorAll('select')].map((s) => s.value))).toContain('xyzw');
+  expect(
+    await page.$eval(
+      '#b',
+      (e) => e.shadowRoot.querySelector('select[aria-label]') && [...e.shadowRoot.querySelectorAll('select')].map((s) => s.value),
+    ),
+  ).toContain('xyzw');
   expect(await shadowText(page, '#a')).toMatch(/旋转矩阵/);
   expect(await shadowText(page, '#b')).toMatch(/Rotation matrix/);
   expect(await page.$eval('#g', (e) => e.shadowRoot.querySelector('.widget.gimbal').dataset.lock)).toBe('locked');
@@ -69,7 +74,10 @@ test('two elements on one page keep their own state, language and order', async 
   expect(await stateOf(page, '#a')).not.toContainEqual(['euler', 'ZYX:72,45,30']);
   // No id twice in the document or in any shadow root.
   const ids = await page.evaluate(() => {
-    const all = [...document.querySelectorAll('[id]'), ...[...document.querySelectorAll('rotlab-widget')].flatMap((e) => [...e.shadowRoot.querySelectorAll('[id]')])];
+    const all = [
+      ...document.querySelectorAll('[id]'),
+      ...[...document.querySelectorAll('rotlab-widget')].flatMap((e) => [...e.shadowRoot.querySelectorAll('[id]')]),
+    ];
     return all.map((e) => e.id);
   });
   expect(new Set(ids).size).toBe(ids.length);
@@ -98,12 +106,23 @@ test('changing lang keeps what the user typed; changing a state attribute sets i
 
 test('every widget works as an element, and an unknown name says which names exist', async () => {
   const tags = widgets.map((w) => `<h2>${w.name}</h2><rotlab-widget name="${w.name}"></rotlab-widget>`).join('');
-  const { page, errors } = await open('every', coursePage(`${tags}<rotlab-widget id="nope" name="nope"></rotlab-widget><rotlab-widget id="none"></rotlab-widget>`));
+  const { page, errors } = await open(
+    'every',
+    coursePage(`${tags}<rotlab-widget id="nope" name="nope"></rotlab-widget><rotlab-widget id="none"></rotlab-widget>`),
+  );
   await widgetsSettled(page, widgets.length + 2);
-  for (const w of widgets) expect(await page.$eval(`rotlab-widget[name="${w.name}"]`, (e) => [e.dataset.state, !!e.shadowRoot.querySelector('.widget')])).toEqual(['ready', true]);
+  for (const w of widgets)
+    expect(await page.$eval(`rotlab-widget[name="${w.name}"]`, (e) => [e.dataset.state, !!e.shadowRoot.querySelector('.widget')])).toEqual([
+      'ready',
+      true,
+    ]);
   expect(await shadowText(page, '#nope')).toMatch(/no widget named "nope"\. Use one of: converter, /);
   expect(await shadowText(page, '#none')).toMatch(/Set name= to one of: converter, /);
-  expect(await page.evaluate(() => document.body.innerText + [...document.querySelectorAll('rotlab-widget')].map((e) => e.shadowRoot.textContent).join(''))).not.toMatch(/NaN|Infinity/);
+  expect(
+    await page.evaluate(
+      () => document.body.innerText + [...document.querySelectorAll('rotlab-widget')].map((e) => e.shadowRoot.textContent).join(''),
+    ),
+  ).not.toMatch(/NaN|Infinity/);
   await screenshot(page, 'component-every', { fullPage: true });
   expect(errors).toEqual([]);
   await page.close();
@@ -112,7 +131,9 @@ test('every widget works as an element, and an unknown name says which names exi
 test('theme="dark" and the page around it', async () => {
   const { page, errors } = await open(
     'theme',
-    coursePage('<p>Light page text.</p><rotlab-widget id="d" name="between" theme="dark" lang="zh"></rotlab-widget><rotlab-widget id="l" name="between"></rotlab-widget>'),
+    coursePage(
+      '<p>Light page text.</p><rotlab-widget id="d" name="between" theme="dark" lang="zh"></rotlab-widget><rotlab-widget id="l" name="between"></rotlab-widget>',
+    ),
   );
   await widgetsSettled(page, 2);
   const bg = (id) => page.$eval(id, (e) => getComputedStyle(e.shadowRoot.querySelector('.widget')).backgroundColor);
@@ -123,7 +144,10 @@ test('theme="dark" and the page around it', async () => {
 });
 
 test('hostile attributes are data: nothing runs, the widget says what it ignored', async () => {
-  const attrs = PAYLOADS.map((p, i) => `<rotlab-widget class="bad" name="converter" euler="${escapeAttr(p)}" x${i}="${escapeAttr(p)}" lang="${escapeAttr(p)}"></rotlab-widget>`);
+  const attrs = PAYLOADS.map(
+    (p, i) =>
+      `<rotlab-widget class="bad" name="converter" euler="${escapeAttr(p)}" x${i}="${escapeAttr(p)}" lang="${escapeAttr(p)}"></rotlab-widget>`,
+  );
   const names = PAYLOADS.slice(0, 6).map((p) => `<rotlab-widget class="badname" name="${escapeAttr(p)}"></rotlab-widget>`);
   const { page, errors } = await open('hostile', coursePage(attrs.join('') + names.join('')));
   await widgetsSettled(page, attrs.length + names.length);

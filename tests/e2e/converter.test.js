@@ -37,7 +37,12 @@ test('the page opens on the lecture example, left out of its link', async () => 
   const preset = await site.open();
   expect(await preset.getByLabel('Euler sequence', { exact: true }).inputValue()).toBe('ZYX');
   expect(await preset.getByLabel('Intrinsic', { exact: true }).isChecked()).toBe(true);
-  for (const [n, v] of [[1, 72], [2, 45], [3, 60]]) expectClose(Number(await preset.getByLabel(`Euler angle ${n}`, { exact: true }).inputValue()), v, 1e-9);
+  for (const [n, v] of [
+    [1, 72],
+    [2, 45],
+    [3, 60],
+  ])
+    expectClose(Number(await preset.getByLabel(`Euler angle ${n}`, { exact: true }).inputValue()), v, 1e-9);
   expect(await preset.evaluate(() => location.hash)).toBe('');
   await preset.close();
 });
@@ -180,7 +185,19 @@ test('a pasted matrix block fills every cell (rows on lines, brackets, numpy)', 
 test('bad input of every kind: a clear message next to the field, the rest keeps the last rotation', async () => {
   await type('Angle', '30');
   const before = await value('Quaternion w');
-  for (const bad of ['abc', '1/0', '1e400', '', 'sqrt(-1)', '<img src=x onerror=alert(1)>', '1,2', 'NaN', 'Infinity', '((((1', '9'.repeat(400)]) {
+  for (const bad of [
+    'abc',
+    '1/0',
+    '1e400',
+    '',
+    'sqrt(-1)',
+    '<img src=x onerror=alert(1)>',
+    '1,2',
+    'NaN',
+    'Infinity',
+    '((((1',
+    '9'.repeat(400),
+  ]) {
     await type('Angle', bad);
     const angle = page.getByLabel('Angle', { exact: true });
     expect(await angle.getAttribute('aria-invalid')).toBe('true');

@@ -39,7 +39,20 @@ const open = async (rel) => {
 
 test('dist holds the pages, the module, its chunks, the stylesheets and the .wasm, with relative URLs only', () => {
   const files = fs.readdirSync(env.dir);
-  for (const f of ['index.html', 'embed.html', 'embedding.html', 'rotlab.js', 'component.js', 'main.js', 'embed.js', 'embedding.js', 'style.css', 'rotlab-widget.css', 'embed-resize.js', 'rotlab_core.wasm'])
+  for (const f of [
+    'index.html',
+    'embed.html',
+    'embedding.html',
+    'rotlab.js',
+    'component.js',
+    'main.js',
+    'embed.js',
+    'embedding.js',
+    'style.css',
+    'rotlab-widget.css',
+    'embed-resize.js',
+    'rotlab_core.wasm',
+  ])
     expect(files).toContain(f);
   expect(files.some((f) => /^chunk-.*\.js$/.test(f))).toBe(true);
   for (const f of files.filter((x) => /\.(html|css|js)$/.test(x))) {
@@ -81,7 +94,9 @@ test('embedding.html shows every widget live with its two snippets', async () =>
   const { page, errors } = await open('embedding.html');
   const names = await page.evaluate(() => window.rotlabWidgetList.map((w) => w.name));
   await widgetsSettled(page, names.length);
-  const shown = await page.$$eval('rotlab-widget', (els) => els.map((e) => [e.getAttribute('name'), e.dataset.state, !!e.shadowRoot.querySelector('.widget')]));
+  const shown = await page.$$eval('rotlab-widget', (els) =>
+    els.map((e) => [e.getAttribute('name'), e.dataset.state, !!e.shadowRoot.querySelector('.widget')]),
+  );
   expect(shown).toEqual(names.map((n) => [n, 'ready', true]));
   for (const n of names) {
     const [iframe, component] = await page.$$eval(`#${n} pre code`, (els) => els.map((e) => e.textContent));
@@ -92,7 +107,10 @@ test('embedding.html shows every widget live with its two snippets', async () =>
   await page.locator('#between rotlab-widget input[type="text"]').first().fill('0.5');
   await page.waitForFunction(() => /between.*a=0\.5/.test(document.querySelector('#between pre code').textContent));
   // The iframe demo, sized by embed-resize.js.
-  await page.getByRole('button', { name: /in an iframe/ }).first().click();
+  await page
+    .getByRole('button', { name: /in an iframe/ })
+    .first()
+    .click();
   await page.waitForFunction(() => {
     const f = document.querySelector('#converter iframe');
     // contentDocument.body is null while the iframe is still loading.
@@ -122,7 +140,12 @@ test('a course page under the sub-path with two <rotlab-widget>s of different st
   await widgetsSettled(page, 2);
   expect(await page.$eval('#i', (e) => [e.dataset.state, !!e.shadowRoot.querySelector('.widget.interpolation')])).toEqual(['ready', true]);
   expect(await page.$eval('#i', (e) => e.shadowRoot.textContent)).toMatch(/插值/);
-  expect(await page.$eval('#b', (e) => e.getState())).toEqual(expect.arrayContaining([['a', '0,0,1'], ['b', '0,0,-1']]));
+  expect(await page.$eval('#b', (e) => e.getState())).toEqual(
+    expect.arrayContaining([
+      ['a', '0,0,1'],
+      ['b', '0,0,-1'],
+    ]),
+  );
   expect(await page.$eval('#b', (e) => e.shadowRoot.textContent)).toMatch(/opposite/);
   await screenshot(page, 'dist-component-page', { fullPage: true });
   expect(errors).toEqual([]);

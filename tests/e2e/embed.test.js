@@ -17,7 +17,9 @@ beforeAll(async () => {
 const hash = (page) => page.evaluate(() => location.hash);
 
 test('embed.html#widget=<name> shows that widget alone, for every widget and alias', async () => {
-  expect(widgets.map((w) => w.name)).toEqual(expect.arrayContaining(['converter', 'view3d', 'gimbal', 'interpolation', 'between', 'rodrigues', 'quatcalc', 'transform']));
+  expect(widgets.map((w) => w.name)).toEqual(
+    expect.arrayContaining(['converter', 'view3d', 'gimbal', 'interpolation', 'between', 'rodrigues', 'quatcalc', 'transform']),
+  );
   for (const { name, aliases } of widgets) {
     for (const as of [name, ...aliases]) {
       const page = await site.open(`embed.html#widget=${as}&euler=XYZ:0,90,0&deg`);
@@ -54,7 +56,10 @@ test('lang and order come from the fragment, and the fragment follows every chan
   expect(await hash(page)).not.toBe(before);
   expect(await hash(page)).toMatch(/&matrix=2,/);
   // The converter's own order switch mounts it again in that order.
-  await page.locator('select').filter({ has: page.locator('option[value="xyzw"]') }).selectOption('wxyz');
+  await page
+    .locator('select')
+    .filter({ has: page.locator('option[value="xyzw"]') })
+    .selectOption('wxyz');
   expect(await hash(page)).toMatch(/^#widget=converter&lang=zh&matrix=2,/);
   expect(await page.evaluate(() => [...window.rotlabMissing])).toEqual([]);
   const again = await site.open(`embed.html${await hash(page)}`);
@@ -75,7 +80,12 @@ test('the iframe takes the height of its widget with embed-resize.js', async () 
       (i) => {
         const f = document.getElementById(i);
         const app = f.contentDocument && f.contentDocument.getElementById('app');
-        return app && app.children.length && Math.abs(Number(f.height) - Math.ceil(app.getBoundingClientRect().height)) <= 1 && Number(f.height) > 200;
+        return (
+          app &&
+          app.children.length &&
+          Math.abs(Number(f.height) - Math.ceil(app.getBoundingClientRect().height)) <= 1 &&
+          Number(f.height) > 200
+        );
       },
       id,
       { timeout: 30000 },
@@ -85,7 +95,11 @@ test('the iframe takes the height of its widget with embed-resize.js', async () 
   const h0 = await page.$eval('#large', (f) => Number(f.height));
   // A content change: the nearest rotation replaces the typed matrix, and
   // the before/after block goes away.
-  await page.frameLocator('#large').getByRole('button').filter({ hasText: /nearest/ }).click();
+  await page
+    .frameLocator('#large')
+    .getByRole('button')
+    .filter({ hasText: /nearest/ })
+    .click();
   await page.waitForFunction((h) => Number(document.getElementById('large').height) < h, h0, { timeout: 10000 });
   await fits('large');
   await screenshot(page, 'embed-resize', { fullPage: true });
@@ -117,16 +131,19 @@ test('what a link had that the widget does not use is named in its language', as
   await page.close();
 });
 
-test.each(PAYLOADS.map((p) => [p.length > 60 ? `${p.slice(0, 60)}…` : p, p]))('a hostile fragment opens the defaults and names what was ignored: %s', async (label, p) => {
-  const e = encodeURIComponent(p);
-  const page = await site.open(`embed.html#widget=gimbal&euler=${e}&${e}=${e}&order=${e}`);
-  expect(await page.evaluate(() => window.__pwnedHits)).toBe(0);
-  expect(await page.$$('img, #app script')).toHaveLength(0);
-  const note = await page.textContent('.link-note');
-  expect(note).toMatch(/^Ignored from the link: order: ".*" is not a quaternion order .*euler/s);
-  expect(note.length).toBeLessThan(1500);
-  expect(await page.getAttribute('.widget.gimbal', 'data-lock')).toBe('free');
-  expect(await page.evaluate(() => document.body.innerText)).not.toMatch(/NaN|Infinity/);
-  expect(site.errors).toEqual([]);
-  await page.close();
-});
+test.each(PAYLOADS.map((p) => [p.length > 60 ? `${p.slice(0, 60)}…` : p, p]))(
+  'a hostile fragment opens the defaults and names what was ignored: %s',
+  async (label, p) => {
+    const e = encodeURIComponent(p);
+    const page = await site.open(`embed.html#widget=gimbal&euler=${e}&${e}=${e}&order=${e}`);
+    expect(await page.evaluate(() => window.__pwnedHits)).toBe(0);
+    expect(await page.$$('img, #app script')).toHaveLength(0);
+    const note = await page.textContent('.link-note');
+    expect(note).toMatch(/^Ignored from the link: order: ".*" is not a quaternion order .*euler/s);
+    expect(note.length).toBeLessThan(1500);
+    expect(await page.getAttribute('.widget.gimbal', 'data-lock')).toBe('free');
+    expect(await page.evaluate(() => document.body.innerText)).not.toMatch(/NaN|Infinity/);
+    expect(site.errors).toEqual([]);
+    await page.close();
+  },
+);

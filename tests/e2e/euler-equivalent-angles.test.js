@@ -52,17 +52,22 @@ const SAID = {
   en: {
     gimbalRange:
       'The rings show the angles you entered (72°, 100°, 60°). RotLab’s angles for the same rotation are (-108°, 80°, -120°): RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [-90°, 90°].',
-    codeRange: 'These are RotLab’s Euler angles: the same rotation as the angles you entered (72°, 100°, 60°), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [-90°, 90°].',
+    codeRange:
+      'These are RotLab’s Euler angles: the same rotation as the angles you entered (72°, 100°, 60°), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [-90°, 90°].',
     gimbalSplit:
       'The rings show the angles you entered (72°, 90°, 60°). RotLab’s angles for the same rotation are (12°, 90°, 0°), another split of θ1 and θ3: at gimbal lock only θ1 − θ3 is determined, and RotLab sets θ3 to 0.',
     codeSplit:
       'These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered (72°, 90°, 60°), for at gimbal lock only θ1 − θ3 is determined, and RotLab sets θ3 to 0.',
   },
   zh: {
-    gimbalRange: '各环转过的是你输入的角（72°, 100°, 60°）。同一个旋转用 RotLab 的角表示是（-108°, 80°, -120°）：RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [-90°, 90°]。',
-    codeRange: '这里是 RotLab 的欧拉角：与你输入的角（72°, 100°, 60°）是同一个旋转，因为 RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [-90°, 90°]。',
-    gimbalSplit: '各环转过的是你输入的角（72°, 90°, 60°）。同一个旋转用 RotLab 的角表示是（12°, 90°, 0°），这是 θ1 和 θ3 的另一种分配：在万向节死锁时只有 θ1 − θ3 是确定的，RotLab 把 θ3 设为 0。',
-    codeSplit: '这里是 RotLab 的欧拉角：与你输入的角（72°, 90°, 60°）是同一个旋转，只是 θ1 和 θ3 的另一种分配，因为在万向节死锁时只有 θ1 − θ3 是确定的，RotLab 把 θ3 设为 0。',
+    gimbalRange:
+      '各环转过的是你输入的角（72°, 100°, 60°）。同一个旋转用 RotLab 的角表示是（-108°, 80°, -120°）：RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [-90°, 90°]。',
+    codeRange:
+      '这里是 RotLab 的欧拉角：与你输入的角（72°, 100°, 60°）是同一个旋转，因为 RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [-90°, 90°]。',
+    gimbalSplit:
+      '各环转过的是你输入的角（72°, 90°, 60°）。同一个旋转用 RotLab 的角表示是（12°, 90°, 0°），这是 θ1 和 θ3 的另一种分配：在万向节死锁时只有 θ1 − θ3 是确定的，RotLab 把 θ3 设为 0。',
+    codeSplit:
+      '这里是 RotLab 的欧拉角：与你输入的角（72°, 90°, 60°）是同一个旋转，只是 θ1 和 θ3 的另一种分配，因为在万向节死锁时只有 θ1 − θ3 是确定的，RotLab 把 θ3 设为 0。',
   },
 };
 
@@ -112,7 +117,9 @@ describe.each(['en', 'zh'])('%s', (lang) => {
     s = await notes(page);
     expect([s.gimbal, s.code, s.typed]).toEqual(['', '', null]);
     // The rings turn by RotLab's angles then.
-    expect(await page.evaluate(() => window.rotlabWidgets.gimbal.drawn.angles)).toEqual(await page.evaluate(() => window.rotlabWidgets.converter.analysis.euler.angles));
+    expect(await page.evaluate(() => window.rotlabWidgets.gimbal.drawn.angles)).toEqual(
+      await page.evaluate(() => window.rotlabWidgets.converter.analysis.euler.angles),
+    );
     await typeAngles(page, lang, [72, 100, 60]);
     await page.getByLabel(NAMES[lang].seq, { exact: true }).selectOption('XYZ');
     s = await notes(page);

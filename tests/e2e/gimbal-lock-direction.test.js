@@ -43,9 +43,13 @@ const WAYS = {
   en: {
     converter: {
       same: /onto one line, pointing the same way: the first and the third angle turn the object about that line in the same sense\. Only the sum/,
-      opposite: /onto one line, pointing opposite ways: the first and the third angle turn the object about that line in opposite senses\. Only the difference/,
+      opposite:
+        /onto one line, pointing opposite ways: the first and the third angle turn the object about that line in opposite senses\. Only the difference/,
     },
-    gimbal: { same: /pointing the same way\..*Only the sum θ1 \+ θ3 is determined/, opposite: /pointing the opposite way\..*Only the difference θ1 − θ3 is determined/ },
+    gimbal: {
+      same: /pointing the same way\..*Only the sum θ1 \+ θ3 is determined/,
+      opposite: /pointing the opposite way\..*Only the difference θ1 − θ3 is determined/,
+    },
     code: {
       same: /# gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum/,
       opposite: /# gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference/,
@@ -172,7 +176,9 @@ describe.each(['en', 'zh'])('the page’s gimbal (%s)', (lang) => {
         : /θ3 by −40° and back: the airplane makes the same turn both times, because the Z and X axes point opposite ways\. Only θ1 − θ3 counts/,
     );
     // The demo comes back where it started and changes nothing else.
-    expect(await page.evaluate(() => window.rotlabWidgets.gimbal.drawn.angles.map((x) => Math.round((x * 180) / Math.PI)))).toEqual([30, 90, 60]);
+    expect(await page.evaluate(() => window.rotlabWidgets.gimbal.drawn.angles.map((x) => Math.round((x * 180) / Math.PI)))).toEqual([
+      30, 90, 60,
+    ]);
     expect(await page.evaluate(() => location.hash)).toBe(link(lang, 'euler=ZYX:30,90,60'));
     await page.evaluate(() => document.getElementById('gimbal').scrollIntoView());
     await screenshot(page, `gimbal-lock-direction-page-opposite-${lang}`);

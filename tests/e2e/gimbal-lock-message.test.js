@@ -43,13 +43,17 @@ describe.each(CASES)('$name lock', ({ name, link }) => {
       expect(s.converter).toMatch(/not unique/);
       expect(s.gimbal).toMatch(/pointing the opposite way/);
       expect(s.gimbal).toMatch(/Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique/);
-      expect(s.code).toMatch(/# gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;/);
+      expect(s.code).toMatch(
+        /# gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;/,
+      );
       expect(s.code).toMatch(/not unique, and RotLab sets the third to 0/);
     } else {
       expect(s.converter).toMatch(/ill-conditioned/);
       expect(s.converter).toMatch(/the only ones that do/);
       expect(s.converter).not.toMatch(/sets the third angle to 0/);
-      expect(s.gimbal).toMatch(/^Gimbal lock, within 1e-7 rad: .*only ones that give this rotation, but they are ill-conditioned: .* θ1 − θ3 hardly changes/);
+      expect(s.gimbal).toMatch(
+        /^Gimbal lock, within 1e-7 rad: .*only ones that give this rotation, but they are ill-conditioned: .* θ1 − θ3 hardly changes/,
+      );
       expect(s.code).toMatch(/# near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:/);
       expect(s.code).toMatch(/while the difference hardly changes/);
       expect(s.code).not.toMatch(/not unique/);

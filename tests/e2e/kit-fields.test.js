@@ -34,7 +34,10 @@ beforeAll(async () => {
     window.degrees = true;
     const k = 180 / Math.PI;
     window.plain = window.kit.field('plain', { parse: strict });
-    window.angle = window.kit.field('angle', { parse: (s) => strict(s) / (window.degrees ? k : 1), show: (x) => String(Number((window.degrees ? x * k : x).toFixed(window.degrees ? 4 : 6))) });
+    window.angle = window.kit.field('angle', {
+      parse: (s) => strict(s) / (window.degrees ? k : 1),
+      show: (x) => String(Number((window.degrees ? x * k : x).toFixed(window.degrees ? 4 : 6))),
+    });
     document.getElementById('app').append(window.plain.el, window.angle.el);
   });
 });
@@ -79,7 +82,10 @@ test('switching the unit back and forth keeps the angle exactly, however it was 
 test('readFields: the numbers, or null with each field that does not read marked and described', async () => {
   await box('plain').fill('1.5');
   await box('angle').fill('90');
-  expect(await evaluate(() => window.kit.readFields([window.plain, window.angle], window.kit.translator('en')))).toEqual([1.5, Math.PI / 2]);
+  expect(await evaluate(() => window.kit.readFields([window.plain, window.angle], window.kit.translator('en')))).toEqual([
+    1.5,
+    Math.PI / 2,
+  ]);
   await box('plain').fill('x');
   expect(await evaluate(() => window.kit.readFields([window.plain, window.angle], window.kit.translator('en')))).toBeNull();
   expect(await box('plain').getAttribute('aria-invalid')).toBe('true');

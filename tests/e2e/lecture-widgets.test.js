@@ -91,11 +91,19 @@ describe('on the full page (index.html)', () => {
   test('each lecture widget has its section, shows the lecture example and follows typing', async () => {
     await open('');
     await mountEverySection(page);
-    for (const id of ['vectors', 'matrixcheck', 'rotvecinterp', 'explog', 'angvel', 'swingtwist']) expect(await page.$$(`#${id} .widget`)).toHaveLength(1);
+    for (const id of ['vectors', 'matrixcheck', 'rotvecinterp', 'explog', 'angvel', 'swingtwist'])
+      expect(await page.$$(`#${id} .widget`)).toHaveLength(1);
     const section = (id) => page.locator(`#${id}`).innerText();
 
     expect(await section('vectors')).toMatch(/\s45°/);
-    await typeAll([['Vectors a x', '1'], ['Vectors a y', '0'], ['Vectors a z', '0'], ['Vectors b x', '1'], ['Vectors b y', '2'], ['Vectors b z', '2']]);
+    await typeAll([
+      ['Vectors a x', '1'],
+      ['Vectors a y', '0'],
+      ['Vectors a z', '0'],
+      ['Vectors b x', '1'],
+      ['Vectors b y', '2'],
+      ['Vectors b z', '2'],
+    ]);
     expect(await section('vectors')).toMatch(/70\.5288°/);
 
     expect(await section('matrixcheck')).toMatch(/120°/);
@@ -115,7 +123,12 @@ describe('on the full page (index.html)', () => {
     expect(await section('angvel')).toMatch(/\(0, 0, 90\)°\/s/);
 
     expect(await section('swingtwist')).toMatch(/90°/);
-    await typeAll([['Swing-twist q w', '0'], ['Swing-twist q x', '1'], ['Swing-twist q y', '0'], ['Swing-twist q z', '0']]);
+    await typeAll([
+      ['Swing-twist q w', '0'],
+      ['Swing-twist q x', '1'],
+      ['Swing-twist q y', '0'],
+      ['Swing-twist q z', '0'],
+    ]);
     expect(await page.getAttribute('#swingtwist .widget', 'data-case')).toBe('half-swing');
     expect(await allText(page)).not.toMatch(/NaN|Infinity/);
     for (const id of ['vectors', 'swingtwist']) {
@@ -168,21 +181,46 @@ describe('vectors', () => {
 
   test('parallel, opposite, perpendicular and zero vectors', async () => {
     await harness('widget=vectors');
-    await typeAll([['Vectors a x', '1'], ['Vectors a y', '2'], ['Vectors a z', '3'], ['Vectors b x', '2'], ['Vectors b y', '4'], ['Vectors b z', '6']]);
+    await typeAll([
+      ['Vectors a x', '1'],
+      ['Vectors a y', '2'],
+      ['Vectors a z', '3'],
+      ['Vectors b x', '2'],
+      ['Vectors b y', '4'],
+      ['Vectors b z', '6'],
+    ]);
     expect(await dataset('case')).toBe('parallel');
     expect(await line('angle θ')).toMatch(/ 0°$/);
     expect(await line('rejection')).toMatch(/\(0, 0, 0\)$/);
-    await typeAll([['Vectors b x', '-1e-3'], ['Vectors b y', '-2e-3'], ['Vectors b z', '-3e-3']]);
+    await typeAll([
+      ['Vectors b x', '-1e-3'],
+      ['Vectors b y', '-2e-3'],
+      ['Vectors b z', '-3e-3'],
+    ]);
     expect(await dataset('case')).toBe('opposite');
     expect(await line('angle θ')).toMatch(/180°$/);
-    await typeAll([['Vectors b x', '3'], ['Vectors b y', '0'], ['Vectors b z', '-1']]);
+    await typeAll([
+      ['Vectors b x', '3'],
+      ['Vectors b y', '0'],
+      ['Vectors b z', '-1'],
+    ]);
     expect(await dataset('case')).toBe('perpendicular');
     expect(await line('projection')).toMatch(/\(0, 0, 0\)$/);
-    await typeAll([['Vectors b x', '0'], ['Vectors b z', '0']]);
+    await typeAll([
+      ['Vectors b x', '0'],
+      ['Vectors b z', '0'],
+    ]);
     expect(await dataset('case')).toBe('zero');
     expect(await line('angle θ')).toMatch(/undefined$/);
     // atan2 keeps a tiny angle that arccos would round to 0.
-    await typeAll([['Vectors a x', '1'], ['Vectors a y', '0'], ['Vectors a z', '0'], ['Vectors b x', '1'], ['Vectors b y', '1e-9'], ['Vectors b z', '0']]);
+    await typeAll([
+      ['Vectors a x', '1'],
+      ['Vectors a y', '0'],
+      ['Vectors a z', '0'],
+      ['Vectors b x', '1'],
+      ['Vectors b y', '1e-9'],
+      ['Vectors b z', '0'],
+    ]);
     await byLabel('Vectors angles in deg').uncheck();
     expect(await line('angle θ')).toMatch(/ 0 rad$/); // 1e-9 rad prints as 0 at 6 decimals
     expect(await dataset('case')).toBe('general');
@@ -249,7 +287,8 @@ describe('vectors', () => {
   test('the sketch turns when dragged or with the arrow keys, and keeps its numbers', async () => {
     await harness('widget=vectors');
     const sketch = page.locator('svg.sketch');
-    const ends = () => page.$$eval('svg.sketch line.vec', (ls) => ls.map((l) => [l.getAttribute('x2'), l.getAttribute('y2')].join(',')).join(' '));
+    const ends = () =>
+      page.$$eval('svg.sketch line.vec', (ls) => ls.map((l) => [l.getAttribute('x2'), l.getAttribute('y2')].join(',')).join(' '));
     const before = await ends();
     const box = await sketch.boundingBox();
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -470,12 +509,27 @@ describe('angvel', () => {
 
   test('the far side of the sphere, the same orientation, a half turn, a bad dt', async () => {
     await harness('widget=angvel');
-    await typeAll([['Angular velocity q1 w', '-0.5'], ['Angular velocity q1 x', '-0.5'], ['Angular velocity q1 y', '-0.5'], ['Angular velocity q1 z', '-0.5']]);
+    await typeAll([
+      ['Angular velocity q1 w', '-0.5'],
+      ['Angular velocity q1 x', '-0.5'],
+      ['Angular velocity q1 y', '-0.5'],
+      ['Angular velocity q1 z', '-0.5'],
+    ]);
     expect(await dataset('case')).toBe('far-side');
     expect(await line('ω = 2 log(q1 q0*)')).toMatch(/\(0, 0, 180\)°\/s$/);
-    await typeAll([['Angular velocity q1 w', '1'], ['Angular velocity q1 x', '1'], ['Angular velocity q1 y', '0'], ['Angular velocity q1 z', '0']]);
+    await typeAll([
+      ['Angular velocity q1 w', '1'],
+      ['Angular velocity q1 x', '1'],
+      ['Angular velocity q1 y', '0'],
+      ['Angular velocity q1 z', '0'],
+    ]);
     expect(await dataset('case')).toBe('still');
-    await typeAll([['Angular velocity q1 w', '0'], ['Angular velocity q1 x', '0'], ['Angular velocity q1 y', '1'], ['Angular velocity q1 z', '1']]);
+    await typeAll([
+      ['Angular velocity q1 w', '0'],
+      ['Angular velocity q1 x', '0'],
+      ['Angular velocity q1 y', '1'],
+      ['Angular velocity q1 z', '1'],
+    ]);
     expect(await dataset('case')).toBe('half-turn');
     await type('Angular velocity dt', '0');
     expect(await invalid('Angular velocity dt')).toBe('true');
@@ -536,7 +590,11 @@ describe('swingtwist', () => {
     expect(await line('twist angle')).toMatch(/ 50°$/);
     await harness('widget=swingtwist&q=axis:1,1,0:50');
     expect(await dataset('case')).toBe('swing-only');
-    await typeAll([['Swing-twist axis x', '0'], ['Swing-twist axis y', '0'], ['Swing-twist axis z', '0']]);
+    await typeAll([
+      ['Swing-twist axis x', '0'],
+      ['Swing-twist axis y', '0'],
+      ['Swing-twist axis z', '0'],
+    ]);
     expect(await invalid('Swing-twist axis x')).toBe('true');
     await expectInert();
   });

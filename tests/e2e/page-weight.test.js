@@ -30,9 +30,27 @@ const KB = 1024;
 
 // The targets of issue 11 (bytes gzipped, ms to the first result).
 const TARGETS = [
-  { name: 'embed vectors', url: 'embed.html#widget=vectors', bytes: 120 * KB, ms: 300, probe: { selector: '#app .widget code', property: 'textContent', pattern: '\\d' } },
-  { name: 'embed gimbal (3D)', url: 'embed.html#widget=gimbal', bytes: 250 * KB, ms: 600, probe: { selector: '#app .widget.gimbal', property: 'textContent', pattern: 'θ1 = -?\\d' } },
-  { name: 'index.html above the fold', url: 'index.html', bytes: 200 * KB, ms: 400, probe: { selector: '#converter input[aria-label="Quaternion w"]', property: 'value', pattern: '\\d' } },
+  {
+    name: 'embed vectors',
+    url: 'embed.html#widget=vectors',
+    bytes: 120 * KB,
+    ms: 300,
+    probe: { selector: '#app .widget code', property: 'textContent', pattern: '\\d' },
+  },
+  {
+    name: 'embed gimbal (3D)',
+    url: 'embed.html#widget=gimbal',
+    bytes: 250 * KB,
+    ms: 600,
+    probe: { selector: '#app .widget.gimbal', property: 'textContent', pattern: 'θ1 = -?\\d' },
+  },
+  {
+    name: 'index.html above the fold',
+    url: 'index.html',
+    bytes: 200 * KB,
+    ms: 400,
+    probe: { selector: '#converter input[aria-label="Quaternion w"]', property: 'value', pattern: '\\d' },
+  },
 ];
 // The widgets that draw 3D, the only ones whose modules may bring three.js.
 const DRAWS_3D = ['view3d', 'gimbal', 'interpolation'];
@@ -45,7 +63,10 @@ beforeAll(async () => {
   env.site = path.join(env.dir, 'site');
   execFileSync(process.execPath, [path.join(ROOT, 'scripts', 'build-site.mjs'), env.site], { cwd: ROOT, stdio: 'pipe' });
   // The same build again with its metafile, outside the served folder.
-  execFileSync(process.execPath, [path.join(ROOT, 'scripts', 'build-site.mjs'), path.join(env.dir, 'with-meta'), '--metafile', env.meta], { cwd: ROOT, stdio: 'pipe' });
+  execFileSync(process.execPath, [path.join(ROOT, 'scripts', 'build-site.mjs'), path.join(env.dir, 'with-meta'), '--metafile', env.meta], {
+    cwd: ROOT,
+    stdio: 'pipe',
+  });
   env.server = await serve(env.site, 0);
   env.url = `http://127.0.0.1:${env.server.address().port}/`;
   env.browser = await launch();
@@ -102,7 +123,9 @@ describe.each(TARGETS)('$name', (target) => {
     const best = Math.min(...runs.map((r) => r.ms));
     const { bytes, files } = runs[0];
     const table = files.map(([f, n]) => `  ${(n / KB).toFixed(1).padStart(6)} KB  ${f}`).join('\n');
-    console.log(`${target.name}: ${(bytes / KB).toFixed(1)} KB gzipped, first result ${best.toFixed(0)} ms (runs: ${runs.map((r) => r.ms.toFixed(0)).join(', ')})\n${table}`);
+    console.log(
+      `${target.name}: ${(bytes / KB).toFixed(1)} KB gzipped, first result ${best.toFixed(0)} ms (runs: ${runs.map((r) => r.ms.toFixed(0)).join(', ')})\n${table}`,
+    );
     // Every run downloads the same files.
     for (const r of runs) expect(r.files.map(([f]) => f).sort()).toEqual(files.map(([f]) => f).sort());
     expect(bytes).toBeLessThanOrEqual(target.bytes);
@@ -120,7 +143,10 @@ test('dist ships no source maps unless asked (--sourcemap)', () => {
 // it imports statically.
 describe('what each file brings', () => {
   const registry = fs.readFileSync(path.join(ROOT, 'web', 'lib', 'widgets.js'), 'utf8');
-  const modules = [...registry.matchAll(/name: '(\w+)', load: \(\) => import\('\.\.\/([^']+)'\)/g)].map(([, name, file]) => [name, `web/${file}`]);
+  const modules = [...registry.matchAll(/name: '(\w+)', load: \(\) => import\('\.\.\/([^']+)'\)/g)].map(([, name, file]) => [
+    name,
+    `web/${file}`,
+  ]);
   const outputs = () => JSON.parse(fs.readFileSync(env.meta, 'utf8')).outputs;
   const chunkOf = (o, module) => Object.keys(o).find((f) => o[f].entryPoint === module);
   function brought(o, file, seen = new Set()) {
@@ -140,13 +166,15 @@ describe('what each file brings', () => {
     const o = outputs();
     const with3d = modules.filter(([, module]) => hasThree(o, brought(o, chunkOf(o, module)))).map(([name]) => name);
     expect(with3d.sort()).toEqual([...DRAWS_3D].sort());
-    for (const entry of ['web/main.js', 'web/embed.js', 'web/rotlab.js', 'web/component.js']) expect([entry, hasThree(o, brought(o, chunkOf(o, entry)))]).toEqual([entry, false]);
+    for (const entry of ['web/main.js', 'web/embed.js', 'web/rotlab.js', 'web/component.js'])
+      expect([entry, hasThree(o, brought(o, chunkOf(o, entry)))]).toEqual([entry, false]);
   });
 
   test('an embedded widget downloads the page, the core and its own module, nothing else', async () => {
     const o = outputs();
     const files = new Set(['embed.html', 'style.css', 'rotlab_core.wasm']);
-    for (const module of ['web/embed.js', new Map(modules).get('vectors')]) for (const f of brought(o, chunkOf(o, module))) files.add(path.basename(f));
+    for (const module of ['web/embed.js', new Map(modules).get('vectors')])
+      for (const f of brought(o, chunkOf(o, module))) files.add(path.basename(f));
     const { files: got } = await visit(TARGETS[0]);
     expect(got.map(([f]) => f.replace(/#.*/, '')).sort()).toEqual([...files].sort());
   });

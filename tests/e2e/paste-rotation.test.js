@@ -26,9 +26,22 @@ const fieldValues = (page) =>
     const values = (sel) => [...document.querySelectorAll(sel)].map((i) => Number(i.value));
     return {
       matrix: values('.converter .matrix-grid input'),
-      euler: [1, 2, 3].map((n) => Number(document.querySelector(`.converter input[aria-label="Euler angle ${n}"], .converter input[aria-label="欧拉角 ${n}"]`).value)),
-      quat: Object.fromEntries(['w', 'x', 'y', 'z'].map((c) => [c, Number(document.querySelector(`.converter input[aria-label="Quaternion ${c}"], .converter input[aria-label="四元数 ${c}"]`).value)])),
-      rotvec: ['x', 'y', 'z'].map((c) => Number(document.querySelector(`.converter input[aria-label="Rotation vector ${c}"], .converter input[aria-label="旋转向量 ${c}"]`).value)),
+      euler: [1, 2, 3].map((n) =>
+        Number(document.querySelector(`.converter input[aria-label="Euler angle ${n}"], .converter input[aria-label="欧拉角 ${n}"]`).value),
+      ),
+      quat: Object.fromEntries(
+        ['w', 'x', 'y', 'z'].map((c) => [
+          c,
+          Number(
+            document.querySelector(`.converter input[aria-label="Quaternion ${c}"], .converter input[aria-label="四元数 ${c}"]`).value,
+          ),
+        ]),
+      ),
+      rotvec: ['x', 'y', 'z'].map((c) =>
+        Number(
+          document.querySelector(`.converter input[aria-label="Rotation vector ${c}"], .converter input[aria-label="旋转向量 ${c}"]`).value,
+        ),
+      ),
       seq: document.querySelector('.converter .scipy').textContent,
     };
   });

@@ -16,7 +16,13 @@ beforeAll(async () => {
 
 // {name: getState()} of every widget that has one.
 const states = (page) =>
-  page.evaluate(() => Object.fromEntries(Object.entries(window.rotlabWidgets).filter(([, w]) => w && typeof w.getState === 'function').map(([n, w]) => [n, w.getState()])));
+  page.evaluate(() =>
+    Object.fromEntries(
+      Object.entries(window.rotlabWidgets)
+        .filter(([, w]) => w && typeof w.getState === 'function')
+        .map(([n, w]) => [n, w.getState()]),
+    ),
+  );
 const hash = (page) => page.evaluate(() => location.hash);
 // The page rewrites its link at most every 50 ms: the link once it has
 // stopped changing.
@@ -80,7 +86,10 @@ test('language and order switches remount every widget with what it shows', asyn
   expect(await states(page)).toEqual(before);
 
   // The converter's own order select is the same setting.
-  await page.locator('#converter select').filter({ has: page.locator('option[value="xyzw"]') }).selectOption('wxyz');
+  await page
+    .locator('#converter select')
+    .filter({ has: page.locator('option[value="xyzw"]') })
+    .selectOption('wxyz');
   expect(await page.getByLabel('页面的四元数分量顺序', { exact: true }).inputValue()).toBe('wxyz');
   expect(await settledHash(page)).not.toMatch(/order=/);
   expect(await states(page)).toEqual(before);
@@ -162,23 +171,28 @@ const HOSTILE = [
   '#matrix=<script>window.__pwned=1</script>&quat=1,0,0,0',
   '#quat=javascript:window.__pwned=1&x=<b onmouseover=alert(1)>',
   '#rotvec=1e400,0,0',
-  ...PAYLOADS.map((p) => `#euler=${encodeURIComponent(p)}&between.a=${encodeURIComponent(p)}&${encodeURIComponent(p)}=1&lang=${encodeURIComponent(p)}`),
+  ...PAYLOADS.map(
+    (p) => `#euler=${encodeURIComponent(p)}&between.a=${encodeURIComponent(p)}&${encodeURIComponent(p)}=1&lang=${encodeURIComponent(p)}`,
+  ),
   `#${Array.from({ length: 300 }, (_, i) => `k${i}=<i>${i}`).join('&')}`,
 ];
-test.each(HOSTILE.map((f) => [f.length > 90 ? `${f.slice(0, 90)}…` : f, f]))('a hostile or broken link opens the defaults and says what was ignored: %s', async (label, fragment) => {
-  const page = await site.open(fragment);
-  expect(await page.evaluate(() => window.__pwnedHits)).toBe(0);
-  const note = await page.textContent('.link-note');
-  expect(note).toMatch(/Ignored from the link/);
-  expect(note.length).toBeLessThan(2000);
-  expect(await page.$$('img[src="x"], b[onmouseover], i, main script')).toHaveLength(0);
-  expect(await page.evaluate(() => document.body.innerText)).not.toMatch(/NaN|Infinity/);
-  // The page keeps working.
-  await page.getByLabel('Euler angle 1', { exact: true }).fill('30');
-  expect(await settledHash(page)).toMatch(/^#euler=ZYX:30,45,60/);
-  expect(site.errors).toEqual([]);
-  await page.close();
-});
+test.each(HOSTILE.map((f) => [f.length > 90 ? `${f.slice(0, 90)}…` : f, f]))(
+  'a hostile or broken link opens the defaults and says what was ignored: %s',
+  async (label, fragment) => {
+    const page = await site.open(fragment);
+    expect(await page.evaluate(() => window.__pwnedHits)).toBe(0);
+    const note = await page.textContent('.link-note');
+    expect(note).toMatch(/Ignored from the link/);
+    expect(note.length).toBeLessThan(2000);
+    expect(await page.$$('img[src="x"], b[onmouseover], i, main script')).toHaveLength(0);
+    expect(await page.evaluate(() => document.body.innerText)).not.toMatch(/NaN|Infinity/);
+    // The page keeps working.
+    await page.getByLabel('Euler angle 1', { exact: true }).fill('30');
+    expect(await settledHash(page)).toMatch(/^#euler=ZYX:30,45,60/);
+    expect(site.errors).toEqual([]);
+    await page.close();
+  },
+);
 
 test("every widget's Embed panel gives an iframe and an element that reopen it as it is", async () => {
   const page = await site.open('#euler=ZYX:72,45,60&deg&lang=zh');
@@ -207,7 +221,9 @@ test("every widget's Embed panel gives an iframe and an element that reopen it a
   }
   const { page: course, errors } = await openHtml(site.browser.context, `${site.url}course.html`, coursePage(elements.join('\n')));
   await widgetsSettled(course, elements.length);
-  const got = await course.$$eval('rotlab-widget', (els) => els.map((e) => [e.dataset.state, e.getState(), e.shadowRoot.querySelector('.link-note').textContent]));
+  const got = await course.$$eval('rotlab-widget', (els) =>
+    els.map((e) => [e.dataset.state, e.getState(), e.shadowRoot.querySelector('.link-note').textContent]),
+  );
   expect(got).toEqual(expected.map((state) => ['ready', state, '']));
   expect(errors).toEqual([]);
   await course.close();

@@ -18,7 +18,8 @@ beforeAll(async () => {
 const numbers = (text) => text.replace(/[()]/g, '').split(',').map(Number);
 
 // The rows of a card as [term, value] pairs.
-const rows = (page, sel) => page.$$eval(`${sel} .pair`, (els) => els.map((e) => [e.querySelector('dt').textContent, e.querySelector('dd').textContent]));
+const rows = (page, sel) =>
+  page.$$eval(`${sel} .pair`, (els) => els.map((e) => [e.querySelector('dt').textContent, e.querySelector('dd').textContent]));
 
 // q v r for r the conjugate or the inverse of q, from the core in Node.
 function sandwich(q, v, r) {
@@ -31,7 +32,8 @@ const TEXT = {
     note: 'Its inverse is not its conjugate: q1 v q1* turns v and multiplies its length by ‖q1‖² = 2, while q1 v q1⁻¹ only turns it, as q1 / ‖q1‖ does.',
     rows: ['q1 v q1⁻¹ (v turned by q1)', 'q2 (q1 v q1⁻¹) q2⁻¹ (then by q2)', '(q2 q1) v (q2 q1)⁻¹', '(q1 q2) v (q1 q2)⁻¹ (q2 first)'],
     unitRows: ['q1 v q1* (v turned by q1)', 'q2 (q1 v q1*) q2* (then by q2)', '(q2 q1) v (q2 q1)*', '(q1 q2) v (q1 q2)* (q2 first)'],
-    inverse: 'q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².',
+    inverse:
+      'q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².',
     cards: ['Products as rotations', 'q1 on its own'],
   },
   zh: {

@@ -232,7 +232,12 @@ describe('Chinese', () => {
     expect(await page.textContent(`#${msgId}`)).toMatch(/[\u4e00-\u9fff]/);
     // The core's warnings too.
     await byLabel('欧拉角顺序').selectOption('XYZ');
-    for (const [n, v] of [[1, '0'], [2, '90'], [3, '0']]) await byLabel(`欧拉角 ${n}`).fill(v);
+    for (const [n, v] of [
+      [1, '0'],
+      [2, '90'],
+      [3, '0'],
+    ])
+      await byLabel(`欧拉角 ${n}`).fill(v);
     expect(await page.textContent('[data-warning="GIMBAL_LOCK"]')).toMatch(/万向节死锁/);
     expect(await missing()).toEqual([]);
   });
@@ -320,7 +325,9 @@ describe('embed.html', () => {
   });
 
   test('hostile from and to open the preset, are named and never run', async () => {
-    await embed(`widget=slerp&from=${encodeURIComponent('<img src=x onerror="window.__pwned=1">')}&to=${encodeURIComponent('quat:0,0,0,0')}`);
+    await embed(
+      `widget=slerp&from=${encodeURIComponent('<img src=x onerror="window.__pwned=1">')}&to=${encodeURIComponent('quat:0,0,0,0')}`,
+    );
     expect(await page.evaluate(() => window.__pwned)).toBeUndefined();
     expect(await page.$$('img')).toHaveLength(0);
     expect(await value('Interpolation from')).toBe('XYZ:0,-90,0');

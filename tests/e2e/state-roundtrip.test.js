@@ -26,7 +26,8 @@ const site = useSite();
 
 const params = (h) => new URLSearchParams(h.replace(/^#/, ''));
 // Link text as a person writes it: , : ; kept, anything else encoded.
-const frag = (pairs) => pairs.map(([k, v]) => `${k}=${encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%3B/g, ';')}`).join('&');
+const frag = (pairs) =>
+  pairs.map(([k, v]) => `${k}=${encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%3B/g, ';')}`).join('&');
 // The page rewrites its fragment at most every 50 ms: the fragment once it
 // has stopped changing (`where` is a page or a frame).
 async function settledHash(where) {
@@ -110,8 +111,12 @@ async function loadEmbed() {
     for (const as of [s.name, ...(s.aliases || [])]) cases.push({ spec: s, as, lang: 'en' });
     if (zhInFrame(i)) cases.push({ spec: s, as: s.name, lang: 'zh' });
   });
-  for (const c of cases) c.src = `embed.html#${frag([['widget', c.as], [c.spec.key, c.spec.value], ...(c.lang === 'zh' ? [['lang', 'zh']] : [])])}`;
-  const first = await frames('rt-frames', cases.map((c) => c.src));
+  for (const c of cases)
+    c.src = `embed.html#${frag([['widget', c.as], [c.spec.key, c.spec.value], ...(c.lang === 'zh' ? [['lang', 'zh']] : [])])}`;
+  const first = await frames(
+    'rt-frames',
+    cases.map((c) => c.src),
+  );
   for (let i = 0; i < cases.length; i++) {
     cases[i].text = await first.frames[i].evaluate(() => document.body.innerText);
     cases[i].docLang = await first.frames[i].evaluate(() => document.documentElement.lang);
@@ -125,7 +130,10 @@ async function loadEmbed() {
   for (const c of cases) c.again = c.first;
   got.embed.errors = [...first.errors];
   if (changed.length) {
-    const again = await frames('rt-frames-again', changed.map((c) => `embed.html${c.link}`));
+    const again = await frames(
+      'rt-frames-again',
+      changed.map((c) => `embed.html${c.link}`),
+    );
     for (let i = 0; i < changed.length; i++) changed[i].again = await read(again.frames[i], changed[i].spec);
     got.embed.errors.push(...again.errors);
     await again.page.close();
@@ -138,8 +146,14 @@ async function loadEmbed() {
 // (c) Every widget as an element, in English and in Chinese (and the alias);
 // then a second element from each English one's getState().
 async function loadComponents() {
-  const el = (id, name, s, extra = '') => `<rotlab-widget id="${id}" name="${name}" ${s.key}="${escapeAttr(s.value)}"${extra}></rotlab-widget>`;
-  const html = SPECS.map((s, i) => el(`en-${s.name}`, s.name, s) + (zhInElement(i) ? el(`zh-${s.name}`, s.name, s, ' lang="zh"') : '') + (s.aliases || []).map((a) => el(`alias-${s.name}`, a, s)).join('')).join('');
+  const el = (id, name, s, extra = '') =>
+    `<rotlab-widget id="${id}" name="${name}" ${s.key}="${escapeAttr(s.value)}"${extra}></rotlab-widget>`;
+  const html = SPECS.map(
+    (s, i) =>
+      el(`en-${s.name}`, s.name, s) +
+      (zhInElement(i) ? el(`zh-${s.name}`, s.name, s, ' lang="zh"') : '') +
+      (s.aliases || []).map((a) => el(`alias-${s.name}`, a, s)).join(''),
+  ).join('');
   const { page, errors } = await openHtml(site.browser.context, `${site.url}rt-components.html`, coursePage(html));
   const count = await page.$$eval('rotlab-widget', (e) => e.length);
   await widgetsSettled(page, count);
@@ -191,7 +205,11 @@ beforeAll(async () => {
 });
 
 test('no console errors in any host', () => {
-  expect({ page: got.page.errors, embed: got.embed.errors, component: got.component.errors }).toEqual({ page: [], embed: [], component: [] });
+  expect({ page: got.page.errors, embed: got.embed.errors, component: got.component.errors }).toEqual({
+    page: [],
+    embed: [],
+    component: [],
+  });
 });
 
 describe.each(SPECS.map((s, i) => [s.name, s, i]))('%s round-trips a non-default value', (name, spec, index) => {
@@ -203,7 +221,10 @@ describe.each(SPECS.map((s, i) => [s.name, s, i]))('%s round-trips a non-default
     expectShown(got.page.again[name], spec, `index.html${link}`);
     expect({ link, signature: got.page.again[name].signature }).toEqual({ link, signature: got.page.first[name].signature });
     expect(got.page.zhLang).toBe('zh-CN');
-    expect({ zh: `index.html${url}&lang=zh`, signature: got.page.zh[name].signature }).toEqual({ zh: `index.html${url}&lang=zh`, signature: got.page.first[name].signature });
+    expect({ zh: `index.html${url}&lang=zh`, signature: got.page.zh[name].signature }).toEqual({
+      zh: `index.html${url}&lang=zh`,
+      signature: got.page.first[name].signature,
+    });
   });
 
   test(`(b) iframe: embed.html#widget=${name}&${spec.key}=${spec.value}, its fragment reopened${zhInFrame(index) ? ', lang=zh' : ''}`, () => {
@@ -221,7 +242,10 @@ describe.each(SPECS.map((s, i) => [s.name, s, i]))('%s round-trips a non-default
       const p = params(c.link);
       const want = { link: c.link, widget: c.as, value: spec.value, lang: c.lang === 'zh' ? 'zh' : null };
       expect({ link: c.link, widget: p.get('widget'), value: p.get(spec.key), lang: p.get('lang') }).toEqual(want);
-      expect({ reopened: `embed.html${c.link}`, signature: c.again.signature }).toEqual({ reopened: `embed.html${c.link}`, signature: c.first.signature });
+      expect({ reopened: `embed.html${c.link}`, signature: c.again.signature }).toEqual({
+        reopened: `embed.html${c.link}`,
+        signature: c.first.signature,
+      });
     }
   });
 
@@ -235,7 +259,8 @@ describe.each(SPECS.map((s, i) => [s.name, s, i]))('%s round-trips a non-default
     const again = `<rotlab-widget name="${name}" ${r.state.map(([k, v]) => `${k}="${v}"`).join(' ')}>`;
     expectShown(r.again, spec, again);
     expect({ again, signature: r.again.signature }).toEqual({ again, signature: r.first.signature });
-    if (r.alias) expect({ alias: spec.aliases, signature: r.alias.signature }).toEqual({ alias: spec.aliases, signature: r.first.signature });
+    if (r.alias)
+      expect({ alias: spec.aliases, signature: r.alias.signature }).toEqual({ alias: spec.aliases, signature: r.first.signature });
     if (!r.zhToo) return;
     expect(r.zhText).toMatch(/[\u4e00-\u9fff]/);
     expect({ zh: where, signature: r.zh.signature }).toEqual({ zh: where, signature: r.first.signature });

@@ -57,7 +57,12 @@ test('between: a and b from the fragment, and back after typing', async () => {
   ]);
   expect(await fragment()).toBe('#widget=between&a=2,0,0&b=0,1,sqrt(2)&rad');
   // The preset again: nothing to write.
-  for (const [l, v] of [['Between a x', '1'], ['Between b y', '1'], ['Between b z', '0']]) await type(l, v);
+  for (const [l, v] of [
+    ['Between a x', '1'],
+    ['Between b y', '1'],
+    ['Between b z', '0'],
+  ])
+    await type(l, v);
   await field('Between angles in deg').check();
   expect(await getState()).toEqual([]);
   expect(await fragment()).toBe('#widget=between');
@@ -170,7 +175,12 @@ const PAYLOADS = [
   `${'9'.repeat(400)},0,0`,
   '1,0,0\u202e\u0000',
 ];
-const KEYS = { between: ['a', 'b'], rodrigues: ['axis', 'angle', 'v'], quatcalc: ['q1', 'q2', 'v'], transform: ['rotation', 'translation', 'point', 'world'] };
+const KEYS = {
+  between: ['a', 'b'],
+  rodrigues: ['axis', 'angle', 'v'],
+  quatcalc: ['q1', 'q2', 'v'],
+  transform: ['rotation', 'translation', 'point', 'world'],
+};
 
 test.each(Object.keys(KEYS))('%s: hostile values run nothing, open the preset and are named', async (name) => {
   await open(`widget=${name}`);

@@ -15,7 +15,12 @@ test('the gimbal alone shows the lecture example ZYX 72, 45, 60 with its own con
   const page = await site.open('embed.html#widget=gimbal');
   expect(await page.getByLabel('Gimbal Euler sequence', { exact: true }).inputValue()).toBe('ZYX');
   expect(await page.getByLabel('Gimbal intrinsic or extrinsic', { exact: true }).inputValue()).toBe('intrinsic');
-  for (const [n, v] of [[1, '72'], [2, '45'], [3, '60']]) expect(await page.getByLabel(`Gimbal angle ${n}`, { exact: true }).inputValue()).toBe(v);
+  for (const [n, v] of [
+    [1, '72'],
+    [2, '45'],
+    [3, '60'],
+  ])
+    expect(await page.getByLabel(`Gimbal angle ${n}`, { exact: true }).inputValue()).toBe(v);
   expect(await page.textContent('.gimbal-status')).toMatch(/Intrinsic ZYX: outer ring Z θ1 = 72°/);
   expect(await page.getAttribute('.widget.gimbal', 'data-lock')).toBe('free');
   expect(await hash(page)).toBe('#widget=gimbal');
@@ -89,7 +94,9 @@ test('embed.html: the 3D view without a rotation shows the preset, the identity 
 });
 
 test('<rotlab-widget name="gimbal"> and name="view3d" with no rotation show the preset; the gimbal’s own keys as attributes', async () => {
-  const html = coursePage('<rotlab-widget id="g" name="gimbal"></rotlab-widget><rotlab-widget id="v" name="view3d"></rotlab-widget><rotlab-widget id="l" name="gimbal" euler="XYZ:0,90,0" lang="zh"></rotlab-widget>');
+  const html = coursePage(
+    '<rotlab-widget id="g" name="gimbal"></rotlab-widget><rotlab-widget id="v" name="view3d"></rotlab-widget><rotlab-widget id="l" name="gimbal" euler="XYZ:0,90,0" lang="zh"></rotlab-widget>',
+  );
   const { page, errors } = await openHtml(site.browser.context, `${site.url}gimbal-course.html`, html);
   await widgetsSettled(page, 3);
   const text = (id, sel) => page.$eval(id, (e, s) => e.shadowRoot.querySelector(s).textContent, sel);
@@ -104,7 +111,9 @@ test('<rotlab-widget name="gimbal"> and name="view3d" with no rotation show the 
 });
 
 test('rotlab.js says it could not load the widgets in the element’s language', async () => {
-  const html = coursePage('<div lang="zh-CN"><rotlab-widget id="z" name="gimbal"></rotlab-widget></div><rotlab-widget id="e" name="gimbal"></rotlab-widget>');
+  const html = coursePage(
+    '<div lang="zh-CN"><rotlab-widget id="z" name="gimbal"></rotlab-widget></div><rotlab-widget id="e" name="gimbal"></rotlab-widget>',
+  );
   const { page } = await openHtml(site.browser.context, `${site.url}broken-course.html`, html);
   await page.route('**/component.js', (route) => route.abort());
   await page.reload();
@@ -151,11 +160,13 @@ test('embed.html follows an edited fragment, and Copy link copies the embed link
   const text = copy.getByLabel('The link to this widget', { exact: true });
   await text.waitFor();
   expect(await text.inputValue()).toBe(`${site.url}embed.html#widget=gimbal&euler=XYZ:10,20,30`);
-  expect(await copy.evaluate(() => [document.activeElement.selectionStart, document.activeElement.selectionEnd, document.activeElement.value.length])).toEqual([
-    0,
-    expect.any(Number),
-    expect.any(Number),
-  ]);
+  expect(
+    await copy.evaluate(() => [
+      document.activeElement.selectionStart,
+      document.activeElement.selectionEnd,
+      document.activeElement.value.length,
+    ]),
+  ).toEqual([0, expect.any(Number), expect.any(Number)]);
   expect(await copy.evaluate(() => document.activeElement.selectionEnd === document.activeElement.value.length)).toBe(true);
   expect(site.errors).toEqual([]);
   await copy.close();
@@ -187,7 +198,9 @@ test('quatcalc fields show sqrt(2)/2 whole at 400 px, alone and on the page', as
   for (const path of ['embed.html#widget=quatcalc', '#quatcalc']) {
     const page = await site.open(path);
     await page.setViewportSize({ width: 400, height: 900 });
-    const clipped = await page.$$eval('.tool-quatcalc input[type="text"]', (inputs) => inputs.filter((i) => i.scrollWidth > i.clientWidth).map((i) => [i.getAttribute('aria-label'), i.value]));
+    const clipped = await page.$$eval('.tool-quatcalc input[type="text"]', (inputs) =>
+      inputs.filter((i) => i.scrollWidth > i.clientWidth).map((i) => [i.getAttribute('aria-label'), i.value]),
+    );
     expect(clipped).toEqual([]);
     await page.locator('.tool-quatcalc').scrollIntoViewIfNeeded();
     await screenshot(page, `widgets-alone-quatcalc-400${path.startsWith('#') ? '-page' : ''}`);

@@ -29,7 +29,9 @@ async function shootSection(id, name) {
 }
 
 test('the 3D view shows the axis and angle of the converter rotation', async () => {
-  await page.evaluate(() => window.rotlabWidgets.converter.setEuler('ZYX', [(72 * Math.PI) / 180, (45 * Math.PI) / 180, (60 * Math.PI) / 180]));
+  await page.evaluate(() =>
+    window.rotlabWidgets.converter.setEuler('ZYX', [(72 * Math.PI) / 180, (45 * Math.PI) / 180, (60 * Math.PI) / 180]),
+  );
   const caption = await page.textContent('#view3d');
   expect(caption).toMatch(/81\.11°/);
   expect(caption).toMatch(/0\.275/);
@@ -68,7 +70,15 @@ test('the interpolation animation advances, and slerp angular speed is flat', as
 });
 
 test('rotation between two vectors, with the opposite case and a bad field', async () => {
-  for (const [l, v] of [['Between a x', '1'], ['Between a y', '0'], ['Between a z', '0'], ['Between b x', '0'], ['Between b y', '1'], ['Between b z', '0']]) await type(l, v);
+  for (const [l, v] of [
+    ['Between a x', '1'],
+    ['Between a y', '0'],
+    ['Between a z', '0'],
+    ['Between b x', '0'],
+    ['Between b y', '1'],
+    ['Between b z', '0'],
+  ])
+    await type(l, v);
   expect(await page.textContent('#between')).toMatch(/90°/);
   await type('Between b x', '-2');
   await type('Between b y', '0');

@@ -226,18 +226,21 @@ describe('warnings', () => {
       expect(h.eulerMatrix(seq, r.euler.angles)).toBeNear(h.eulerMatrix(seq, angles), 2 * lockDistance(seq, angles[1]) + 1e-15);
     });
 
-    test.each(IN_BAND)('[v1.2 euler] %s %j inside the band: the angles reproduce the rotation to 1e-12, the third angle is not 0', (seq, angles) => {
-      const r = lockCase(seq, angles);
-      expect(h.eulerMatrix(seq, r.euler.angles)).toBeNear(h.eulerMatrix(seq, angles), 1e-12);
-      expect(r.euler.angles[2]).not.toBe(0);
-      h.expectEulerRanges(seq, r.euler.angles);
-      // The angles shown are the ones in params, and the only split that reproduces the rotation.
-      const p = warning(r, 'GIMBAL_LOCK').params;
-      expect(p.angles).toEqual(r.euler.angles);
-      if (lockDistance(seq, angles[1]) >= 1e-8) expect(r.euler.angles).toBeNear(angles, 1e-6);
-    });
+    test.each(IN_BAND)(
+      '[v1.2 euler] %s %j inside the band: the angles reproduce the rotation to 1e-12, the third angle is not 0',
+      (seq, angles) => {
+        const r = lockCase(seq, angles);
+        expect(h.eulerMatrix(seq, r.euler.angles)).toBeNear(h.eulerMatrix(seq, angles), 1e-12);
+        expect(r.euler.angles[2]).not.toBe(0);
+        h.expectEulerRanges(seq, r.euler.angles);
+        // The angles shown are the ones in params, and the only split that reproduces the rotation.
+        const p = warning(r, 'GIMBAL_LOCK').params;
+        expect(p.angles).toEqual(r.euler.angles);
+        if (lockDistance(seq, angles[1]) >= 1e-8) expect(r.euler.angles).toBeNear(angles, 1e-6);
+      },
+    );
 
-    test.each(IN_BAND)('[v1.2 euler] %s %j inside the band: distance is δ, the rotation\'s own distance from lock', (seq, angles) => {
+    test.each(IN_BAND)("[v1.2 euler] %s %j inside the band: distance is δ, the rotation's own distance from lock", (seq, angles) => {
       const p = warning(lockCase(seq, angles), 'GIMBAL_LOCK').params;
       const delta = lockDistance(seq, angles[1]);
       expect(Math.abs(p.distance - delta)).toBeLessThanOrEqual(1e-6 * delta + 4e-16);
@@ -653,7 +656,11 @@ describe('options.digits: ROUNDED_ROTATION instead of NOT_ORTHOGONAL for a matri
         const m = roundMatrix(h.eulerMatrix('ZXY', angles), d);
         const r = rl.analyze({ matrix: m }, { digits: d });
         const c = codes(r);
-        expect([d, angles, c.filter((x) => x !== 'ROUNDED_ROTATION' && !x.startsWith('AXIS') && !x.includes('GIMBAL'))]).toEqual([d, angles, []]);
+        expect([d, angles, c.filter((x) => x !== 'ROUNDED_ROTATION' && !x.startsWith('AXIS') && !x.includes('GIMBAL'))]).toEqual([
+          d,
+          angles,
+          [],
+        ]);
         const w = warning(r, 'ROUNDED_ROTATION');
         if (w) {
           rounded++;
@@ -717,26 +724,32 @@ describe('options.digits: ROUNDED_ROTATION instead of NOT_ORTHOGONAL for a matri
     return undefined;
   };
 
-  test.each([0, 18, 2.5, -1, 1e6, 0.999])('digits %p: OUT_OF_RANGE {function, argument: options.digits, value, min: 1, max: 17}', (digits) => {
-    const e = caught(() => rl.analyze({ matrix: SLIDES }, { digits }));
-    expect(e).toBeInstanceOf(Error);
-    expect(e.code).toBe('OUT_OF_RANGE');
-    expect(e.params).toEqual({ function: 'analyze', argument: 'options.digits', value: digits, min: 1, max: 17 });
-    expect(e.message).toBe(render(e.code, e.params, 'en'));
-    expect(e.message).toMatch(/options\.digits/);
-  });
+  test.each([0, 18, 2.5, -1, 1e6, 0.999])(
+    'digits %p: OUT_OF_RANGE {function, argument: options.digits, value, min: 1, max: 17}',
+    (digits) => {
+      const e = caught(() => rl.analyze({ matrix: SLIDES }, { digits }));
+      expect(e).toBeInstanceOf(Error);
+      expect(e.code).toBe('OUT_OF_RANGE');
+      expect(e.params).toEqual({ function: 'analyze', argument: 'options.digits', value: digits, min: 1, max: 17 });
+      expect(e.message).toBe(render(e.code, e.params, 'en'));
+      expect(e.message).toMatch(/options\.digits/);
+    },
+  );
 
   test('digits 1 and 17 are allowed', () => {
     expect(() => rl.analyze({ matrix: SLIDES }, { digits: 1 })).not.toThrow();
     expect(() => rl.analyze({ matrix: SLIDES }, { digits: 17 })).not.toThrow();
   });
 
-  test.each([NaN, Infinity, -Infinity])('digits %p: NOT_FINITE, as every other number argument (not "a value too large to show")', (digits) => {
-    const e = caught(() => rl.analyze({ matrix: SLIDES }, { digits }));
-    expect(e).toBeInstanceOf(Error);
-    expect(e.code).toBe('NOT_FINITE');
-    expect(e.params).toEqual({ function: 'analyze', argument: 'options.digits' });
-  });
+  test.each([NaN, Infinity, -Infinity])(
+    'digits %p: NOT_FINITE, as every other number argument (not "a value too large to show")',
+    (digits) => {
+      const e = caught(() => rl.analyze({ matrix: SLIDES }, { digits }));
+      expect(e).toBeInstanceOf(Error);
+      expect(e.code).toBe('NOT_FINITE');
+      expect(e.params).toEqual({ function: 'analyze', argument: 'options.digits' });
+    },
+  );
 
   test.each([
     ['a string', '6', 'string'],
@@ -754,7 +767,11 @@ describe('input errors', () => {
   test.each([
     ['no key', {}, 'INPUT_KEY_COUNT'],
     ['two keys', { matrix: I3(), quat: Q(1, 0, 0, 0) }, 'INPUT_KEY_COUNT'],
-    ['all keys', Object.fromEntries(FORMS.filter(([n]) => !n.includes(',') && !n.includes('<')).map(([, f]) => Object.entries(f)[0])), 'INPUT_KEY_COUNT'],
+    [
+      'all keys',
+      Object.fromEntries(FORMS.filter(([n]) => !n.includes(',') && !n.includes('<')).map(([, f]) => Object.entries(f)[0])),
+      'INPUT_KEY_COUNT',
+    ],
     ['an unknown key', { rotation: I3() }, 'INPUT_UNKNOWN_KEY'],
     ['null', null, 'WRONG_TYPE'],
     ['undefined', undefined, 'WRONG_TYPE'],

@@ -43,7 +43,8 @@ describe('each batch function gives the single-item results exactly', () => {
     const angles = randomAngles(N);
     const quats = rl.batch.quatFromEuler(seq, angles);
     expect(quats.length).toBe(4 * N);
-    for (let i = 0; i < N; i++) expect(Array.from(quats.subarray(4 * i, 4 * i + 4))).toEqual(flatQuat(rl.quatFromEuler(seq, vecAt(angles, i))));
+    for (let i = 0; i < N; i++)
+      expect(Array.from(quats.subarray(4 * i, 4 * i + 4))).toEqual(flatQuat(rl.quatFromEuler(seq, vecAt(angles, i))));
     const back = rl.batch.eulerFromQuat(quats, seq);
     for (let i = 0; i < N; i++) expect(vecAt(back, i)).toEqual(rl.eulerFromQuat(quatAt(quats, i), seq).angles);
   });
@@ -60,7 +61,8 @@ describe('each batch function gives the single-item results exactly', () => {
   });
 
   test('slerp with one t, and with a t per item', () => {
-    const q0 = randomQuats(N, 3), q1 = randomQuats(N, 4);
+    const q0 = randomQuats(N, 3),
+      q1 = randomQuats(N, 4);
     const t = new Float64Array(N).map((_, i) => i / (N - 1));
     const one = rl.batch.slerp(q0, q1, 0.25);
     const each = rl.batch.slerp(q0, q1, t);
@@ -106,15 +108,18 @@ describe('out, and zero-copy buffers', () => {
     for (const b of [bq, bm, bt]) b.free();
   });
 
-  test('plain arrays longer than one copied chunk give the zero-copy numbers, and errors name the caller\'s index', () => {
+  test("plain arrays longer than one copied chunk give the zero-copy numbers, and errors name the caller's index", () => {
     // js/batch.cjs copies plain arrays through wasm memory about 256 KB at a
     // time: 20,000 quaternions are several chunks for every function.
     const n = 20001;
-    const quats = randomQuats(n, 11), vectors = randomAngles(n, 12);
-    const bq = rl.batch.alloc(quats.length), bv = rl.batch.alloc(vectors.length);
+    const quats = randomQuats(n, 11),
+      vectors = randomAngles(n, 12);
+    const bq = rl.batch.alloc(quats.length),
+      bv = rl.batch.alloc(vectors.length);
     bq.array.set(quats);
     bv.array.set(vectors);
-    const same = (a, b) => expect(Buffer.compare(Buffer.from(a.buffer, a.byteOffset, a.byteLength), Buffer.from(b.buffer, b.byteOffset, b.byteLength))).toBe(0);
+    const same = (a, b) =>
+      expect(Buffer.compare(Buffer.from(a.buffer, a.byteOffset, a.byteLength), Buffer.from(b.buffer, b.byteOffset, b.byteLength))).toBe(0);
     same(rl.batch.matrixFromQuat(quats), rl.batch.matrixFromQuat(bq, rl.batch.alloc(9 * n)).array);
     same(rl.batch.rotateVectors(quats, vectors), rl.batch.rotateVectors(bq, bv, rl.batch.alloc(3 * n)).array);
     same(rl.batch.slerp(quats, quats.slice().reverse(), 0.3), rl.batch.slerp(bq, quats.slice().reverse(), 0.3));
@@ -154,7 +159,12 @@ describe('out, and zero-copy buffers', () => {
     b.free();
     expect(() => b.array).toThrow(/freed/);
     expect(() => rl.batch.matrixFromQuat(b)).toThrow(/freed/);
-    expect(() => rl.batch.quatFromMatrix(new Float64Array(9).fill(0).map((_, i) => (i % 4 === 0 ? 1 : 0)), b)).toThrow(/freed/);
+    expect(() =>
+      rl.batch.quatFromMatrix(
+        new Float64Array(9).fill(0).map((_, i) => (i % 4 === 0 ? 1 : 0)),
+        b,
+      ),
+    ).toThrow(/freed/);
     expect(() => b.free()).toThrow(/freed/);
   });
 });
@@ -196,8 +206,20 @@ describe('bad input names the first bad item and loses nothing', () => {
         expect(() => rl.batch.quatFromMatrix(m)).toThrow(/item 2.*not a rotation/);
       }
     }
-    expect(rl.checkMatrix([[1 + 0.49e-6, 0, 0], [0, 1, 0], [0, 0, 1]]).isRotation).toBe(true);
-    expect(rl.checkMatrix([[1 + 0.6e-6, 0, 0], [0, 1, 0], [0, 0, 1]]).isRotation).toBe(false);
+    expect(
+      rl.checkMatrix([
+        [1 + 0.49e-6, 0, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+      ]).isRotation,
+    ).toBe(true);
+    expect(
+      rl.checkMatrix([
+        [1 + 0.6e-6, 0, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+      ]).isRotation,
+    ).toBe(false);
   });
 
   test('wrong lengths, wrong types, unknown sequences', () => {

@@ -49,9 +49,14 @@ describe('parseChannels', () => {
   });
 
   test('a count that disagrees with the names, a missing count or no names', () => {
-    expect(failure(() => bvh.parseChannels('CHANNELS 3 Zrotation Xrotation'))).toMatchObject({ field: 'channels', message: 'CHANNELS 3 announces 3 channels, but 2 names follow.' });
+    expect(failure(() => bvh.parseChannels('CHANNELS 3 Zrotation Xrotation'))).toMatchObject({
+      field: 'channels',
+      message: 'CHANNELS 3 announces 3 channels, but 2 names follow.',
+    });
     expect(failure(() => bvh.parseChannels('CHANNELS 6 Zrotation Xrotation Yrotation')).message).toMatch(/announces 6 channels, but 3/);
-    expect(failure(() => bvh.parseChannels('CHANNELS Zrotation Xrotation Yrotation')).message).toMatch(/followed by the number of channels, not "Zrotation"/);
+    expect(failure(() => bvh.parseChannels('CHANNELS Zrotation Xrotation Yrotation')).message).toMatch(
+      /followed by the number of channels, not "Zrotation"/,
+    );
     expect(failure(() => bvh.parseChannels('CHANNELS')).message).toMatch(/^Paste a CHANNELS line/);
     expect(failure(() => bvh.parseChannels('   ')).message).toMatch(/^Paste a CHANNELS line/);
     expect(failure(() => bvh.parseChannels('CHANNELS 0')).message).toMatch(/^Paste a CHANNELS line/);
@@ -60,12 +65,16 @@ describe('parseChannels', () => {
   test('an unknown channel is named, and the six names BVH knows are listed', () => {
     const e = failure(() => bvh.parseChannels('CHANNELS 3 Zrotation Wrotation Yrotation'));
     expect(e).toMatchObject({ isBvh: true, field: 'channels' });
-    expect(e.message).toBe('Unknown channel "Wrotation": a BVH channel is one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation.');
+    expect(e.message).toBe(
+      'Unknown channel "Wrotation": a BVH channel is one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation.',
+    );
     expect(failure(() => bvh.parseChannels('CHANNELS 3 Zrot Xrot Yrot')).message).toMatch(/Unknown channel "Zrot"/);
   });
 
   test('an axis twice is an error: each axis has one channel per joint', () => {
-    expect(failure(() => bvh.parseChannels('CHANNELS 3 Zrotation Xrotation Zrotation')).message).toBe('Zrotation appears twice: each axis has one channel per joint.');
+    expect(failure(() => bvh.parseChannels('CHANNELS 3 Zrotation Xrotation Zrotation')).message).toBe(
+      'Zrotation appears twice: each axis has one channel per joint.',
+    );
     expect(failure(() => bvh.parseChannels('Xposition Xposition Zrotation')).message).toMatch(/^Xposition appears twice/);
     expect(failure(() => bvh.parseChannels('zrotation Zrotation')).message).toMatch(/^Zrotation appears twice/);
   });
@@ -92,11 +101,15 @@ describe('parseChannels', () => {
       expect(e.field).toBe('channels');
       expect(e.message.length).toBeLessThan(200);
     }
-    expect(failure(() => bvh.parseChannels('Zrotation\u0000Xrotation Yrotation')).message).toMatch(/^Unknown channel "Zrotation\uFFFDXrotation"/);
+    expect(failure(() => bvh.parseChannels('Zrotation\u0000Xrotation Yrotation')).message).toMatch(
+      /^Unknown channel "Zrotation\uFFFDXrotation"/,
+    );
     expect(failure(() => bvh.parseChannels('Zrot\u202Eation')).message).toMatch(/^Unknown channel "Zrot\uFFFDation"/);
     const long = failure(() => bvh.parseChannels(`CHANNELS 3 ${'Zrotation '.repeat(200000)}`));
     expect(long.message).toMatch(/too long/);
-    expect(failure(() => bvh.parseChannels(`x${'A'.repeat(5000)}`.slice(0, 900))).message).toMatch(/Unknown channel "xAAAAAAAAAAAAAAAAAAAAAAA…"/);
+    expect(failure(() => bvh.parseChannels(`x${'A'.repeat(5000)}`.slice(0, 900))).message).toMatch(
+      /Unknown channel "xAAAAAAAAAAAAAAAAAAAAAAA…"/,
+    );
     expect(failure(() => bvh.parseChannels(null)).message).toMatch(/^Paste/);
     expect(failure(() => bvh.parseChannels(undefined)).message).toMatch(/^Paste/);
   });
@@ -120,7 +133,9 @@ describe('readFrame and jointRotation', () => {
       const j = bvh.jointRotation(rl, line, '10 20 -30');
       expect(j.seq).toBe(order);
       const q = rl.quatFromEuler(order, [10 * DEG, 20 * DEG, -30 * DEG]);
-      expect(h.maxDiff([j.analysis.quat.w, j.analysis.quat.x, j.analysis.quat.y, j.analysis.quat.z], [q.w, q.x, q.y, q.z])).toBeLessThan(1e-15);
+      expect(h.maxDiff([j.analysis.quat.w, j.analysis.quat.x, j.analysis.quat.y, j.analysis.quat.z], [q.w, q.x, q.y, q.z])).toBeLessThan(
+        1e-15,
+      );
       const R = h.mulAll(...[...order].map((a, i) => h.elementary(a, [10, 20, -30][i] * DEG)));
       expect(h.maxDiff(j.analysis.matrix.flat(), R.flat())).toBeLessThan(1e-15);
     }
@@ -139,7 +154,10 @@ describe('readFrame and jointRotation', () => {
     const channels = bvh.parseChannels('CHANNELS 3 Zrotation Xrotation Yrotation');
     expect(bvh.readFrame(rl, channels, '90,0,\t0').angles[0]).toBeCloseTo(PI / 2, 15);
     expect(bvh.readFrame(rl, channels, 'pi/2rad 45 0').angles.slice(0, 2)).toEqual([PI / 2, PI / 4]);
-    expect(failure(() => bvh.readFrame(rl, channels, '1 2'))).toMatchObject({ field: 'values', message: '3 channels need 3 values, one per channel, in the same order; found 2.' });
+    expect(failure(() => bvh.readFrame(rl, channels, '1 2'))).toMatchObject({
+      field: 'values',
+      message: '3 channels need 3 values, one per channel, in the same order; found 2.',
+    });
     expect(failure(() => bvh.readFrame(rl, channels, '1 2 3 4')).message).toMatch(/found 4/);
     expect(failure(() => bvh.readFrame(rl, channels, '')).message).toMatch(/found 0/);
     const bad = failure(() => bvh.readFrame(rl, channels, '10 abc 30'));
@@ -155,7 +173,13 @@ describe('readFrame and jointRotation', () => {
   test('the rotation equals scipy R.from_euler for the same channel order (Zrotation Xrotation Yrotation is ZXY)', () => {
     // A BVH joint as exporters write it, and frames of values for it.
     const line = 'CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation';
-    const frames = ['0.0 93.5 0.0 -3.2 12.7 88.1', '12.1 90.2 -3.3 170.0 -89.9 45.0', '0 0 0 0 90 0', '0 0 0 -179.5 33.3 -120.25', '5 5 5 720 -45 1e-6'];
+    const frames = [
+      '0.0 93.5 0.0 -3.2 12.7 88.1',
+      '12.1 90.2 -3.3 170.0 -89.9 45.0',
+      '0 0 0 0 90 0',
+      '0 0 0 -179.5 33.3 -120.25',
+      '5 5 5 720 -45 1e-6',
+    ];
     const joints = frames.map((f) => bvh.jointRotation(rl, line, f));
     const driver = `
 import json, sys

@@ -60,7 +60,12 @@ function allCases() {
     for (const seq of ALL_SEQS) {
       for (const degrees of [true, false]) {
         const analysis = rl.analyze(input, { seq });
-        cases.push({ name: `${name}, ${seq}, ${degrees ? 'degrees' : 'radians'}`, seq, analysis, code: codegen.snippets(analysis, { seq, degrees }) });
+        cases.push({
+          name: `${name}, ${seq}, ${degrees ? 'degrees' : 'radians'}`,
+          seq,
+          analysis,
+          code: codegen.snippets(analysis, { seq, degrees }),
+        });
       }
     }
   }
@@ -158,8 +163,12 @@ function runCpp(items) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'rotlab-codegen-'));
   try {
     fs.writeFileSync(path.join(dir, 'snippets.cpp'), source);
-    execFileSync('g++', ['-std=c++17', '-O0', '-I/usr/include/eigen3', '-o', path.join(dir, 'snippets'), path.join(dir, 'snippets.cpp')], { stdio: ['ignore', 'ignore', 'pipe'] });
-    const lines = String(execFileSync(path.join(dir, 'snippets'), { maxBuffer: 1 << 28 })).trim().split('\n');
+    execFileSync('g++', ['-std=c++17', '-O0', '-I/usr/include/eigen3', '-o', path.join(dir, 'snippets'), path.join(dir, 'snippets.cpp')], {
+      stdio: ['ignore', 'ignore', 'pipe'],
+    });
+    const lines = String(execFileSync(path.join(dir, 'snippets'), { maxBuffer: 1 << 28 }))
+      .trim()
+      .split('\n');
     return lines.map((l) => l.trim().split(' ').map(Number));
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
@@ -226,12 +235,14 @@ describe('snippet text', () => {
   test('the lecture example reads as typed, in degrees', () => {
     const s = codegen.snippets(lecture(), { degrees: true });
     expect(s.scipy).toContain("r = R.from_euler('ZYX', [72, 45, 60], degrees=True)");
-    expect(s.three).toContain("new THREE.Euler(THREE.MathUtils.degToRad(60), THREE.MathUtils.degToRad(45), THREE.MathUtils.degToRad(72), 'ZYX')");
+    expect(s.three).toContain(
+      "new THREE.Euler(THREE.MathUtils.degToRad(60), THREE.MathUtils.degToRad(45), THREE.MathUtils.degToRad(72), 'ZYX')",
+    );
     expect(s.glm).toContain('glm::radians(72.0)');
     expect(s.eigen).toContain('72.0 * EIGEN_PI / 180');
   });
 
-  test('quaternions are written in each library\'s order', () => {
+  test("quaternions are written in each library's order", () => {
     const a = lecture();
     const q = a.quat;
     const s = codegen.snippets(a, { degrees: false });
@@ -259,7 +270,11 @@ describe('snippet text', () => {
     expect(codegen.degreesText(-0)).toBe('0');
     expect(() => codegen.exact(NaN)).toThrow(/not a finite number/);
     expect(() => codegen.degreesText(Infinity)).toThrow(/not a finite number/);
-    for (const input of [{ quat: { w: 0, x: 1, y: 0, z: 0 } }, { euler: { seq: 'XYZ', angles: [-0, -0, -0] } }, { axisAngle: { axis: [0, -1, 0], angle: PI } }]) {
+    for (const input of [
+      { quat: { w: 0, x: 1, y: 0, z: 0 } },
+      { euler: { seq: 'XYZ', angles: [-0, -0, -0] } },
+      { axisAngle: { axis: [0, -1, 0], angle: PI } },
+    ]) {
       for (const seq of ALL_SEQS) {
         for (const text of Object.values(codegen.snippets(rl.analyze(input, { seq }), { degrees: seq < 'a' }))) {
           expect(text).not.toMatch(/NaN|Infinity|undefined/);

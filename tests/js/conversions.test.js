@@ -231,7 +231,7 @@ describe('quatFromAxisAngle', () => {
   });
 
   test('the representative with w >= 0 for any finite angle', () => {
-    for (const angle of [3 * PI / 2, 4, 2 * PI + 0.5, -0.5, -4, 2 * PI]) {
+    for (const angle of [(3 * PI) / 2, 4, 2 * PI + 0.5, -0.5, -4, 2 * PI]) {
       const q = rl.quatFromAxisAngle([1, -2, 3], angle);
       expect(q.w).toBeGreaterThanOrEqual(0);
       expect(q).toBeNear(h.canonical(h.qAxisAngle(N, angle)), 1e-13);
@@ -356,9 +356,7 @@ describe('rotation vectors', () => {
     expect(rl.rotvecFromQuat(h.qAxisAngle(N, 1e-12))).toBeNear(h.vscale(N, 1e-12), 1e-12 * 1e-12);
     expect(rl.rotvecFromQuat(h.qAxisAngle(N, PI - 1e-8))).toBeNear(h.vscale(N, PI - 1e-8), TIGHT);
     const half = rl.rotvecFromQuat(Q(0, 0.6, 0, 0.8));
-    expect(Math.min(h.maxDiff(half, [0.6 * PI, 0, 0.8 * PI]), h.maxDiff(half, [-0.6 * PI, 0, -0.8 * PI]))).toBeLessThanOrEqual(
-      EXACT * 4,
-    );
+    expect(Math.min(h.maxDiff(half, [0.6 * PI, 0, 0.8 * PI]), h.maxDiff(half, [-0.6 * PI, 0, -0.8 * PI]))).toBeLessThanOrEqual(EXACT * 4);
     expect(h.norm(half)).toBeLessThanOrEqual(PI + 1e-15);
     const beyond = rl.rotvecFromQuat(h.qAxisAngle(N, 4));
     expect(beyond).toBeNear(h.vscale(N, 4 - 2 * PI), TIGHT);
@@ -403,10 +401,7 @@ describe("the lecture's numbers", () => {
   test('intrinsic ZYX [72deg, 45deg, 60deg] is a rotation of 81.11deg about (0.275, 0.830, 0.485)', () => {
     const d = h.DEG;
     const m = rl.matrixFromEuler('ZYX', [72 * d, 45 * d, 60 * d]);
-    for (const { axis, angle } of [
-      rl.axisAngleFromMatrix(m),
-      rl.axisAngleFromQuat(rl.quatFromEuler('ZYX', [72 * d, 45 * d, 60 * d])),
-    ]) {
+    for (const { axis, angle } of [rl.axisAngleFromMatrix(m), rl.axisAngleFromQuat(rl.quatFromEuler('ZYX', [72 * d, 45 * d, 60 * d]))]) {
       expect(angle / d).toBeNear(81.11, 0.005);
       expect(axis).toBeNear([0.275, 0.83, 0.485], 0.0005);
     }

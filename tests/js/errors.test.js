@@ -102,15 +102,71 @@ const BAD_MATRIX_SHAPE = [
   ['a string', '1 0 0; 0 1 0; 0 0 1', ...wrong('matrix', 'string')],
   ['2 rows', I3().slice(0, 2), ...wrong('matrix', 'array', 2)],
   ['4 rows', [...I3(), [0, 0, 0]], ...wrong('matrix', 'array', 4)],
-  ['rows of 2', [[1, 0], [0, 1], [0, 0]], ...wrong('row', 'array', 2, '[0]')],
-  ['a row of 4', [[1, 0, 0], [0, 1, 0], [0, 0, 1, 0]], ...wrong('row', 'array', 4, '[2]')],
+  [
+    'rows of 2',
+    [
+      [1, 0],
+      [0, 1],
+      [0, 0],
+    ],
+    ...wrong('row', 'array', 2, '[0]'),
+  ],
+  [
+    'a row of 4',
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1, 0],
+    ],
+    ...wrong('row', 'array', 4, '[2]'),
+  ],
   ['a row that is a number', [[1, 0, 0], 5, [0, 0, 1]], ...wrong('row', 'number', 0, '[1]')],
   ['flat, 9 numbers', [1, 0, 0, 0, 1, 0, 0, 0, 1], ...wrong('matrix', 'array', 9)],
-  ["a string entry '1'", [[1, 0, 0], [0, 1, 0], [0, 0, '1']], ...wrong('number', 'string', 0, '[2][2]')],
-  ['a null entry', [[1, 0, 0], [0, null, 0], [0, 0, 1]], ...wrong('number', 'null', 0, '[1][1]')],
-  ['a NaN entry', [[NaN, 0, 0], [0, 1, 0], [0, 0, 1]], ...notFinite('[0][0]')],
-  ['an Infinity entry', [[1, 0, 0], [0, 1, Infinity], [0, 0, 1]], ...notFinite('[1][2]')],
-  ['a -Infinity entry', [[1, 0, 0], [0, 1, 0], [-Infinity, 0, 1]], ...notFinite('[2][0]')],
+  [
+    "a string entry '1'",
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, '1'],
+    ],
+    ...wrong('number', 'string', 0, '[2][2]'),
+  ],
+  [
+    'a null entry',
+    [
+      [1, 0, 0],
+      [0, null, 0],
+      [0, 0, 1],
+    ],
+    ...wrong('number', 'null', 0, '[1][1]'),
+  ],
+  [
+    'a NaN entry',
+    [
+      [NaN, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ],
+    ...notFinite('[0][0]'),
+  ],
+  [
+    'an Infinity entry',
+    [
+      [1, 0, 0],
+      [0, 1, Infinity],
+      [0, 0, 1],
+    ],
+    ...notFinite('[1][2]'),
+  ],
+  [
+    'a -Infinity entry',
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [-Infinity, 0, 1],
+    ],
+    ...notFinite('[2][0]'),
+  ],
 ];
 // NOT_A_ROTATION carries checkMatrix's numbers and the tolerance.
 const notRotation = (m) => () => {
@@ -126,7 +182,14 @@ const NOT_A_ROTATION = [
   ['orthogonality error 2e-6', h.mul(R, h.diag(Math.sqrt(1 + 2e-6), 1, 1))],
   ['1e200 R (error and determinant overflow)', h.mscale(R, 1e200)],
   ['1e-200 R', h.mscale(R, 1e-200)],
-  ['a general non-symmetric matrix', [[1, 2, 3], [0, 4, 5], [1, 0, 6]]],
+  [
+    'a general non-symmetric matrix',
+    [
+      [1, 2, 3],
+      [0, 4, 5],
+      [1, 0, 6],
+    ],
+  ],
 ].map(([what, m]) => [what, m, 'NOT_A_ROTATION', notRotation(m), '']);
 const unknown = (code) => (s) => [`'${s}'`, s, code, { value: s }, ''];
 const BAD_SEQ = [
@@ -134,7 +197,9 @@ const BAD_SEQ = [
   ['a number', 123, ...wrong('string', 'number')],
   ['an array', ['X', 'Y', 'Z'], ...wrong('string', 'array', 3)],
   ['a lone surrogate', '\uD800XY', 'BROKEN_TEXT', {}, ''],
-  ...['xYz', 'XyZ', 'Zyx', 'XYZX', 'XY', '', 'XXY', 'zzx', 'ABC', 'XYZ ', ' xyz', "it's", 'X\u0007Z', 'é'.repeat(30)].map(unknown('UNKNOWN_SEQUENCE')),
+  ...['xYz', 'XyZ', 'Zyx', 'XYZX', 'XY', '', 'XXY', 'zzx', 'ABC', 'XYZ ', ' xyz', "it's", 'X\u0007Z', 'é'.repeat(30)].map(
+    unknown('UNKNOWN_SEQUENCE'),
+  ),
 ];
 const MISSING_SEQ = [['missing (undefined)', undefined, ...wrong('string', 'undefined')]];
 const BAD_METHOD = [
@@ -178,11 +243,7 @@ const BAD_INTERPOLATE_OPTIONS = [
 ];
 // A rotation vector whose length is beyond the double range.
 const TOO_LONG = [['of length beyond the double range', [1.7e308, 1.7e308, 0], 'VECTOR_TOO_LONG', {}, '']];
-const BAD_DT = [
-  ...NOT_A_NUMBER,
-  ['0', 0, 'NOT_POSITIVE', { value: 0 }, ''],
-  ['-0.5', -0.5, 'NOT_POSITIVE', { value: -0.5 }, ''],
-];
+const BAD_DT = [...NOT_A_NUMBER, ['0', 0, 'NOT_POSITIVE', { value: 0 }, ''], ['-0.5', -0.5, 'NOT_POSITIVE', { value: -0.5 }, '']];
 
 const KINDS = {
   num: NOT_A_NUMBER,
@@ -398,14 +459,17 @@ describe.each(Object.keys(FUNCTIONS))('%s', (name) => {
     expected = call(name, valid());
   });
 
-  test.each(cases(name))('%s → its code and params; message = render(code, params); the next valid call works', (what, arg, args, code, extra, at) => {
-    const e = caught(() => call(name, args));
-    expectRotLabError(e, fnName(name), `${arg}${at}`);
-    expect(e.code).toBe(code);
-    const more = typeof extra === 'function' ? extra() : extra;
-    expect(e.params).toEqual({ function: fnName(name), argument: `${arg}${at}`, ...more });
-    expect(call(name, valid())).toEqual(expected);
-  });
+  test.each(cases(name))(
+    '%s → its code and params; message = render(code, params); the next valid call works',
+    (what, arg, args, code, extra, at) => {
+      const e = caught(() => call(name, args));
+      expectRotLabError(e, fnName(name), `${arg}${at}`);
+      expect(e.code).toBe(code);
+      const more = typeof extra === 'function' ? extra() : extra;
+      expect(e.params).toEqual({ function: fnName(name), argument: `${arg}${at}`, ...more });
+      expect(call(name, valid())).toEqual(expected);
+    },
+  );
 
   test('too few arguments throw WRONG_TYPE {received: undefined} naming the first missing one', () => {
     const params = FUNCTIONS[name];
@@ -564,8 +628,22 @@ describe('analyze', () => {
   add('dir', 'input.axisAngle.axis', (v) => ({ axisAngle: { axis: v, angle: 1 } }));
   add('num', 'input.axisAngle.angle', (v) => ({ axisAngle: { axis: [1, 0, 0], angle: v } }));
   for (const [what, v, code, extra, at] of BAD_SEQ) bad.push([`options.seq ${what}`, good, { seq: v }, code, `options.seq${at}`, extra]);
-  bad.push(['input.euler null', { euler: null }, undefined, 'WRONG_TYPE', 'input.euler', { expected: 'object', received: 'null', length: 0 }]);
-  bad.push(['input.axisAngle a number', { axisAngle: 3 }, undefined, 'WRONG_TYPE', 'input.axisAngle', { expected: 'object', received: 'number', length: 0 }]);
+  bad.push([
+    'input.euler null',
+    { euler: null },
+    undefined,
+    'WRONG_TYPE',
+    'input.euler',
+    { expected: 'object', received: 'null', length: 0 },
+  ]);
+  bad.push([
+    'input.axisAngle a number',
+    { axisAngle: 3 },
+    undefined,
+    'WRONG_TYPE',
+    'input.axisAngle',
+    { expected: 'object', received: 'number', length: 0 },
+  ]);
   bad.push(['options a string', good, 'XYZ', 'WRONG_TYPE', 'options', { expected: 'options', received: 'string', length: 0 }]);
   bad.push(['options null', good, null, 'WRONG_TYPE', 'options', { expected: 'options', received: 'null', length: 0 }]);
   bad.push(['an unknown key', { rotation: R }, undefined, 'INPUT_UNKNOWN_KEY', 'input', { key: 'rotation' }]);
@@ -625,17 +703,20 @@ describe('playground.interpolationCurve options', () => {
     ['point a string entry', { point: ['1', 0, 0] }, 'options.point[0] must be a number, got a string', null],
   ];
 
-  test.each(bad)('%s throws an Error with the shape message, code and params; the next valid call works', (what, options, message, more) => {
-    const e = caught(() => curve(options));
-    expectRotLabError(e, 'interpolationCurve');
-    expect(e.message).toBe(`interpolationCurve: ${message}`);
-    if (more) {
-      const { code, ...params } = more;
-      expect(e.code).toBe(code);
-      expect(e.params).toEqual({ function: 'interpolationCurve', ...params });
-    } else expect(e.code).toBe('WRONG_TYPE');
-    expect(curve(valid)).toEqual(expected);
-  });
+  test.each(bad)(
+    '%s throws an Error with the shape message, code and params; the next valid call works',
+    (what, options, message, more) => {
+      const e = caught(() => curve(options));
+      expectRotLabError(e, 'interpolationCurve');
+      expect(e.message).toBe(`interpolationCurve: ${message}`);
+      if (more) {
+        const { code, ...params } = more;
+        expect(e.code).toBe(code);
+        expect(e.params).toEqual({ function: 'interpolationCurve', ...params });
+      } else expect(e.code).toBe('WRONG_TYPE');
+      expect(curve(valid)).toEqual(expected);
+    },
+  );
 
   // What a user expects of a number option that is not a number at all:
   // NOT_FINITE, as for every other number argument (today OUT_OF_RANGE,
@@ -678,11 +759,15 @@ describe('rl.batch errors carry code and params too', () => {
     ['batch.alloc', 'alloc(1.5)', (b) => b.alloc(1.5)],
     ['batch.matrixFromQuat', 'a plain array', (b) => b.matrixFromQuat([1, 0, 0, 0])],
     ['batch.matrixFromQuat', 'a length that is not a multiple of 4', (b) => b.matrixFromQuat(F(3))],
-    ['batch.matrixFromQuat', 'a freed buffer', (b) => {
-      const x = b.alloc(4);
-      x.free();
-      return b.matrixFromQuat(x);
-    }],
+    [
+      'batch.matrixFromQuat',
+      'a freed buffer',
+      (b) => {
+        const x = b.alloc(4);
+        x.free();
+        return b.matrixFromQuat(x);
+      },
+    ],
     ['batch.matrixFromQuat', 'out of the wrong length', (b) => b.matrixFromQuat(ONE(), F(4))],
     ['batch.quatFromEuler', 'seq a number', (b) => b.quatFromEuler(5, F(3))],
     ['batch.quatFromEuler', "seq 'ABC'", (b) => b.quatFromEuler('ABC', F(3))],

@@ -23,14 +23,12 @@ const swapCase = (seq) => (h.isIntrinsic(seq) ? seq.toLowerCase() : seq.toUpperC
 
 describe.each(ALL_SEQS)('sequence %s', (seq) => {
   describe('matrixFromEuler', () => {
-    test.each([
-      [[0.3, -0.7, 1.1]],
-      [[2.5, 1.2, -3.0]],
-      [[-4, 5, 7.5]],
-      [[PI / 2, PI / 2, 0]],
-    ])('%j equals the product of elementary rotations', (angles) => {
-      expect(rl.matrixFromEuler(seq, angles)).toBeNear(h.eulerMatrix(seq, angles), TIGHT);
-    });
+    test.each([[[0.3, -0.7, 1.1]], [[2.5, 1.2, -3.0]], [[-4, 5, 7.5]], [[PI / 2, PI / 2, 0]]])(
+      '%j equals the product of elementary rotations',
+      (angles) => {
+        expect(rl.matrixFromEuler(seq, angles)).toBeNear(h.eulerMatrix(seq, angles), TIGHT);
+      },
+    );
 
     test('upper case and the reversed lower case sequence with reversed angles give one matrix', () => {
       const [a, b, c] = [0.3, -0.7, 1.1];
@@ -107,22 +105,19 @@ describe.each(ALL_SEQS)('sequence %s', (seq) => {
         expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, s0, c]), 1e-15);
       });
 
-      test.each([1e-12, 1e-10, 1e-8, 0.99e-7])(
-        '%p rad off: locked, and the angles reproduce the rotation (contract v1.2)',
-        (off) => {
-          const b = s0 + side * off;
-          const r = extract(rl, make([a, b, c]));
-          expect(r.gimbalLock).toBe(true);
-          h.expectEulerRanges(seq, r.angles);
-          // Beyond 2^-49 of lock the split is the one that reproduces the
-          // rotation, not a zero third angle. It is ill-conditioned (first and
-          // third angle move by up to eps / off), but their combination, and
-          // so the rotation, is kept to working precision.
-          expect(r.angles[2] === 0).toBe(false);
-          expect(Math.abs(r.angles[1] - b)).toBeLessThanOrEqual(1e-15);
-          expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 1e-14);
-        },
-      );
+      test.each([1e-12, 1e-10, 1e-8, 0.99e-7])('%p rad off: locked, and the angles reproduce the rotation (contract v1.2)', (off) => {
+        const b = s0 + side * off;
+        const r = extract(rl, make([a, b, c]));
+        expect(r.gimbalLock).toBe(true);
+        h.expectEulerRanges(seq, r.angles);
+        // Beyond 2^-49 of lock the split is the one that reproduces the
+        // rotation, not a zero third angle. It is ill-conditioned (first and
+        // third angle move by up to eps / off), but their combination, and
+        // so the rotation, is kept to working precision.
+        expect(r.angles[2] === 0).toBe(false);
+        expect(Math.abs(r.angles[1] - b)).toBeLessThanOrEqual(1e-15);
+        expect(h.eulerMatrix(seq, r.angles)).toBeNear(h.eulerMatrix(seq, [a, b, c]), 1e-14);
+      });
 
       test.each([1.01e-7, 2e-7, 1e-6, 1e-3])('%p rad off: not locked, the angles come back', (off) => {
         const b = s0 + side * off;

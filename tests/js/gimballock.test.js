@@ -50,7 +50,12 @@ test('the demo starts and ends at its angles, pauses between the turns, and says
 
 test('sameWay and formula follow params.sum: intrinsic XYZ at +90° and ZYX at −90° the same way, the others opposite', () => {
   const way = (seq, second) => lib.sameWay(lockOf(seq, [0.3, second, 0.2]));
-  expect([way('XYZ', Math.PI / 2), way('XYZ', -Math.PI / 2), way('ZYX', Math.PI / 2), way('ZYX', -Math.PI / 2)]).toEqual([true, false, false, true]);
+  expect([way('XYZ', Math.PI / 2), way('XYZ', -Math.PI / 2), way('ZYX', Math.PI / 2), way('ZYX', -Math.PI / 2)]).toEqual([
+    true,
+    false,
+    false,
+    true,
+  ]);
   expect([way('ZXZ', 0), way('ZXZ', Math.PI)]).toEqual([true, false]);
   expect(lib.formula(lockOf('ZYX', [0.3, Math.PI / 2, 0.2]))).toBe('θ1 − θ3');
   expect(lib.formula(lockOf('zxz', [0.3, 0, 0.2]))).toBe('θ1 + θ3');

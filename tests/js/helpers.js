@@ -23,7 +23,8 @@ const I3 = () => [
 ];
 
 function Rx(a) {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [
     [1, 0, 0],
     [0, c, -s],
@@ -31,7 +32,8 @@ function Rx(a) {
   ];
 }
 function Ry(a) {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [
     [c, 0, s],
     [0, 1, 0],
@@ -39,7 +41,8 @@ function Ry(a) {
   ];
 }
 function Rz(a) {
-  const c = Math.cos(a), s = Math.sin(a);
+  const c = Math.cos(a),
+    s = Math.sin(a);
   return [
     [c, -s, 0],
     [s, c, 0],
@@ -143,7 +146,9 @@ function qAxisAngle(axis, angle) {
 const Q_AXIS = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
 function eulerQuat(seq, [a, b, c]) {
   const [A, B, C] = seq.toUpperCase().split('');
-  const qa = qAxisAngle(Q_AXIS[A], a), qb = qAxisAngle(Q_AXIS[B], b), qc = qAxisAngle(Q_AXIS[C], c);
+  const qa = qAxisAngle(Q_AXIS[A], a),
+    qb = qAxisAngle(Q_AXIS[B], b),
+    qc = qAxisAngle(Q_AXIS[C], c);
   return isIntrinsic(seq) ? qmul(qmul(qa, qb), qc) : qmul(qmul(qc, qb), qa);
 }
 // p' = q p q* for a unit q.
@@ -195,8 +200,7 @@ expect.extend({
     const pass = d <= tol;
     return {
       pass,
-      message: () =>
-        `expected ${fmt(received)}\n${pass ? 'not ' : ''}to be within ${tol} of ${fmt(expected)}\n(largest difference ${d})`,
+      message: () => `expected ${fmt(received)}\n${pass ? 'not ' : ''}to be within ${tol} of ${fmt(expected)}\n(largest difference ${d})`,
     };
   },
   // expect(gotQuat).toBeQuatUpToSign(want, tol): q or -q, within tol.

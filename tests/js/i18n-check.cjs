@@ -14,7 +14,11 @@ const read = (file) => fs.readFileSync(path.join(ROOT, file), 'utf8');
 // → the exports: translator and missing of lib/i18n.js, and those named,
 // after the files have run (and registered their Chinese).
 function loadPage(files = [], ...exportLines) {
-  const contents = [...files.map((f) => `import ${JSON.stringify(`./${f}`)};`), "export { translator, missing } from './web/lib/i18n.js';", ...exportLines].join('\n');
+  const contents = [
+    ...files.map((f) => `import ${JSON.stringify(`./${f}`)};`),
+    "export { translator, missing } from './web/lib/i18n.js';",
+    ...exportLines,
+  ].join('\n');
   const { outputFiles } = buildSync({
     stdin: { contents, resolveDir: ROOT },
     bundle: true,

@@ -3,7 +3,18 @@
 // {placeholders}, so that lang=zh leaves lib/i18n.js `missing` empty.
 const { read, loadPage, literals, placeholders } = require('./i18n-check.cjs');
 
-const FILES = ['vectors/view', 'matrixcheck/view', 'rotvecinterp/view', 'rotvecinterp/model', 'explog/view', 'angvel/view', 'angvel/model', 'swingtwist/view'].map((n) => `web/widgets/${n}.js`).concat(['web/kit/state.js', 'web/kit/controls.js', 'web/kit/sketch.js', 'web/kit/format.js', 'web/kit/play.js']);
+const FILES = [
+  'vectors/view',
+  'matrixcheck/view',
+  'rotvecinterp/view',
+  'rotvecinterp/model',
+  'explog/view',
+  'angvel/view',
+  'angvel/model',
+  'swingtwist/view',
+]
+  .map((n) => `web/widgets/${n}.js`)
+  .concat(['web/kit/state.js', 'web/kit/controls.js', 'web/kit/sketch.js', 'web/kit/format.js', 'web/kit/play.js']);
 
 const { translator, missing, WIDGETS } = loadPage(FILES, "export { WIDGETS } from './web/lib/widgets.js';");
 const zh = translator('zh');

@@ -5,15 +5,23 @@
 // esbuild into CommonJS and loaded, so the entries are the ones they register.
 const { read, loadPage, literals, literalsAfter, placeholders } = require('./i18n-check.cjs');
 
-const FILES = ['web/widgets/converter.js', 'web/widgets/viewer.js', 'web/widgets/gimbal.js', 'web/widgets/interpolation.js', 'web/kit/stage.js'];
+const FILES = [
+  'web/widgets/converter.js',
+  'web/widgets/viewer.js',
+  'web/widgets/gimbal.js',
+  'web/widgets/interpolation.js',
+  'web/kit/stage.js',
+];
 const NAMES = ['converter', 'view3d', 'gimbal', 'interpolation'];
 
 const api = loadPage(FILES, "export { WIDGETS } from './web/lib/widgets.js';");
 const zh = api.translator('zh');
 const keys = [];
 // The literal first arguments of t(…) and the presets' label: '…'.
-for (const file of FILES) for (const key of [...literals(read(file)), ...literalsAfter(read(file), String.raw`\blabel: `)]) keys.push([file, key]);
-for (const w of api.WIDGETS.filter((e) => NAMES.includes(e.name))) for (const key of [w.title, w.blurb]) keys.push([`WIDGETS ${w.name}`, key]);
+for (const file of FILES)
+  for (const key of [...literals(read(file)), ...literalsAfter(read(file), String.raw`\blabel: `)]) keys.push([file, key]);
+for (const w of api.WIDGETS.filter((e) => NAMES.includes(e.name)))
+  for (const key of [w.title, w.blurb]) keys.push([`WIDGETS ${w.name}`, key]);
 
 test('the sources have strings to check', () => {
   expect(keys.length).toBeGreaterThan(100);

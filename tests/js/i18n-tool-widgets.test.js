@@ -8,7 +8,14 @@
 
 const { read, loadPage, literals, entryTexts } = require('./i18n-check.cjs');
 
-const FILES = ['web/widgets/between/view.js', 'web/widgets/rodrigues/view.js', 'web/widgets/rodrigues/plane.js', 'web/widgets/quatcalc.js', 'web/widgets/transform.js', 'web/kit/state.js'];
+const FILES = [
+  'web/widgets/between/view.js',
+  'web/widgets/rodrigues/view.js',
+  'web/widgets/rodrigues/plane.js',
+  'web/widgets/quatcalc.js',
+  'web/widgets/transform.js',
+  'web/kit/state.js',
+];
 const NAMES = ['between', 'rodrigues', 'quatcalc', 'transform'];
 
 // The registry (lib/widgets.js) holds the titles' and blurbs' Chinese.

@@ -19,7 +19,8 @@ function refSlerp(q0, q1, t) {
   const b = h.qdot(q0, q1) < 0 ? h.qneg(q1) : q1;
   const theta = Math.acos(Math.min(1, h.qdot(q0, b)));
   const s = Math.sin(theta);
-  const a0 = Math.sin((1 - t) * theta) / s, a1 = Math.sin(t * theta) / s;
+  const a0 = Math.sin((1 - t) * theta) / s,
+    a1 = Math.sin(t * theta) / s;
   return Q(a0 * q0.w + a1 * b.w, a0 * q0.x + a1 * b.x, a0 * q0.y + a1 * b.y, a0 * q0.z + a1 * b.z);
 }
 
@@ -150,7 +151,8 @@ describe('interpolate', () => {
     ['zyx', [0.1, 0.2, 0.3], [0.5, -0.4, 1.0]],
     ['ZXZ', [0.1, 0.5, 0.3], [2.5, 1.4, -1.0]],
   ])('euler-lerp in %s', (seq, e0, e1) => {
-    const q0 = h.eulerQuat(seq, e0), q1 = h.eulerQuat(seq, e1);
+    const q0 = h.eulerQuat(seq, e0),
+      q1 = h.eulerQuat(seq, e1);
     test('interpolates the Euler angles of seq component-wise', () => {
       for (const t of [0, 0.3, 0.5, 1]) {
         const r = rl.interpolate('euler-lerp', q0, q1, t, seq);
@@ -165,15 +167,18 @@ describe('interpolate', () => {
   });
 
   test("euler-lerp: seq defaults to 'XYZ' and changes the result", () => {
-    const q0 = h.eulerQuat('XYZ', [0.1, 0.2, 0.3]), q1 = h.eulerQuat('XYZ', [0.5, -0.4, 1.0]);
+    const q0 = h.eulerQuat('XYZ', [0.1, 0.2, 0.3]),
+      q1 = h.eulerQuat('XYZ', [0.5, -0.4, 1.0]);
     const byDefault = rl.interpolate('euler-lerp', q0, q1, 0.5);
     expect(byDefault.matrix).toBeNear(rl.interpolate('euler-lerp', q0, q1, 0.5, 'XYZ').matrix, 0);
     expect(byDefault.matrix).not.toBeNear(rl.interpolate('euler-lerp', q0, q1, 0.5, 'ZYX').matrix, 1e-6);
   });
 
   test('rotvec-lerp: interpolates the rotation vectors component-wise', () => {
-    const v0 = [0.3, -0.2, 0.1], v1 = [-1, 0.5, 2];
-    const q0 = h.qAxisAngle(v0, h.norm(v0)), q1 = h.qAxisAngle(v1, h.norm(v1));
+    const v0 = [0.3, -0.2, 0.1],
+      v1 = [-1, 0.5, 2];
+    const q0 = h.qAxisAngle(v0, h.norm(v0)),
+      q1 = h.qAxisAngle(v1, h.norm(v1));
     for (const t of [0, 0.3, 0.5, 1]) {
       const r = rl.interpolate('rotvec-lerp', q0, h.qneg(q1), t);
       expect(r.matrix).toBeNear(h.rotvecMatrix(lerp(v0, v1, t)), 1e-13);
@@ -257,7 +262,8 @@ describe('interpolate', () => {
   });
 
   describe("the lecture's example: R_y(-90deg) to R_y(+90deg), halfway", () => {
-    const qa = Q(S, 0, -S, 0), qb = Q(S, 0, S, 0);
+    const qa = Q(S, 0, -S, 0),
+      qb = Q(S, 0, S, 0);
     const ry180 = h.diag(-1, 1, -1);
     const identityOrHalfTurn = (m) => Math.min(h.maxDiff(m, I3()), h.maxDiff(m, ry180));
 

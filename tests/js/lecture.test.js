@@ -70,9 +70,62 @@ function expectWarnings(r) {
 // A value of each kind, and hostile values of each kind.
 const GOOD = { vec: [0.3, -0.2, 0.9], mat: h.Rx(0.4), quat: Q(0.9, 0.1, -0.3, 0.2), num: 0.5 };
 const BAD = {
-  vec: [undefined, null, 5, '1 2 3', [1, 2], [1, 2, 3, 4], ['1', 0, 0], [null, 0, 0], { x: 1, y: 2, z: 3 }, [NaN, 0, 0], [0, Infinity, 0], [0, 0, -Infinity]],
-  mat: [undefined, null, 'I', [1, 0, 0, 0, 1, 0, 0, 0, 1], [[1, 0, 0], [0, 1, 0]], [[1, 0, 0], [0, 1, 0], [0, 0]], [[1, 0, 0], [0, 1, 0], [0, 0, '1']], [[NaN, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, -Infinity], [0, 0, 1]]],
-  quat: [undefined, null, 1, [1, 0, 0, 0], Q(1, 0, 0), { w: '1', x: 0, y: 0, z: 0 }, Q(NaN, 0, 0, 0), Q(0, 0, Infinity, 0), Q(0, 0, 0, 0), Q(-0, -0, -0, -0)],
+  vec: [
+    undefined,
+    null,
+    5,
+    '1 2 3',
+    [1, 2],
+    [1, 2, 3, 4],
+    ['1', 0, 0],
+    [null, 0, 0],
+    { x: 1, y: 2, z: 3 },
+    [NaN, 0, 0],
+    [0, Infinity, 0],
+    [0, 0, -Infinity],
+  ],
+  mat: [
+    undefined,
+    null,
+    'I',
+    [1, 0, 0, 0, 1, 0, 0, 0, 1],
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0],
+    ],
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, '1'],
+    ],
+    [
+      [NaN, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ],
+    [
+      [1, 0, 0],
+      [0, 1, -Infinity],
+      [0, 0, 1],
+    ],
+  ],
+  quat: [
+    undefined,
+    null,
+    1,
+    [1, 0, 0, 0],
+    Q(1, 0, 0),
+    { w: '1', x: 0, y: 0, z: 0 },
+    Q(NaN, 0, 0, 0),
+    Q(0, 0, Infinity, 0),
+    Q(0, 0, 0, 0),
+    Q(-0, -0, -0, -0),
+  ],
   num: [undefined, null, '0.5', [0.5], NaN, Infinity, -Infinity],
 };
 // name: argument kinds, in order.
@@ -124,7 +177,9 @@ describe('every lecture function', () => {
         expect(error).toBeInstanceOf(Error);
         expect(error.code).toMatch(/^[A-Z][A-Z0-9_]*$/);
         expect(error.params.function).toBe(name);
-        expect(error.params.argument === arg || error.params.argument.startsWith(`${arg}[`) || error.params.argument.startsWith(`${arg}.`)).toBe(true);
+        expect(
+          error.params.argument === arg || error.params.argument.startsWith(`${arg}[`) || error.params.argument.startsWith(`${arg}.`),
+        ).toBe(true);
         expect(error.message).toBe(render(error.code, error.params, 'en'));
         expect(error.message.startsWith(`${name}: ${arg}`)).toBe(true);
         expect(error.message).not.toMatch(/NaN|Infinity|undefined is|null is/);
@@ -160,7 +215,10 @@ describe('vectorInfo', () => {
     expect(r.angle).toBeCloseTo(Math.atan2(Math.sqrt(54), 32), 15);
     const proj = h.vscale(b, 32 / 77);
     expect(r.projection).toBeNear(proj, EXACT);
-    expect(r.rejection).toBeNear(a.map((x, i) => x - proj[i]), EXACT);
+    expect(r.rejection).toBeNear(
+      a.map((x, i) => x - proj[i]),
+      EXACT,
+    );
     // The rejection is perpendicular to b; projection + rejection = a.
     expect(Math.abs(h.dot(r.rejection, b))).toBeLessThan(TIGHT);
     expect(r.projection.map((x, i) => x + r.rejection[i])).toBeNear(a, EXACT);
@@ -186,12 +244,30 @@ describe('vectorInfo', () => {
 
   test('crossNorm is ‖a × b‖, accurate where the cross product keeps its digits and without overflow on the way', () => {
     for (const [a, b] of [
-      [[1, 0, 0], [0, 1, 0]],
-      [[0.3, -0.2, 0.9], [-1, 2, 0.5]],
-      [[1, 1e-12, 0], [1, 0, 0]],
-      [[1e200, 0, 0], [0, 1e100, 0]],
-      [[1e-200, 0, 0], [0, 1e-100, 0]],
-      [[3e-310, 0, 0], [0, 4e10, 3e10]],
+      [
+        [1, 0, 0],
+        [0, 1, 0],
+      ],
+      [
+        [0.3, -0.2, 0.9],
+        [-1, 2, 0.5],
+      ],
+      [
+        [1, 1e-12, 0],
+        [1, 0, 0],
+      ],
+      [
+        [1e200, 0, 0],
+        [0, 1e100, 0],
+      ],
+      [
+        [1e-200, 0, 0],
+        [0, 1e-100, 0],
+      ],
+      [
+        [3e-310, 0, 0],
+        [0, 4e10, 3e10],
+      ],
     ]) {
       const r = p.vectorInfo(a, b);
       expect(Math.abs(r.crossNorm - h.norm(r.cross))).toBeLessThanOrEqual(2e-16 * h.norm(r.cross));
@@ -270,7 +346,10 @@ describe('vectorInfo', () => {
     expect(sub.angle).toBeCloseTo(PI / 4, 15);
     expectClean(sub);
     expect(() => p.vectorInfo([1e200, 0, 0], [1e200, 0, 0])).toThrow('vectorInfo: the result is too large to represent');
-    expect(caught(() => p.vectorInfo([1e200, 0, 0], [1e200, 0, 0]))).toMatchObject({ code: 'RESULT_OVERFLOW', params: { function: 'vectorInfo' } });
+    expect(caught(() => p.vectorInfo([1e200, 0, 0], [1e200, 0, 0]))).toMatchObject({
+      code: 'RESULT_OVERFLOW',
+      params: { function: 'vectorInfo' },
+    });
     expect(p.vectorInfo([1.7e308, 0, 0], [0, 1, 0]).rejection).toEqual([1.7e308, 0, 0]);
   });
 });
@@ -351,7 +430,8 @@ describe('skewAxis', () => {
       expect(codes(s)).toContain('MATRIX_NOT_ROTATION');
       const w = warning(s, 'MATRIX_NOT_ROTATION');
       const squares = s.sinAngle ** 2 + s.cosAngle ** 2;
-      if (Number.isFinite(squares)) expect(w.params.sumOfSquares).toBeNear(s.sinAngle ** 2 + s.cosAngle ** 2, 1e-15 * (1 + s.sinAngle ** 2 + s.cosAngle ** 2));
+      if (Number.isFinite(squares))
+        expect(w.params.sumOfSquares).toBeNear(s.sinAngle ** 2 + s.cosAngle ** 2, 1e-15 * (1 + s.sinAngle ** 2 + s.cosAngle ** 2));
       expectClean(s);
       expectWarnings(s);
     }
@@ -370,8 +450,22 @@ describe('skewAxis', () => {
   });
 
   test('non-finite entries are an error naming the entry', () => {
-    expect(() => p.skewAxis([[1, 0, 0], [0, 1, NaN], [0, 0, 1]])).toThrow('skewAxis: m[1][2] is not a finite number');
-    expect(caught(() => p.skewAxis([[1, 0, 0], [0, 1, NaN], [0, 0, 1]]))).toMatchObject({ code: 'NOT_FINITE', params: { function: 'skewAxis', argument: 'm[1][2]' } });
+    expect(() =>
+      p.skewAxis([
+        [1, 0, 0],
+        [0, 1, NaN],
+        [0, 0, 1],
+      ]),
+    ).toThrow('skewAxis: m[1][2] is not a finite number');
+    expect(
+      caught(() =>
+        p.skewAxis([
+          [1, 0, 0],
+          [0, 1, NaN],
+          [0, 0, 1],
+        ]),
+      ),
+    ).toMatchObject({ code: 'NOT_FINITE', params: { function: 'skewAxis', argument: 'm[1][2]' } });
   });
 });
 
@@ -428,7 +522,13 @@ describe('quatExp and quatLog', () => {
   });
 
   test('log inverts exp for |v| < pi', () => {
-    for (const v of [[1e-10, 0, 0], [0.5, 0.5, -0.5], [0, 0, 3.1], [-2, 1, 1]]) expect(p.quatLog(p.quatExp(v))).toBeNear(v, 4 * EXACT);
+    for (const v of [
+      [1e-10, 0, 0],
+      [0.5, 0.5, -0.5],
+      [0, 0, 3.1],
+      [-2, 1, 1],
+    ])
+      expect(p.quatLog(p.quatExp(v))).toBeNear(v, 4 * EXACT);
   });
 
   test('hostile input', () => {
@@ -531,11 +631,20 @@ describe('angularVelocity', () => {
   });
 
   test('dt must be finite and greater than 0', () => {
-    for (const dt of [0, -0, -1, -1e-300]) expect(() => p.angularVelocity(q0, q0, dt)).toThrow(/^angularVelocity: dt must be greater than 0 \(a time step\), got -?[0-9e.+-]+$/);
+    for (const dt of [0, -0, -1, -1e-300])
+      expect(() => p.angularVelocity(q0, q0, dt)).toThrow(/^angularVelocity: dt must be greater than 0 \(a time step\), got -?[0-9e.+-]+$/);
     expect(() => p.angularVelocity(q0, q0, 0)).toThrow('angularVelocity: dt must be greater than 0 (a time step), got 0');
-    for (const dt of [0, -1]) expect(caught(() => p.angularVelocity(q0, q0, dt))).toMatchObject({ code: 'NOT_POSITIVE', params: { function: 'angularVelocity', argument: 'dt', value: dt } });
-    expect(caught(() => p.angularVelocity(q0, q0, NaN))).toMatchObject({ code: 'NOT_FINITE', params: { function: 'angularVelocity', argument: 'dt' } });
-    for (const dt of [NaN, Infinity, -Infinity]) expect(() => p.angularVelocity(q0, q0, dt)).toThrow('angularVelocity: dt is not a finite number');
+    for (const dt of [0, -1])
+      expect(caught(() => p.angularVelocity(q0, q0, dt))).toMatchObject({
+        code: 'NOT_POSITIVE',
+        params: { function: 'angularVelocity', argument: 'dt', value: dt },
+      });
+    expect(caught(() => p.angularVelocity(q0, q0, NaN))).toMatchObject({
+      code: 'NOT_FINITE',
+      params: { function: 'angularVelocity', argument: 'dt' },
+    });
+    for (const dt of [NaN, Infinity, -Infinity])
+      expect(() => p.angularVelocity(q0, q0, dt)).toThrow('angularVelocity: dt is not a finite number');
     expect(() => p.angularVelocity(q0, q0, '0.1')).toThrow('angularVelocity: dt must be a number, got a string');
     expect(() => p.angularVelocity(q0, Q(0.8, 0.6, 0, 0), 1e-320)).toThrow('angularVelocity: the result is too large to represent');
     expectClean(p.angularVelocity(q0, Q(0.8, 0.6, 0, 0), 1e300));
@@ -547,7 +656,11 @@ describe('swingTwist', () => {
 
   test('q = swing twist, twist about the axis, swing about a perpendicular axis', () => {
     const q = rl.quatFromEuler('ZYX', [0.3, 0.5, -0.4]);
-    for (const axis of [[0, 0, 1], [0, 0, 7], [1, -2, 0.5]]) {
+    for (const axis of [
+      [0, 0, 1],
+      [0, 0, 7],
+      [1, -2, 0.5],
+    ]) {
       const st = p.swingTwist(q, axis);
       expect(Object.keys(st).sort()).toEqual(['swing', 'swingAngle', 'twist', 'twistAngle', 'warnings']);
       expect(isQuat(st.swing) && isQuat(st.twist)).toBe(true);
@@ -724,7 +837,17 @@ describe("interpolate's options.arc", () => {
       const c0 = h.qunit(q0);
       const c1 = h.qunit(q1);
       const sign = h.qdot(c0, c1) < 0 ? 1 : -1;
-      expect(r.norm).toBeNear(h.qnorm(h.Q((1 - t) * c0.w + sign * t * c1.w, (1 - t) * c0.x + sign * t * c1.x, (1 - t) * c0.y + sign * t * c1.y, (1 - t) * c0.z + sign * t * c1.z)), 1e-15);
+      expect(r.norm).toBeNear(
+        h.qnorm(
+          h.Q(
+            (1 - t) * c0.w + sign * t * c1.w,
+            (1 - t) * c0.x + sign * t * c1.x,
+            (1 - t) * c0.y + sign * t * c1.y,
+            (1 - t) * c0.z + sign * t * c1.z,
+          ),
+        ),
+        1e-15,
+      );
       expect(r.norm).toBeLessThan(at('quat-lerp', t, 'shorter').norm);
     }
   });
@@ -749,7 +872,9 @@ describe("interpolate's options.arc", () => {
       expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX')).toEqual(shorter);
       expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX', {})).toEqual(shorter);
       expect(rl.interpolate(method, q0, q1, 0.3, 'ZYX', { arc: undefined })).toEqual(shorter);
-      expect(rl.interpolate(method, q0, q1, 0.3, undefined, { arc: 'longer' })).toEqual(rl.interpolate(method, q0, q1, 0.3, 'XYZ', { arc: 'longer' }));
+      expect(rl.interpolate(method, q0, q1, 0.3, undefined, { arc: 'longer' })).toEqual(
+        rl.interpolate(method, q0, q1, 0.3, 'XYZ', { arc: 'longer' }),
+      );
     }
   });
 

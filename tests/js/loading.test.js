@@ -108,7 +108,7 @@ describe('ES module', () => {
     expectQuarterTurn(out.m);
   });
 
-  describe("with the package linked under node_modules", () => {
+  describe('with the package linked under node_modules', () => {
     let dir;
     beforeAll(() => {
       dir = fs.mkdtempSync(path.join(os.tmpdir(), 'rotlab-link-'));

@@ -72,7 +72,8 @@ function usedParams(code, lang) {
   for (const [when] of casesOf(template)) if (when) for (const p of conditionParams(when)) used.add(p);
   // The phrases of {x|phrase} may hold placeholders ({length} in "an array of length {length}").
   for (const [name, format] of formatsOf(template))
-    if (format === 'phrase') for (const phrase of Object.values(entry.phrases[name] || {})) for (const p of placeholders(phrase[lang])) used.add(p);
+    if (format === 'phrase')
+      for (const phrase of Object.values(entry.phrases[name] || {})) for (const p of placeholders(phrase[lang])) used.add(p);
   return used;
 }
 
@@ -123,7 +124,8 @@ describe('(a) the catalogue has every code of wire/codes, in English and Chinese
         const values = type === 'bool' ? ['true', 'false'] : type.startsWith('token:') ? TOKENS[type.slice(6)] : null;
         expect({ code, name, type, values: values !== null }).toEqual({ code, name, type, values: true });
         const phrases = entry.phrases[name] || {};
-        for (const v of values) for (const l of LANGUAGES) expect([code, name, v, l, typeof (phrases[v] || {})[l]]).toEqual([code, name, v, l, 'string']);
+        for (const v of values)
+          for (const l of LANGUAGES) expect([code, name, v, l, typeof (phrases[v] || {})[l]]).toEqual([code, name, v, l, 'string']);
         // and nothing that no token list or bool has (a subject's phrases of
         // one name serve its codes whose params of that name take different lists)
         const known = new Set(['true', 'false', ...Object.values(TOKENS).flat()]);
@@ -200,14 +202,100 @@ const R45 = [
 ];
 
 const NOT_A_NUMBER = [undefined, null, '1', true, 1n, Symbol('s'), () => 1, [1], {}, new Float64Array(1), NaN, Infinity, -Infinity];
-const BAD_VECTOR = [undefined, null, 5, '1 2 3', { x: 1, y: 2, z: 3 }, [1, 2], [1, 2, 3, 4], new Float64Array(2), [[1], [2], [3]], ['1', 0, 0], [null, 0, 0], [NaN, 0, 0], [0, Infinity, 0], [0, 0, -Infinity]];
-const BAD_QUAT = [undefined, null, 1, '1', [1, 0, 0, 0], new Float64Array(4), Q(1, 0, 0), { w: '1', x: 0, y: 0, z: 0 }, Q(NaN, 0, 0, 0), Q(0, Infinity, 0, 0), Q(1, 0, 0, -Infinity)];
+const BAD_VECTOR = [
+  undefined,
+  null,
+  5,
+  '1 2 3',
+  { x: 1, y: 2, z: 3 },
+  [1, 2],
+  [1, 2, 3, 4],
+  new Float64Array(2),
+  [[1], [2], [3]],
+  ['1', 0, 0],
+  [null, 0, 0],
+  [NaN, 0, 0],
+  [0, Infinity, 0],
+  [0, 0, -Infinity],
+];
+const BAD_QUAT = [
+  undefined,
+  null,
+  1,
+  '1',
+  [1, 0, 0, 0],
+  new Float64Array(4),
+  Q(1, 0, 0),
+  { w: '1', x: 0, y: 0, z: 0 },
+  Q(NaN, 0, 0, 0),
+  Q(0, Infinity, 0, 0),
+  Q(1, 0, 0, -Infinity),
+];
 const ZERO_QUAT = [Q(0, 0, 0, 0), Q(-0, -0, -0, -0)];
-const BAD_MATRIX = [undefined, null, 7, '1 0 0; 0 1 0; 0 0 1', I3().slice(0, 2), [...I3(), [0, 0, 0]], [[1, 0], [0, 1], [0, 0]], [1, 0, 0, 0, 1, 0, 0, 0, 1], [[1, 0, 0], [0, 1, 0], [0, 0, '1']], [[NaN, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, Infinity], [0, 0, 1]]];
-const NOT_A_ROTATION = [diag(2, 2, 2), diag(0, 0, 0), diag(1, 1, -1), diag(-1, -1, -1), R45.map((r) => r.map((x) => x * 1e200)), [[1, 2, 3], [0, 4, 5], [1, 0, 6]], Rx(0.3).map((r) => r.map((x) => x * (1 + 1e-6)))];
+const BAD_MATRIX = [
+  undefined,
+  null,
+  7,
+  '1 0 0; 0 1 0; 0 0 1',
+  I3().slice(0, 2),
+  [...I3(), [0, 0, 0]],
+  [
+    [1, 0],
+    [0, 1],
+    [0, 0],
+  ],
+  [1, 0, 0, 0, 1, 0, 0, 0, 1],
+  [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, '1'],
+  ],
+  [
+    [NaN, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ],
+  [
+    [1, 0, 0],
+    [0, 1, Infinity],
+    [0, 0, 1],
+  ],
+];
+const NOT_A_ROTATION = [
+  diag(2, 2, 2),
+  diag(0, 0, 0),
+  diag(1, 1, -1),
+  diag(-1, -1, -1),
+  R45.map((r) => r.map((x) => x * 1e200)),
+  [
+    [1, 2, 3],
+    [0, 4, 5],
+    [1, 0, 6],
+  ],
+  Rx(0.3).map((r) => r.map((x) => x * (1 + 1e-6))),
+];
 // Quoted as typed: long, with quotes or control characters, markup,
 // placeholders, cut inside a multi-byte character.
-const BAD_SEQ = [undefined, null, 123, ['X', 'Y', 'Z'], 'xYz', 'XYZX', 'XY', '', 'XXY', 'ABC', "it's", 'X\u0007Z', 'é'.repeat(30), 'Z'.repeat(60), '\uD800XY', '<b>x</b>', '{seq}', '😀'.repeat(25)];
+const BAD_SEQ = [
+  undefined,
+  null,
+  123,
+  ['X', 'Y', 'Z'],
+  'xYz',
+  'XYZX',
+  'XY',
+  '',
+  'XXY',
+  'ABC',
+  "it's",
+  'X\u0007Z',
+  'é'.repeat(30),
+  'Z'.repeat(60),
+  '\uD800XY',
+  '<b>x</b>',
+  '{seq}',
+  '😀'.repeat(25),
+];
 const BAD_METHOD = [undefined, null, 42, 'lerp', 'SLERP', '', '\uDC00', '{method|phrase}'];
 const BAD_TEXT = [undefined, null, 42, ['1'], {}, '1\uD800'];
 const BAD_UNIT = [undefined, null, 1, 'degrees', '', '\uD800'];
@@ -215,7 +303,10 @@ const BAD_UNIT = [undefined, null, 1, 'degrees', '', '\uD800'];
 const KINDS = {
   num: [0.5, NOT_A_NUMBER],
   vec: [[1, 2, 3], BAD_VECTOR],
-  dir: [[0, 0, 1], [...BAD_VECTOR, [0, 0, 0]]],
+  dir: [
+    [0, 0, 1],
+    [...BAD_VECTOR, [0, 0, 0]],
+  ],
   quatAlgebra: [Q(1, 0, 0, 0), BAD_QUAT],
   quat: [Q(1, 0, 0, 0), [...BAD_QUAT, ...ZERO_QUAT]],
   mat: [I3(), BAD_MATRIX],
@@ -228,9 +319,40 @@ const KINDS = {
   rotationOptions: [{}, [null, 'deg', { unit: 'grad' }, { order: 'wzyx' }, { order: 5 }]],
   pathOptions: [{}, [5, { samples: 1 }, { samples: 1.5 }, { samples: NaN }, { samples: 1e6 }, { samples: 'many' }]],
   interpolateOptions: [{}, [null, 5, { arc: 'long' }, { arc: 1 }, { arc: '\uD800' }]],
-  curveOptions: [{}, [5, { samples: 1 }, { samples: 1.5 }, { samples: NaN }, { samples: 'many' }, { longerArc: 'yes' }, { point: [NaN, 0, 0] }, { point: 3 }, { seq: 'abc' }, { seq: 7 }]],
-  analyzeOptions: [{}, [null, 5, { seq: 'abc' }, { seq: 7 }, { seq: '\uD800' }, { digits: 0 }, { digits: 2.5 }, { digits: 18 }, { digits: NaN }, { digits: '3' }]],
-  rotvec: [[0.1, 0.2, 0.3], [...BAD_VECTOR, [1.7e308, 1.7e308, 0]]],
+  curveOptions: [
+    {},
+    [
+      5,
+      { samples: 1 },
+      { samples: 1.5 },
+      { samples: NaN },
+      { samples: 'many' },
+      { longerArc: 'yes' },
+      { point: [NaN, 0, 0] },
+      { point: 3 },
+      { seq: 'abc' },
+      { seq: 7 },
+    ],
+  ],
+  analyzeOptions: [
+    {},
+    [
+      null,
+      5,
+      { seq: 'abc' },
+      { seq: 7 },
+      { seq: '\uD800' },
+      { digits: 0 },
+      { digits: 2.5 },
+      { digits: 18 },
+      { digits: NaN },
+      { digits: '3' },
+    ],
+  ],
+  rotvec: [
+    [0.1, 0.2, 0.3],
+    [...BAD_VECTOR, [1.7e308, 1.7e308, 0]],
+  ],
   dt: [0.1, [...NOT_A_NUMBER, 0, -0.5]],
 };
 
@@ -288,19 +410,125 @@ const FUNCTIONS = {
 const NESTED = '('.repeat(210) + '1' + ')'.repeat(210);
 const TEXTS = {
   parseNumber: [
-    '', '   ', '\n', '1 +', '1 2', '(1', '(1]', '1)', ']', ')', 'foo', 'foo(1)', 'nan', 'inf', 'Infinity', '∞', 'nanx', 'infinite',
-    'abcdefghijklmnopqrstuvwxyzabc', 'sqrt', 'sqrt 2', 'sqrt(1, 2)', 'atan2(1)', 'atan2(1, 2, 3)', 'sqrt(-1)', 'asin(2)', 'acos(-3)',
-    '1/0', '1e400', '1e300 * 1e300', '1e200^2', '0^-1', '(-8)^(1/3)', '90 deg deg', '90° rad', 'deg', '°', '2 * rad',
-    'asin(1)deg', '2^(30deg)', '(30deg)^2', '30deg*30deg', '1/(30deg)', 'sqrt(30deg)',
-    NESTED, '-'.repeat(250) + '1', '1 @', '1 \u0007', '1 \u200b', '1 \u0301', '1 \ue000', '1 +\n2 +\n', '1 ;', '1, 2', '[1]', '1 2 3',
+    '',
+    '   ',
+    '\n',
+    '1 +',
+    '1 2',
+    '(1',
+    '(1]',
+    '1)',
+    ']',
+    ')',
+    'foo',
+    'foo(1)',
+    'nan',
+    'inf',
+    'Infinity',
+    '∞',
+    'nanx',
+    'infinite',
+    'abcdefghijklmnopqrstuvwxyzabc',
+    'sqrt',
+    'sqrt 2',
+    'sqrt(1, 2)',
+    'atan2(1)',
+    'atan2(1, 2, 3)',
+    'sqrt(-1)',
+    'asin(2)',
+    'acos(-3)',
+    '1/0',
+    '1e400',
+    '1e300 * 1e300',
+    '1e200^2',
+    '0^-1',
+    '(-8)^(1/3)',
+    '90 deg deg',
+    '90° rad',
+    'deg',
+    '°',
+    '2 * rad',
+    'asin(1)deg',
+    '2^(30deg)',
+    '(30deg)^2',
+    '30deg*30deg',
+    '1/(30deg)',
+    'sqrt(30deg)',
+    NESTED,
+    '-'.repeat(250) + '1',
+    '1 @',
+    '1 \u0007',
+    '1 \u200b',
+    '1 \u0301',
+    '1 \ue000',
+    '1 +\n2 +\n',
+    '1 ;',
+    '1, 2',
+    '[1]',
+    '1 2 3',
   ],
-  parseAngle: ['', '90 deg deg', 'pi/2 rad rad', 'x', '1/0 deg', 'asin(1)deg', '2^(30deg)', '(30deg)^2', '30deg*30deg', '1/(30deg)', 'sqrt(30deg)'],
+  parseAngle: [
+    '',
+    '90 deg deg',
+    'pi/2 rad rad',
+    'x',
+    '1/0 deg',
+    'asin(1)deg',
+    '2^(30deg)',
+    '(30deg)^2',
+    '30deg*30deg',
+    '1/(30deg)',
+    'sqrt(30deg)',
+  ],
   parseRotation: [
-    '', 'ZYX:1,2', 'ZyX:1,2,3', 'foo:1,2,3', 'quat:0,0,0,0', 'axis:0,0,0:90', 'ZYX:1,,3', 'ZYX:(1,2,3',
-    "R.from_euler('zyx', [1, 2])", 'R.from_mrp([1, 2, 3])', 'hello world', 'ZYX:1,2,foo', 'x = 1\ny = ZYX:1,2',
+    '',
+    'ZYX:1,2',
+    'ZyX:1,2,3',
+    'foo:1,2,3',
+    'quat:0,0,0,0',
+    'axis:0,0,0:90',
+    'ZYX:1,,3',
+    'ZYX:(1,2,3',
+    "R.from_euler('zyx', [1, 2])",
+    'R.from_mrp([1, 2, 3])',
+    'hello world',
+    'ZYX:1,2,foo',
+    'x = 1\ny = ZYX:1,2',
   ],
-  parseVector: ['1\n2;3', '1\n2 3 4', '1\n2', '[1\n2 3', '', '1, 2', '1 2 3 4', '1; 2; 3', '1 0 0; 0 1 0', '[1 2 3', '(1 2 3]', 'np.array([1, 2, 3)', '1,, 2, 3', '1 2 x', '1\n2\n3\n4'],
-  parseMatrix: ['', '1 0 0; 0 1 0', '1 0 0; 0 1 0; 0 0 1; 1 1 1', '1 0; 0 1 0; 0 0 1', '[[1,0,0],[0,1,0],[0,0,1]', '[[1,0,0],[0,1,0],[0,0,1]]]', '1 0 0\n0 1\n0 0 1', '1 0 0; 0 1 0; 0 0 x', '1 0 0 0; 0 1 0; 0 0 1', '1 0 0 0\n0 1 0\n0 0 1', '1 0 0\n0 1 0 0\n0 0 1', '1 0 0\n0 1\n0 0 1\n', '1 0 0\n0 1 0\n0 0', '1 0\n0 1 0\n0 0 1', '[[1,0,0],\n[0,1,0],[0,0,1]'],
+  parseVector: [
+    '1\n2;3',
+    '1\n2 3 4',
+    '1\n2',
+    '[1\n2 3',
+    '',
+    '1, 2',
+    '1 2 3 4',
+    '1; 2; 3',
+    '1 0 0; 0 1 0',
+    '[1 2 3',
+    '(1 2 3]',
+    'np.array([1, 2, 3)',
+    '1,, 2, 3',
+    '1 2 x',
+    '1\n2\n3\n4',
+  ],
+  parseMatrix: [
+    '',
+    '1 0 0; 0 1 0',
+    '1 0 0; 0 1 0; 0 0 1; 1 1 1',
+    '1 0; 0 1 0; 0 0 1',
+    '[[1,0,0],[0,1,0],[0,0,1]',
+    '[[1,0,0],[0,1,0],[0,0,1]]]',
+    '1 0 0\n0 1\n0 0 1',
+    '1 0 0; 0 1 0; 0 0 x',
+    '1 0 0 0; 0 1 0; 0 0 1',
+    '1 0 0 0\n0 1 0\n0 0 1',
+    '1 0 0\n0 1 0 0\n0 0 1',
+    '1 0 0\n0 1\n0 0 1\n',
+    '1 0 0\n0 1 0\n0 0',
+    '1 0\n0 1 0\n0 0 1',
+    '[[1,0,0],\n[0,1,0],[0,0,1]',
+  ],
 };
 
 // Inputs behind every warning of analyze and of the lecture functions, and
@@ -327,7 +555,16 @@ const WARNING_INPUTS = [
   [{ matrix: diag(-2, 1, 1) }],
   [{ matrix: diag(1e300, 1e300, -1e300) }],
   [{ matrix: Rx(0.3).map((r) => r.map((x) => x * (1 + 1e-6))) }],
-  [{ matrix: [[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]] }, { digits: 3 }],
+  [
+    {
+      matrix: [
+        [0.866, -0.5, 0],
+        [0.5, 0.866, 0],
+        [0, 0, 1],
+      ],
+    },
+    { digits: 3 },
+  ],
   [{ quat: Q(2, 0, 0, 0) }],
   [{ quat: Q(1e-3, 0, 0, 1e-3) }],
   [{ quat: Q(1 + 2e-9, 0, 0, 0) }],
@@ -381,7 +618,8 @@ function collect() {
     record(`${name}()`, () => obj[fn]());
   }
   for (const [fn, texts] of Object.entries(TEXTS))
-    for (const text of texts) record(`${fn}(${JSON.stringify(text).slice(0, 40)})`, () => (fn === 'parseAngle' ? rl.parseAngle(text, 'deg') : rl[fn](text)));
+    for (const text of texts)
+      record(`${fn}(${JSON.stringify(text).slice(0, 40)})`, () => (fn === 'parseAngle' ? rl.parseAngle(text, 'deg') : rl[fn](text)));
   // The same mistakes on a second line, where a place names the line too.
   for (const text of TEXTS.parseNumber.filter((t) => t.trim() && !t.includes('\n')))
     record(`parseNumber on line 2 (${JSON.stringify(text).slice(0, 40)})`, () => rl.parseNumber(`0 +\n${text}`));
@@ -394,11 +632,39 @@ function collect() {
   record('vectorInfo overflow', () => rl.playground.vectorInfo([1e200, 0, 0], [1e200, 0, 0]));
   // analyze: the input object itself.
   const analyzeCalls = [
-    [null], [5], [[]], ['quat'], [{}], [{ foo: 1 }], [{ '<b>x</b>': 1 }], [{ '{key}': 1 }], [{ quat: Q(1, 0, 0, 0), matrix: I3() }],
-    [{ euler: null }], [{ euler: 5 }], [{ axisAngle: null }], [{ euler: { seq: 'XYZ', angles: [NaN, 0, 0] } }], [{ euler: { seq: 'AB', angles: [0, 0, 0] } }],
-    [{ euler: { seq: 5, angles: [0, 0, 0] } }], [{ euler: { seq: 'XYZ' } }], [{ axisAngle: { axis: [0, 0, 0], angle: 1 } }], [{ axisAngle: { axis: [1, 0, 0], angle: NaN } }],
-    [{ axisAngle: { axis: [1, 0, 0] } }], [{ rotvec: [NaN, 0, 0] }], [{ rotvec: 1 }], [{ matrix: [[NaN, 0, 0], [0, 1, 0], [0, 0, 1]] }], [{ matrix: 'I' }],
-    [{ quat: Q(0, 0, 0, 0) }], [{ quat: [1, 0, 0, 0] }],
+    [null],
+    [5],
+    [[]],
+    ['quat'],
+    [{}],
+    [{ foo: 1 }],
+    [{ '<b>x</b>': 1 }],
+    [{ '{key}': 1 }],
+    [{ quat: Q(1, 0, 0, 0), matrix: I3() }],
+    [{ euler: null }],
+    [{ euler: 5 }],
+    [{ axisAngle: null }],
+    [{ euler: { seq: 'XYZ', angles: [NaN, 0, 0] } }],
+    [{ euler: { seq: 'AB', angles: [0, 0, 0] } }],
+    [{ euler: { seq: 5, angles: [0, 0, 0] } }],
+    [{ euler: { seq: 'XYZ' } }],
+    [{ axisAngle: { axis: [0, 0, 0], angle: 1 } }],
+    [{ axisAngle: { axis: [1, 0, 0], angle: NaN } }],
+    [{ axisAngle: { axis: [1, 0, 0] } }],
+    [{ rotvec: [NaN, 0, 0] }],
+    [{ rotvec: 1 }],
+    [
+      {
+        matrix: [
+          [NaN, 0, 0],
+          [0, 1, 0],
+          [0, 0, 1],
+        ],
+      },
+    ],
+    [{ matrix: 'I' }],
+    [{ quat: Q(0, 0, 0, 0) }],
+    [{ quat: [1, 0, 0, 0] }],
     ...KINDS.analyzeOptions[1].map((o) => [{ quat: Q(1, 0, 0, 0) }, o]),
   ];
   for (const args of analyzeCalls) record(`analyze(${JSON.stringify(args[0])}, ${JSON.stringify(args[1])})`, () => rl.analyze(...args));
@@ -446,7 +712,8 @@ function collect() {
   // Warnings.
   for (const [input, options] of WARNING_INPUTS)
     for (const w of rl.analyze(input, options).warnings) out.push([`analyze(${JSON.stringify(input)}, ${JSON.stringify(options)})`, w]);
-  for (const [fn, ...args] of LECTURE_CALLS) for (const w of rl.playground[fn](...args).warnings) out.push([`${fn}(${JSON.stringify(args)})`, w]);
+  for (const [fn, ...args] of LECTURE_CALLS)
+    for (const w of rl.playground[fn](...args).warnings) out.push([`${fn}(${JSON.stringify(args)})`, w]);
   return { messages: out, errorsWithoutCode };
 }
 
@@ -466,7 +733,10 @@ function identifiers() {
   addArgs(schema.functions);
   addArgs(schema.playground);
   for (const s of schema.sequences) words.add(s);
-  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log sin cos tan sqrt asin acos atan atan2 abs pi buffer out array items scratch scipy from euler from_euler from_quat from_matrix from_rotvec from_mrp new THREE Quaternion glm angleAxis Eigen AngleAxisd wxyz xyzw quat matrix rotvec mrp'.split(' ')) words.add(w);
+  for (const w of 'input matrix quat euler axisAngle rotvec seq angles axis angle quats matrices vectors q0s q1s length index batch exp log sin cos tan sqrt asin acos atan atan2 abs pi buffer out array items scratch scipy from euler from_euler from_quat from_matrix from_rotvec from_mrp new THREE Quaternion glm angleAxis Eigen AngleAxisd wxyz xyzw quat matrix rotvec mrp'.split(
+    ' ',
+  ))
+    words.add(w);
   return words;
 }
 
@@ -475,7 +745,9 @@ function identifiers() {
 function englishWords(text, ids) {
   const stripped = text
     .replace(/'[^']*(?:'|\.\.\.)/g, ' ')
-    .replace(/[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*(?:\[\d+\])*(?:\.\w+)?/g, (w) => (w.split(/[.[\]]/).every((p) => !p || ids.has(p) || /^\d+$/.test(p) || /^[a-zA-Z]$/.test(p)) ? ' ' : w))
+    .replace(/[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*(?:\[\d+\])*(?:\.\w+)?/g, (w) =>
+      w.split(/[.[\]]/).every((p) => !p || ids.has(p) || /^\d+$/.test(p) || /^[a-zA-Z]$/.test(p)) ? ' ' : w,
+    )
     .replace(/\d(?:[\d.]*)(?:e[-+]?\d+)?/g, ' ');
   return stripped.match(/[A-Za-z]{2,}/g) || [];
 }
@@ -520,9 +792,9 @@ describe('(b) every message the core produced renders in each language', () => {
         for (const withFunction of [true, false]) {
           const text = render(m.code, m.params, lang, { withFunction });
           const typed = withoutTyped(text, m);
-          if (/\{\w+(\|[\w:.]+)?\}/.test(typed) || /NaN|Infinity/.test(typed))
-            bad.push(`${how} [${lang}]: ${text}`);
-          if (!withFunction && typeof m.params.function === 'string' && text.startsWith(`${m.params.function}:`)) bad.push(`${how}: the function is still there`);
+          if (/\{\w+(\|[\w:.]+)?\}/.test(typed) || /NaN|Infinity/.test(typed)) bad.push(`${how} [${lang}]: ${text}`);
+          if (!withFunction && typeof m.params.function === 'string' && text.startsWith(`${m.params.function}:`))
+            bad.push(`${how}: the function is still there`);
         }
     expect(bad).toEqual([]);
   });
@@ -609,7 +881,10 @@ describe('(c) the core produces every code of wire/codes', () => {
 
   test('FUNCTIONS covers every function of wire/schema.cjs', () => {
     expect(Object.keys(FUNCTIONS).sort()).toEqual(
-      [...Object.keys(schema.functions).filter((f) => f !== 'analyze'), ...Object.keys(schema.playground).map((f) => `playground.${f}`)].sort(),
+      [
+        ...Object.keys(schema.functions).filter((f) => f !== 'analyze'),
+        ...Object.keys(schema.playground).map((f) => `playground.${f}`),
+      ].sort(),
     );
   });
 });

@@ -95,12 +95,15 @@ describe('parseNumber: units', () => {
 });
 
 describe('parseNumber: errors', () => {
-  test.each(['1e400', '1/0', '-1e400', '2^2000', '1/(1-1)', '1e308*10', '0/0', 'sqrt(-1)', 'asin(2)', 'acos(-1.5)'])('%p is not finite: an Error', (text) => {
-    const e = thrown(() => rl.parseNumber(text));
-    expect(e).toBeInstanceOf(Error);
-    expect(e.message).not.toMatch(/NaN|Infinity/);
-    expect(rl.parseNumber('1+1')).toBe(2);
-  });
+  test.each(['1e400', '1/0', '-1e400', '2^2000', '1/(1-1)', '1e308*10', '0/0', 'sqrt(-1)', 'asin(2)', 'acos(-1.5)'])(
+    '%p is not finite: an Error',
+    (text) => {
+      const e = thrown(() => rl.parseNumber(text));
+      expect(e).toBeInstanceOf(Error);
+      expect(e.message).not.toMatch(/NaN|Infinity/);
+      expect(rl.parseNumber('1+1')).toBe(2);
+    },
+  );
 
   test.each([
     ['1 + * 2', 5],

@@ -41,7 +41,9 @@ describe.each(['wxyz', 'xyzw'])('quat form, order %s', (order) => {
 
   test('the numbers are written in that order', () => {
     const q = { w: 0.5, x: 0.5, y: -0.5, z: 0.5 };
-    expect(writeRotation(rl.analyze({ quat: q }), { form: 'quat', order })).toBe(order === 'xyzw' ? 'quat:0.5,-0.5,0.5,0.5' : 'quat:0.5,0.5,-0.5,0.5');
+    expect(writeRotation(rl.analyze({ quat: q }), { form: 'quat', order })).toBe(
+      order === 'xyzw' ? 'quat:0.5,-0.5,0.5,0.5' : 'quat:0.5,0.5,-0.5,0.5',
+    );
   });
 
   test('Euler angles do not depend on the order, in degrees and in radians', () => {

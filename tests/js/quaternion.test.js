@@ -47,7 +47,9 @@ describe('rotateVector', () => {
 
 describe('quatMultiply', () => {
   test('Hamilton units: i j = k, j i = -k, i i = -1', () => {
-    const i = Q(0, 1, 0, 0), j = Q(0, 0, 1, 0), k = Q(0, 0, 0, 1);
+    const i = Q(0, 1, 0, 0),
+      j = Q(0, 0, 1, 0),
+      k = Q(0, 0, 0, 1);
     expect(rl.quatMultiply(i, j)).toBeNear(k, 0);
     expect(rl.quatMultiply(j, i)).toBeNear(Q(0, 0, 0, -1), 0);
     expect(rl.quatMultiply(j, k)).toBeNear(i, 0);
@@ -61,7 +63,8 @@ describe('quatMultiply', () => {
   });
 
   test('a w < 0 product is not flipped to w >= 0', () => {
-    const a = h.qAxisAngle([0, 0, 1], 3), b = h.qAxisAngle([0, 0, 1], 1);
+    const a = h.qAxisAngle([0, 0, 1], 3),
+      b = h.qAxisAngle([0, 0, 1], 1);
     const r = rl.quatMultiply(a, b);
     expect(r.w).toBeLessThan(0);
     expect(r).toBeNear(h.qmul(a, b), EXACT);
@@ -78,7 +81,8 @@ describe('quatMultiply', () => {
   });
 
   test('general quaternions match the reference product', () => {
-    const a = Q(0.3, -1.2, 0.7, 2.1), b = Q(-0.4, 0.5, 1.5, -0.6);
+    const a = Q(0.3, -1.2, 0.7, 2.1),
+      b = Q(-0.4, 0.5, 1.5, -0.6);
     expect(rl.quatMultiply(a, b)).toBeNear(h.qmul(a, b), TIGHT);
   });
 });
@@ -146,7 +150,8 @@ describe('rotationBetween', () => {
   });
 
   test('general directions, not unit: takes a to b about a x b by the angle between them', () => {
-    const a = [1, 2, -0.5], b = [-3, 0.5, 4];
+    const a = [1, 2, -0.5],
+      b = [-3, 0.5, 4];
     const q = rl.rotationBetween(a, b);
     expectTakes(q, a, b);
     const { axis, angle } = rl.axisAngleFromQuat(q);
@@ -159,29 +164,28 @@ describe('rotationBetween', () => {
   });
 
   test('nearly equal directions (1e-10 apart)', () => {
-    const a = [0, 0, 1], b = [1e-10, 0, 1];
+    const a = [0, 0, 1],
+      b = [1e-10, 0, 1];
     const q = rl.rotationBetween(a, b);
     expectTakes(q, a, b);
     expect(rl.axisAngleFromQuat(q).angle).toBeNear(1e-10, 1e-22);
   });
 
-  test.each([
-    [[1, 0, 0]],
-    [[0, 1, 0]],
-    [[0, 0, 1]],
-    [[1, -2, 3]],
-    [[1e-3, 1e-3, 1]],
-  ])('opposite directions (%j): a half turn about an axis perpendicular to a', (a) => {
-    const b = h.vscale(a, -2.5);
-    const q = rl.rotationBetween(a, b);
-    expect(q.w).toBeNear(0, TIGHT);
-    expect(h.qnorm(q)).toBeNear(1, TIGHT);
-    expect(h.dot(h.qvec(q), h.unit(a))).toBeNear(0, TIGHT);
-    expectTakes(q, a, b);
-  });
+  test.each([[[1, 0, 0]], [[0, 1, 0]], [[0, 0, 1]], [[1, -2, 3]], [[1e-3, 1e-3, 1]]])(
+    'opposite directions (%j): a half turn about an axis perpendicular to a',
+    (a) => {
+      const b = h.vscale(a, -2.5);
+      const q = rl.rotationBetween(a, b);
+      expect(q.w).toBeNear(0, TIGHT);
+      expect(h.qnorm(q)).toBeNear(1, TIGHT);
+      expect(h.dot(h.qvec(q), h.unit(a))).toBeNear(0, TIGHT);
+      expectTakes(q, a, b);
+    },
+  );
 
   test('nearly opposite directions (1e-10 off) are still accurate', () => {
-    const a = [0, 0, 1], b = [1e-10, 0, -1];
+    const a = [0, 0, 1],
+      b = [1e-10, 0, -1];
     const q = rl.rotationBetween(a, b);
     expectTakes(q, a, b);
     expect(rl.axisAngleFromQuat(q).angle).toBeNear(PI - 1e-10, TIGHT);

@@ -24,7 +24,11 @@ test.each(codes)('%s has English and Chinese sentences that use all its params',
   expect(t).toBeDefined();
   for (const lang of ['en', 'zh']) {
     const left = (LEFT_OUT[code] || {})[lang] || [];
-    expect([...placeholders(t[lang])].sort()).toEqual(Object.keys(params).filter((p) => !left.includes(p)).sort());
+    expect([...placeholders(t[lang])].sort()).toEqual(
+      Object.keys(params)
+        .filter((p) => !left.includes(p))
+        .sort(),
+    );
   }
 });
 

@@ -81,15 +81,21 @@ std::string list(const Analysis& a) {
 int paramCount(rotlab::Code c) {
   using rotlab::Code;
   switch (c) {
-    case Code::GIMBAL_LOCK: return 11;  // seq, distance, tolerance, second, angles (3), other (3), sum, exact
-    case Code::NEAR_GIMBAL_LOCK: return 5;
+    case Code::GIMBAL_LOCK:
+      return 11;  // seq, distance, tolerance, second, angles (3), other (3), sum, exact
+    case Code::NEAR_GIMBAL_LOCK:
+      return 5;
     case Code::AXIS_UNDEFINED:
     case Code::AXIS_SIGN_AMBIGUOUS:
     case Code::NOT_ORTHOGONAL:
-    case Code::NOT_UNIT: return 2;
-    case Code::ROUNDED_ROTATION: return 3;
-    case Code::REFLECTION: return 1;
-    default: return -1;  // not a warning of analyze
+    case Code::NOT_UNIT:
+      return 2;
+    case Code::ROUNDED_ROTATION:
+      return 3;
+    case Code::REFLECTION:
+      return 1;
+    default:
+      return -1;  // not a warning of analyze
   }
 }
 void expectWellFormed(const rotlab::Message& w) {

@@ -20,9 +20,9 @@
 namespace {
 
 namespace api = rotlab::api;
+using expect::describe;
 using expect::maxDiff;
 using expect::rows;
-using expect::describe;
 using rotlab::Code;
 using rotlab::Mat3;
 using rotlab::Message;
@@ -250,11 +250,13 @@ TEST_P(ApiValidation, RejectsNaNAndInfinityNamingTheArgument) {
 TEST_P(ApiValidation, RejectsAZeroQuaternionOrVectorWhereOneIsNeeded) {
   for (const Param& p : f.params) {
     if (p.need == Need::Rotation && (p.slot == Slot::Q0 || p.slot == Slot::Q1))
-      expectRejected({std::string(p.name) + " = 0", Code::ZERO_QUATERNION, {p.name},
-                      [&](Args& a) { (p.slot == Slot::Q0 ? a.q0 : a.q1) = Quat(0, 0, 0, 0); }});
+      expectRejected({std::string(p.name) + " = 0", Code::ZERO_QUATERNION, {p.name}, [&](Args& a) {
+                        (p.slot == Slot::Q0 ? a.q0 : a.q1) = Quat(0, 0, 0, 0);
+                      }});
     if (p.need == Need::Direction)
-      expectRejected({std::string(p.name) + " = 0", Code::ZERO_DIRECTION, {p.name},
-                      [&](Args& a) { (p.slot == Slot::V0 ? a.v0 : a.v1) = Vec3(0.0); }});
+      expectRejected({std::string(p.name) + " = 0", Code::ZERO_DIRECTION, {p.name}, [&](Args& a) {
+                        (p.slot == Slot::V0 ? a.v0 : a.v1) = Vec3(0.0);
+                      }});
   }
 }
 
@@ -308,7 +310,8 @@ TEST_P(ApiValidation, RejectsMatricesThatAreNotRotations) {
     expectRejected({n + " 1e300", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m *= 1e300; }, numbers(false)});
     expectRejected(
         {n + " a reflection", Code::NOT_A_ROTATION, {n}, [](Args& a) { rotlab::at(a.m, 2, 2) = -1; }, numbers(true)});
-    expectRejected({n + " minus identity", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m = Mat3(-1.0); }, numbers(true)});
+    expectRejected(
+        {n + " minus identity", Code::NOT_A_ROTATION, {n}, [](Args& a) { a.m = Mat3(-1.0); }, numbers(true)});
   }
 }
 
@@ -337,7 +340,9 @@ TEST_P(ApiValidation, RejectsUnknownSequencesAndMethodsQuotingThem) {
       expectRejected({std::string(p.name) + " = '" + s + "'",
                       p.slot == Slot::Method ? Code::UNKNOWN_METHOD : Code::UNKNOWN_SEQUENCE,
                       {p.name, s},
-                      [&](Args& a) { (p.slot == Slot::Method ? a.method : p.slot == Slot::Seq ? a.seq : a.report) = s; }});
+                      [&](Args& a) {
+                        (p.slot == Slot::Method ? a.method : p.slot == Slot::Seq ? a.seq : a.report) = s;
+                      }});
     }
   }
 }
@@ -437,7 +442,8 @@ TEST(Api, AnalyzeChecksDigitsAndInterpolateTheArc) {
   in.quat = Quat(1, 0, 0, 0);
   const std::pair<double, std::string> bad[] = {{0, "0"}, {18, "18"}, {2.5, "2.5"}, {-1, "-1"}};
   for (const auto& [digits, shown] : bad)
-    EXPECT_EQ(describe(api::analyze(in, "XYZ", "XYZ", digits).error), "OUT_OF_RANGE analyze options.digits " + shown + " 1 17");
+    EXPECT_EQ(describe(api::analyze(in, "XYZ", "XYZ", digits).error),
+              "OUT_OF_RANGE analyze options.digits " + shown + " 1 17");
   for (double digits : {1.0, 17.0}) EXPECT_TRUE(api::analyze(in, "XYZ", "XYZ", digits).ok()) << digits;
   const Quat q1(0.8, 0, 0.6, 0);
   EXPECT_EQ(describe(api::interpolate("slerp", in.quat, q1, 0.5, "XYZ", "long").error),

@@ -40,7 +40,8 @@ Inputs make(unsigned seed) {
   Inputs in;
   for (std::size_t i = 0; i < kN; ++i) {
     for (int k = 0; k < 3; ++k) {
-      const double choices[] = {u(rng) * pi, pi, -pi, pi / 2 + u(rng) * 1e-3, u(rng) * 1e-9, 0.0, -0.0, u(rng) * 1e4, 1e300, 1.5 * pi};
+      const double choices[] = {u(rng) * pi,  pi,    -pi,     pi / 2 + u(rng) * 1e-3, u(rng) * 1e-9, 0.0, -0.0,
+                                u(rng) * 1e4, 1e300, 1.5 * pi};
       in.angles.push_back(choices[pick(10)]);
     }
     double q[4], h = 0;
@@ -90,7 +91,8 @@ TEST(BatchNative, EveryItemIsTheSingleItemResult) {
   for (std::size_t i = 0; i < kN; ++i) {
     const rotlab::Mat3 m = rotlab::matrixFromQuat(quat(&in.q0[4 * i]));
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) ASSERT_EQ(std::memcmp(&out[9 * i + 3 * a + b], &(one[0] = rotlab::at(m, a, b) + 0.0), 8), 0) << i;
+      for (int b = 0; b < 3; ++b)
+        ASSERT_EQ(std::memcmp(&out[9 * i + 3 * a + b], &(one[0] = rotlab::at(m, a, b) + 0.0), 8), 0) << i;
   }
   ASSERT_EQ(describe(batch::slerp(in.q0.data(), in.q1.data(), in.t.data(), 0, out.data(), kN)), "None");
   for (std::size_t i = 0; i < kN; ++i) {
@@ -124,19 +126,21 @@ TEST(BatchNative, TheFirstBadItemIsNamed) {
   EXPECT_EQ(describe(batch::eulerFromQuat(q.data(), "ZYX", out.data(), 4)),
             "BATCH_ITEM_ZERO_QUATERNION batch.eulerFromQuat quats 2");
   q[5] = NAN;
-  EXPECT_EQ(describe(batch::matrixFromQuat(q.data(), out.data(), 4)), "BATCH_ITEM_NOT_FINITE batch.matrixFromQuat quats 1");
+  EXPECT_EQ(describe(batch::matrixFromQuat(q.data(), out.data(), 4)),
+            "BATCH_ITEM_NOT_FINITE batch.matrixFromQuat quats 1");
   std::vector<double> m = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, -1};
   const rotlab::Message reflection = batch::quatFromMatrix(m.data(), out.data(), 2);
   EXPECT_EQ(describe(reflection), "BATCH_ITEM_NOT_A_ROTATION batch.quatFromMatrix matrices 1 0 1e-06 -1");
   EXPECT_EQ(reflection.number(3), -1);  // the determinant, exactly
-  m[9] = 1.001;  // not orthogonal: the error, and det 1.001 * -1
+  m[9] = 1.001;                         // not orthogonal: the error, and det 1.001 * -1
   const rotlab::Message scaled = batch::quatFromMatrix(m.data(), out.data(), 2);
   ASSERT_EQ(describe(scaled).rfind("BATCH_ITEM_NOT_A_ROTATION batch.quatFromMatrix matrices 1 ", 0), 0u) << scaled;
   EXPECT_EQ(scaled.number(1), rotlab::checkMatrix(rotlab::fromRowMajor(&m[9])).orthogonalityError);
   EXPECT_GT(scaled.number(1), scaled.number(2));
   EXPECT_EQ(scaled.number(3), rotlab::checkMatrix(rotlab::fromRowMajor(&m[9])).determinant);
   m[4] = INFINITY;
-  EXPECT_EQ(describe(batch::quatFromMatrix(m.data(), out.data(), 2)), "BATCH_ITEM_NOT_FINITE batch.quatFromMatrix matrices 0");
+  EXPECT_EQ(describe(batch::quatFromMatrix(m.data(), out.data(), 2)),
+            "BATCH_ITEM_NOT_FINITE batch.quatFromMatrix matrices 0");
   // The second array, and t, are named too.
   const std::vector<double> good = {1, 0, 0, 0, 0, 1, 0, 0}, zero = {1, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(describe(batch::slerp(good.data(), zero.data(), nullptr, 0.5, out.data(), 2)),

@@ -40,9 +40,9 @@ struct SequenceName {
 // once computed in double-double: it is no batch loop.)
 inline double targetFor(const std::string& function, acc::Regime r) {
   if (r == acc::Regime::Random) {
-    if (function == "matrixFromQuat" || function == "matrixFromRotvec")
-      return 0x1.8p-51;  // 3 ulp of 1: 6.7e-16
-    if (function == "rotateVector" || function == "rodrigues" || function == "nearestRotation") return 0x1.c0p-51;  // 7.8e-16
+    if (function == "matrixFromQuat" || function == "matrixFromRotvec") return 0x1.8p-51;  // 3 ulp of 1: 6.7e-16
+    if (function == "rotateVector" || function == "rodrigues" || function == "nearestRotation")
+      return 0x1.c0p-51;  // 7.8e-16
   }
   return acc::target(r);
 }

@@ -21,15 +21,15 @@
 namespace {
 
 namespace api = rotlab::api;
+using expect::describe;
 using expect::maxDiff;
 using expect::rows;
 using ref::Q;
+using rotlab::Code;
 using rotlab::Mat3;
+using rotlab::Message;
 using rotlab::Quat;
 using rotlab::Vec3;
-using expect::describe;
-using rotlab::Code;
-using rotlab::Message;
 
 constexpr double kPi = rotlab::kPi;
 constexpr double u = DBL_EPSILON / 2;  // unit roundoff, 2^-53
@@ -66,15 +66,20 @@ int paramCount(Code c) {
   switch (c) {
     case Code::PARALLEL:
     case Code::OPPOSITE:
-    case Code::TWIST_UNDEFINED: return 0;
+    case Code::TWIST_UNDEFINED:
+      return 0;
     case Code::SKEW_ZERO:
     case Code::LOG_HALF_TURN:
-    case Code::VELOCITY_HALF_TURN: return 1;
+    case Code::VELOCITY_HALF_TURN:
+      return 1;
     case Code::ZERO_VECTOR:
     case Code::NEAR_HALF_TURN:
-    case Code::TWIST_NEAR_UNDEFINED: return 2;
-    case Code::MATRIX_NOT_ROTATION: return 3;
-    default: return -1;  // not a lecture warning
+    case Code::TWIST_NEAR_UNDEFINED:
+      return 2;
+    case Code::MATRIX_NOT_ROTATION:
+      return 3;
+    default:
+      return -1;  // not a lecture warning
   }
 }
 void expectReadable(const std::vector<Message>& ws) {

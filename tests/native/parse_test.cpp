@@ -53,14 +53,10 @@ Mat3 matrix(std::string_view text) {
 // numbers, tokens by name, and the texts after function and argument:
 //   "PARSE_UNEXPECTED 1:9 operand text ')'"
 const char* const kReadings[] = {"number", "vector", "matrix"};
-const char* const kExpected[] = {"end", "operator-or-end", "operand",
-                                 "separator", "open-bracket"};
+const char* const kExpected[] = {"end", "operator-or-end", "operand", "separator", "open-bracket"};
 const char* const kClosers[] = {"close-paren", "close-bracket"};
-const char* const kFound[] = {"end",  "line-end", "text",     "hidden-name",
-                              "byte", "control",  "invisible"};
-static_assert(token_reading::kMatrix == 2 &&
-                  token_expected::kOpenBracket == 4 &&
-                  token_closer::kCloseBracket == 1 &&
+const char* const kFound[] = {"end", "line-end", "text", "hidden-name", "byte", "control", "invisible"};
+static_assert(token_reading::kMatrix == 2 && token_expected::kOpenBracket == 4 && token_closer::kCloseBracket == 1 &&
                   token_found::kInvisible == 6 && token_found::kText == 2,
               "the names above follow wire/codes/text.cjs");
 
@@ -86,16 +82,14 @@ std::string describe(const Message& m) {
   for (int i = 0; i < m.count(); ++i) {
     if (m.code != Code::PARSE_EMPTY && i < 3) {
       if (i == 0)
-        std::snprintf(buffer, sizeof buffer, " %.10g:%.10g%s", m.number(0),
-                      m.number(1), m.number(2) != 0 ? "*" : "");
+        std::snprintf(buffer, sizeof buffer, " %.10g:%.10g%s", m.number(0), m.number(1), m.number(2) != 0 ? "*" : "");
       if (i == 0) out += buffer;
       continue;
     }
     if (const char* const* list = tokenList(m.code, i)) {
       out += std::string(" ") + list[static_cast<int>(m.number(i))];
     } else if (m.code == Code::PARSE_UNCLOSED && i == 4) {
-      std::snprintf(buffer, sizeof buffer, " %.10g:%.10g", m.number(4),
-                    m.number(5));
+      std::snprintf(buffer, sizeof buffer, " %.10g:%.10g", m.number(4), m.number(5));
       out += buffer;
       ++i;
     } else {
@@ -103,8 +97,7 @@ std::string describe(const Message& m) {
       out += buffer;
     }
   }
-  for (size_t i = 2; i < m.texts().size(); ++i)
-    out += " '" + m.texts()[i] + "'";
+  for (size_t i = 2; i < m.texts().size(); ++i) out += " '" + m.texts()[i] + "'";
   return out;
 }
 
@@ -113,26 +106,16 @@ std::string errorOf(const Result<T>& r, std::string_view text) {
   EXPECT_FALSE(r.ok()) << "'" << text << "' parsed, but should not";
   return r.ok() ? "" : describe(r.error);
 }
-std::string numberError(std::string_view text) {
-  return errorOf(parseNumber(text), text);
-}
-std::string vectorError(std::string_view text) {
-  return errorOf(parseVector(text), text);
-}
-std::string matrixError(std::string_view text) {
-  return errorOf(parseMatrix(text), text);
-}
+std::string numberError(std::string_view text) { return errorOf(parseNumber(text), text); }
+std::string vectorError(std::string_view text) { return errorOf(parseVector(text), text); }
+std::string matrixError(std::string_view text) { return errorOf(parseMatrix(text), text); }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-void expectMatrix(const Mat3& m, const double (&rows)[3][3],
-                  const std::string& text) {
+void expectMatrix(const Mat3& m, const double (&rows)[3][3], const std::string& text) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      EXPECT_DOUBLE_EQ(at(m, i, j), rows[i][j])
-          << "'" << text << "' row " << i << " column " << j;
+      EXPECT_DOUBLE_EQ(at(m, i, j), rows[i][j]) << "'" << text << "' row " << i << " column " << j;
 }
 
 constexpr double k123[3][3] = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
@@ -226,8 +209,8 @@ TEST(ParseNumber, JuxtapositionBindsLooserThanAPower) {
   EXPECT_EQ(number("2^3^2(1)"), 512);
   EXPECT_EQ(number("3^(2)(2)"), 18);
   EXPECT_DOUBLE_EQ(number("1/2pi"), 1 / (2 * kPi));  // still tighter than /
-  EXPECT_FALSE(parseNumber("3^2 (2)").ok());  // a space ends it, as in 2 pi
-  EXPECT_FALSE(parseNumber("(2)(2)").ok());   // only after a number
+  EXPECT_FALSE(parseNumber("3^2 (2)").ok());         // a space ends it, as in 2 pi
+  EXPECT_FALSE(parseNumber("(2)(2)").ok());          // only after a number
 }
 
 TEST(ParseNumber, DegreeSuffixGivesExactRadians) {
@@ -311,9 +294,7 @@ double angleIn(std::string_view text, AngleUnit unit) {
   return r.value;
 }
 
-std::string errorIn(std::string_view text, AngleUnit unit) {
-  return errorOf(parseNumber(text, unit), text);
-}
+std::string errorIn(std::string_view text, AngleUnit unit) { return errorOf(parseNumber(text, unit), text); }
 
 constexpr AngleUnit kDeg = AngleUnit::Deg, kRad = AngleUnit::Rad;
 
@@ -408,10 +389,8 @@ TEST(ParseUnits, TheUnitNeverReachesIntoAnExponent) {
   for (AngleUnit unit : {kDeg, kRad}) {
     const double n = numberIn("3^32(32+0deg)", unit);
     EXPECT_EQ(angleIn("3^32(32+0deg)", unit), n);
-    EXPECT_DOUBLE_EQ(n,
-                     std::pow(3.0, 32) * (unit == kDeg ? 32 * kPi / 180 : 32));
-    EXPECT_EQ(numberIn("2^sin(30)", unit),
-              std::pow(2.0, numberIn("sin(30)", unit)));
+    EXPECT_DOUBLE_EQ(n, std::pow(3.0, 32) * (unit == kDeg ? 32 * kPi / 180 : 32));
+    EXPECT_EQ(numberIn("2^sin(30)", unit), std::pow(2.0, numberIn("sin(30)", unit)));
   }
   EXPECT_EQ(numberIn("2^sin(30)", kDeg), std::sqrt(2.0));
 }
@@ -439,8 +418,7 @@ TEST(ParseUnits, ErrorsNameTheColumnAndWhatIsWrong) {
 }
 
 TEST(ParseUnits, VectorsAndMatricesReadTheirEntriesInTheUnit) {
-  const Result<Mat3> m =
-      parseMatrix("1 0 0; 0 cos(30) -sin(30); 0 sin(30) cos(30)", kDeg);
+  const Result<Mat3> m = parseMatrix("1 0 0; 0 cos(30) -sin(30); 0 sin(30) cos(30)", kDeg);
   ASSERT_TRUE(m.ok()) << m.error;
   const double c = std::sqrt(3.0) / 2;
   const double expected[3][3] = {{1, 0, 0}, {0, c, -0.5}, {0, 0.5, c}};
@@ -464,10 +442,8 @@ TEST(ParseUnits, AngleVectorsReadPlainEntriesInTheUnit) {
 // ------------------------------------------------------------ vectors
 
 TEST(ParseVector, AcceptsCommasSpacesAndOptionalBrackets) {
-  for (const char* text :
-       {"[1, 2, 3]", "(1 2 3)", "1,2,3", "1 2 3", " 1 , 2 , 3 ", "[1 2 3]",
-        "(1, 2, 3)", "[ 1,2 3 ]", "np.array([1, 2, 3])", "array([1, 2, 3])",
-        "1\n2\n3", "1\r\n2\r\n3\r\n"}) {
+  for (const char* text : {"[1, 2, 3]", "(1 2 3)", "1,2,3", "1 2 3", " 1 , 2 , 3 ", "[1 2 3]", "(1, 2, 3)", "[ 1,2 3 ]",
+                           "np.array([1, 2, 3])", "array([1, 2, 3])", "1\n2\n3", "1\r\n2\r\n3\r\n"}) {
     const Vec3 v = vector(text);
     EXPECT_EQ(v, Vec3(1, 2, 3)) << text;
   }
@@ -485,9 +461,7 @@ TEST(ParseVector, WhiteSpaceBeforeASignStartsANewEntry) {
   EXPECT_EQ(vector("\u22121 \u22122 \u22123"), Vec3(-1, -2, -3));
 }
 
-TEST(ParseVector, InsideParenthesesASignIsBinaryAgain) {
-  EXPECT_EQ(vector("(1 -1) 2 3"), Vec3(0, 2, 3));
-}
+TEST(ParseVector, InsideParenthesesASignIsBinaryAgain) { EXPECT_EQ(vector("(1 -1) 2 3"), Vec3(0, 2, 3)); }
 
 TEST(ParseVector, CommasInsideACallSeparateItsArguments) {
   EXPECT_DOUBLE_EQ(vector("atan2(1, 2) 0 0").x, std::atan2(1.0, 2.0));
@@ -506,8 +480,7 @@ TEST(ParseVector, EntriesAreExpressions) {
   const Vec3 v = vector("pi/2 -pi 1e-3");
   EXPECT_EQ(v, Vec3(kPi / 2, -kPi, 1e-3));
   EXPECT_EQ(vector("90deg 45 deg 0"), Vec3(kPi / 2, kPi / 4, 0));
-  EXPECT_EQ(vector("sqrt(2)/2, sqrt(2)/2, 0"),
-            Vec3(std::sqrt(2.0) / 2, std::sqrt(2.0) / 2, 0));
+  EXPECT_EQ(vector("sqrt(2)/2, sqrt(2)/2, 0"), Vec3(std::sqrt(2.0) / 2, std::sqrt(2.0) / 2, 0));
 }
 
 TEST(ParseVector, CountsEntries) {
@@ -515,13 +488,11 @@ TEST(ParseVector, CountsEntries) {
   EXPECT_EQ(vectorError("1 2 3 4"), "PARSE_ENTRY_COUNT 1:7 4 0");  // entry 4
   EXPECT_EQ(vectorError("[]"), "PARSE_ENTRY_COUNT 1:2 0 0");
   // Columns count code points: each π is two bytes but one column.
-  EXPECT_EQ(vectorError("\u03C0 \u03C0 \u03C0 \u03C0"),
-            "PARSE_ENTRY_COUNT 1:7 4 0");
+  EXPECT_EQ(vectorError("\u03C0 \u03C0 \u03C0 \u03C0"), "PARSE_ENTRY_COUNT 1:7 4 0");
 }
 
 TEST(ParseVector, ReportsBracketsAndSeparators) {
-  EXPECT_EQ(vectorError("[1, 2, 3"),
-            "PARSE_UNCLOSED 1:9 close-bracket 1:1 end ''");
+  EXPECT_EQ(vectorError("[1, 2, 3"), "PARSE_UNCLOSED 1:9 close-bracket 1:1 end ''");
   EXPECT_EQ(vectorError("1 2 3]"), "PARSE_CLOSES_NOTHING 1:6 ']'");
   EXPECT_EQ(vectorError("(1, 2"), "PARSE_UNCLOSED 1:6 close-paren 1:1 end ''");
   EXPECT_EQ(vectorError("1(2)3"), "PARSE_UNEXPECTED 1:5 separator text '3'");
@@ -543,37 +514,30 @@ TEST(ParseMatrix, RowsSeparatedBySemicolonsAreRowsAsTyped) {
 }
 
 TEST(ParseMatrix, NestedBracketsWithCommasOrSpaces) {
-  for (const char* text :
-       {"[[1,2,3],[4,5,6],[7,8,9]]", "[[1 2 3] [4 5 6] [7 8 9]]",
-        "[[1 2 3],[4 5 6],[7 8 9]]", "[ [1, 2, 3], [4, 5, 6], [7, 8, 9] ]",
-        "[[1,2,3],\n [4,5,6],\n [7,8,9]]", "[[1 2 3]\n [4 5 6]\n [7 8 9]]",
-        "[1,2,3]\n[4,5,6]\n[7,8,9]", "[1 2 3] [4 5 6] [7 8 9]"})
+  for (const char* text : {"[[1,2,3],[4,5,6],[7,8,9]]", "[[1 2 3] [4 5 6] [7 8 9]]", "[[1 2 3],[4 5 6],[7 8 9]]",
+                           "[ [1, 2, 3], [4, 5, 6], [7, 8, 9] ]", "[[1,2,3],\n [4,5,6],\n [7,8,9]]",
+                           "[[1 2 3]\n [4 5 6]\n [7 8 9]]", "[1,2,3]\n[4,5,6]\n[7,8,9]", "[1 2 3] [4 5 6] [7 8 9]"})
     expectMatrix(matrix(text), k123, text);
 }
 
 TEST(ParseMatrix, OneRowALineWithAnyLineEndings) {
   for (const char* text :
-       {"1 2 3\n4 5 6\n7 8 9", "1 2 3\r\n4 5 6\r\n7 8 9\r\n",
-        "\n\n1 2 3\n4 5 6\n7 8 9\n\n\n", "1 2 3   \n4 5 6\t\n7 8 9  ",
-        "1 2 3\n\n4 5 6\n  \n7 8 9", "1 2 3\r4 5 6\r7 8 9",
-        "1, 2, 3\n4, 5, 6\n7, 8, 9"})
+       {"1 2 3\n4 5 6\n7 8 9", "1 2 3\r\n4 5 6\r\n7 8 9\r\n", "\n\n1 2 3\n4 5 6\n7 8 9\n\n\n",
+        "1 2 3   \n4 5 6\t\n7 8 9  ", "1 2 3\n\n4 5 6\n  \n7 8 9", "1 2 3\r4 5 6\r7 8 9", "1, 2, 3\n4, 5, 6\n7, 8, 9"})
     expectMatrix(matrix(text), k123, text);
 }
 
 TEST(ParseMatrix, AcceptsMatlabAndNumpyNotation) {
   for (const char* text :
-       {"[1 2 3; 4 5 6; 7 8 9]", "[1 2 3\n 4 5 6\n 7 8 9]",
-        "[1 2 3;\n 4 5 6;\n 7 8 9]\n", "[1, 2, 3; 4, 5, 6; 7, 8, 9]",
-        "np.array([[1,2,3],[4,5,6],[7,8,9]])",
-        "numpy.array([[1,2,3],[4,5,6],[7,8,9]])",
+       {"[1 2 3; 4 5 6; 7 8 9]", "[1 2 3\n 4 5 6\n 7 8 9]", "[1 2 3;\n 4 5 6;\n 7 8 9]\n",
+        "[1, 2, 3; 4, 5, 6; 7, 8, 9]", "np.array([[1,2,3],[4,5,6],[7,8,9]])", "numpy.array([[1,2,3],[4,5,6],[7,8,9]])",
         "array([[1., 2., 3.],\n       [4., 5., 6.],\n       [7., 8., 9.]])",
         "Matrix([[1, 2, 3], [4, 5, 6], [7, 8, 9]])"})
     expectMatrix(matrix(text), k123, text);
 }
 
 TEST(ParseMatrix, EntriesAreExpressions) {
-  const std::string text =
-      "cos(30deg) -sin(30deg) 0; sin(30deg) cos(30deg) 0; 0 0 1";
+  const std::string text = "cos(30deg) -sin(30deg) 0; sin(30deg) cos(30deg) 0; 0 0 1";
   const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
   const double expected[3][3] = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
   expectMatrix(matrix(text), expected, text);
@@ -593,29 +557,22 @@ TEST(ParseMatrix, CountsEntriesPerRow) {
 }
 
 TEST(ParseMatrix, CountsRows) {
-  EXPECT_EQ(matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1"),
-            "PARSE_ROW_COUNT 1:22 4");
+  EXPECT_EQ(matrixError("1 0 0; 0 1 0; 0 0 1; 1 1 1"), "PARSE_ROW_COUNT 1:22 4");
   EXPECT_EQ(matrixError("1 0 0; 0 1 0"), "PARSE_ROW_COUNT 1:13 2");
   EXPECT_EQ(matrixError("[[1,0,0],[0,1,0]]"), "PARSE_ROW_COUNT 1:17 2");
 }
 
 TEST(ParseMatrix, MultiLineMessagesNameTheLine) {
   EXPECT_EQ(matrixError("1 0 0\n0 1\n0 0 1"), "PARSE_ENTRY_COUNT 2:4* 2 2");
-  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3"),
-            "PARSE_ROW_COUNT 4:1* 4");
-  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1 +"),
-            "PARSE_UNEXPECTED 3:8* operand end ''");
-  EXPECT_EQ(matrixError("1 0 0\n0 1 +\n0 0 1"),
-            "PARSE_UNEXPECTED 2:6* operand line-end ''");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1\n1 2 3"), "PARSE_ROW_COUNT 4:1* 4");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 0\n0 0 1 +"), "PARSE_UNEXPECTED 3:8* operand end ''");
+  EXPECT_EQ(matrixError("1 0 0\n0 1 +\n0 0 1"), "PARSE_UNEXPECTED 2:6* operand line-end ''");
 }
 
 TEST(ParseMatrix, ReportsBrackets) {
-  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]"),
-            "PARSE_UNCLOSED 1:25 close-bracket 1:1 end ''");
-  EXPECT_EQ(matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]"),
-            "PARSE_UNCLOSED 1:35 close-paren 1:9 end ''");
-  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]] x"),
-            "PARSE_UNEXPECTED 1:27 end text 'x'");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]"), "PARSE_UNCLOSED 1:25 close-bracket 1:1 end ''");
+  EXPECT_EQ(matrixError("np.array([[1,0,0],[0,1,0],[0,0,1]]"), "PARSE_UNCLOSED 1:35 close-paren 1:9 end ''");
+  EXPECT_EQ(matrixError("[[1,0,0],[0,1,0],[0,0,1]] x"), "PARSE_UNEXPECTED 1:27 end text 'x'");
 }
 
 // ------------------------------------------------------------ errors
@@ -623,24 +580,19 @@ TEST(ParseMatrix, ReportsBrackets) {
 TEST(ParseErrors, SayWhatWasExpectedAndAtWhichColumn) {
   EXPECT_EQ(numberError("1 + 2 * )"), "PARSE_UNEXPECTED 1:9 operand text ')'");
   EXPECT_EQ(numberError("1 +"), "PARSE_UNEXPECTED 1:4 operand end ''");
-  EXPECT_EQ(numberError("1 2"),
-            "PARSE_UNEXPECTED 1:3 operator-or-end text '2'");
+  EXPECT_EQ(numberError("1 2"), "PARSE_UNEXPECTED 1:3 operator-or-end text '2'");
   EXPECT_EQ(numberError("(1+2"), "PARSE_UNCLOSED 1:5 close-paren 1:1 end ''");
   EXPECT_EQ(numberError("1+2)"), "PARSE_CLOSES_NOTHING 1:4 ')'");
-  EXPECT_EQ(numberError("2 pi"),
-            "PARSE_UNEXPECTED 1:3 operator-or-end text 'pi'");
+  EXPECT_EQ(numberError("2 pi"), "PARSE_UNEXPECTED 1:3 operator-or-end text 'pi'");
 }
 
 TEST(ParseErrors, ColumnsCountCodePoints) {
-  EXPECT_EQ(numberError("\u03C0\u00D72 + )"),
-            "PARSE_UNEXPECTED 1:7 operand text ')'");
-  EXPECT_EQ(numberError("\u22121\u00B0 \u00B0"),
-            "PARSE_SECOND_UNIT 1:5 '\u00B0'");
+  EXPECT_EQ(numberError("\u03C0\u00D72 + )"), "PARSE_UNEXPECTED 1:7 operand text ')'");
+  EXPECT_EQ(numberError("\u22121\u00B0 \u00B0"), "PARSE_SECOND_UNIT 1:5 '\u00B0'");
 }
 
 TEST(ParseErrors, LinesAreNamedOnlyForMultiLineText) {
-  EXPECT_EQ(numberError("1 +\n2 +\n)"),
-            "PARSE_UNEXPECTED 3:1* operand text ')'");
+  EXPECT_EQ(numberError("1 +\n2 +\n)"), "PARSE_UNEXPECTED 3:1* operand text ')'");
   EXPECT_EQ(numberError("1 + )\n"), "PARSE_UNEXPECTED 1:5 operand text ')'");
   EXPECT_EQ(numberError("\n\n1 + )"), "PARSE_UNEXPECTED 3:5 operand text ')'");
 }
@@ -660,8 +612,7 @@ TEST(ParseErrors, NonFiniteValuesAreErrors) {
   EXPECT_EQ(numberError("2^2^2^2^2"), "PARSE_RESULT_TOO_LARGE 1:2");
   EXPECT_EQ(numberError("-1e308-1e308"), "PARSE_RESULT_TOO_LARGE 1:7");
   EXPECT_EQ(vectorError("1 1e400 0"), "PARSE_NUMBER_TOO_LARGE 1:3");
-  EXPECT_EQ(matrixError("1 0 0; 0 1e999 0; 0 0 1"),
-            "PARSE_NUMBER_TOO_LARGE 1:10");
+  EXPECT_EQ(matrixError("1 0 0; 0 1e999 0; 0 0 1"), "PARSE_NUMBER_TOO_LARGE 1:10");
 }
 
 TEST(ParseErrors, DivisionByZero) {
@@ -673,20 +624,15 @@ TEST(ParseErrors, DivisionByZero) {
 
 TEST(ParseErrors, FunctionsOutsideTheirDomain) {
   EXPECT_EQ(numberError("sqrt(-1)"), "PARSE_SQRT_OF_NEGATIVE 1:1 -1");
-  EXPECT_EQ(numberError("1 + asin(2)"),
-            "PARSE_OUTSIDE_UNIT_RANGE 1:5 2 'asin'");
-  EXPECT_EQ(numberError("acos(-1.5)"),
-            "PARSE_OUTSIDE_UNIT_RANGE 1:1 -1.5 'acos'");
-  EXPECT_EQ(numberError("(-8)^(1/3)"),
-            "PARSE_NEGATIVE_TO_FRACTIONAL_POWER 1:5");
+  EXPECT_EQ(numberError("1 + asin(2)"), "PARSE_OUTSIDE_UNIT_RANGE 1:5 2 'asin'");
+  EXPECT_EQ(numberError("acos(-1.5)"), "PARSE_OUTSIDE_UNIT_RANGE 1:1 -1.5 'acos'");
+  EXPECT_EQ(numberError("(-8)^(1/3)"), "PARSE_NEGATIVE_TO_FRACTIONAL_POWER 1:5");
   // The fuzzer's UBSan finding: a huge argument is a number param as it is.
-  EXPECT_EQ(numberError("sqrt(-79012345678901234567890)"),
-            "PARSE_SQRT_OF_NEGATIVE 1:1 -7.901234568e+22");
+  EXPECT_EQ(numberError("sqrt(-79012345678901234567890)"), "PARSE_SQRT_OF_NEGATIVE 1:1 -7.901234568e+22");
 }
 
 TEST(ParseErrors, MisusedFunctions) {
-  EXPECT_EQ(numberError("sin 3"),
-            "PARSE_CALL_WITHOUT_PAREN 1:5 text 'sin' '3'");
+  EXPECT_EQ(numberError("sin 3"), "PARSE_CALL_WITHOUT_PAREN 1:5 text 'sin' '3'");
   EXPECT_EQ(numberError("sin()"), "PARSE_UNEXPECTED 1:5 operand text ')'");
   EXPECT_EQ(numberError("atan2(1)"), "PARSE_ARITY 1:1 2 1 'atan2'");
   EXPECT_EQ(numberError("sqrt(1, 2)"), "PARSE_ARITY 1:1 1 2 'sqrt'");
@@ -704,8 +650,7 @@ TEST(ParseErrors, UnknownNamesAreShownUnlessTheyReadAsNonFinite) {
   EXPECT_EQ(numberError("banana"), "PARSE_UNKNOWN_NAME 1:1 ''");
   EXPECT_EQ(numberError("information"), "PARSE_UNKNOWN_NAME 1:1 ''");
   // Shown up to 41 characters; the sentence cuts at 40 and adds "...".
-  EXPECT_EQ(numberError(std::string(50, 'x')),
-            "PARSE_UNKNOWN_NAME 1:1 '" + std::string(41, 'x') + "'");
+  EXPECT_EQ(numberError(std::string(50, 'x')), "PARSE_UNKNOWN_NAME 1:1 '" + std::string(41, 'x') + "'");
 }
 
 TEST(ParseErrors, NaNAndInfinityAreNotFiniteNumbers) {
@@ -714,23 +659,17 @@ TEST(ParseErrors, NaNAndInfinityAreNotFiniteNumbers) {
   EXPECT_EQ(numberError("-Infinity"), "PARSE_NOT_FINITE_NAME 1:2");
   EXPECT_EQ(numberError("1 + NaN"), "PARSE_NOT_FINITE_NAME 1:5");
   EXPECT_EQ(vectorError("NaN 0 0"), "PARSE_NOT_FINITE_NAME 1:1");
-  EXPECT_EQ(matrixError("1 0 0; 0 Infinity 0; 0 0 1"),
-            "PARSE_NOT_FINITE_NAME 1:10");
+  EXPECT_EQ(matrixError("1 0 0; 0 Infinity 0; 0 0 1"), "PARSE_NOT_FINITE_NAME 1:10");
 }
 
 TEST(ParseErrors, NamesCharactersThatDoNotBelong) {
-  EXPECT_EQ(numberError("1 @ 2"),
-            "PARSE_UNEXPECTED 1:3 operator-or-end text '@'");
+  EXPECT_EQ(numberError("1 @ 2"), "PARSE_UNEXPECTED 1:3 operator-or-end text '@'");
   EXPECT_EQ(numberError("\xFF"), "PARSE_UNEXPECTED 1:1 operand byte 'FF'");
-  EXPECT_EQ(numberError("1 \xC3"),
-            "PARSE_UNEXPECTED 1:3 operator-or-end byte 'C3'");
+  EXPECT_EQ(numberError("1 \xC3"), "PARSE_UNEXPECTED 1:3 operator-or-end byte 'C3'");
   EXPECT_EQ(numberError("\xC0\xAF"), "PARSE_UNEXPECTED 1:1 operand byte 'C0'");
-  EXPECT_EQ(numberError("\xED\xA0\x80"),
-            "PARSE_UNEXPECTED 1:1 operand byte 'ED'");
-  EXPECT_EQ(numberError("1\0"s),
-            "PARSE_UNEXPECTED 1:2 operator-or-end control '0000'");
-  EXPECT_EQ(numberError("\u00E9"),
-            "PARSE_UNEXPECTED 1:1 operand text '\u00E9'");
+  EXPECT_EQ(numberError("\xED\xA0\x80"), "PARSE_UNEXPECTED 1:1 operand byte 'ED'");
+  EXPECT_EQ(numberError("1\0"s), "PARSE_UNEXPECTED 1:2 operator-or-end control '0000'");
+  EXPECT_EQ(numberError("\u00E9"), "PARSE_UNEXPECTED 1:1 operand text '\u00E9'");
   EXPECT_EQ(numberError("1\u202E"),  // not shown: it would reverse the text
             "PARSE_UNEXPECTED 1:2 operator-or-end invisible '202E'");
 }
@@ -790,8 +729,7 @@ TEST(ParseHostile, NestingIsLimitedWithAMessage) {
   EXPECT_EQ(numberError(deep), "PARSE_TOO_DEEP 1:201 200");
   EXPECT_TRUE(contains(vectorError(deep), "PARSE_TOO_DEEP"));
   EXPECT_TRUE(contains(matrixError("[" + deep), "PARSE_TOO_DEEP"));
-  EXPECT_TRUE(
-      contains(numberError(std::string(1000000, '-') + "1"), "PARSE_TOO_DEEP"));
+  EXPECT_TRUE(contains(numberError(std::string(1000000, '-') + "1"), "PARSE_TOO_DEEP"));
   std::string powers;
   for (int i = 0; i < 100000; ++i) powers += "1^";
   EXPECT_TRUE(contains(numberError(powers + "1"), "PARSE_TOO_DEEP"));
@@ -811,20 +749,15 @@ TEST(ParseHostile, AMillionCharactersParseInLinearTime) {
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(number(sum), 500000);
   EXPECT_EQ(vector(sum + " 0 0").x, 500000);
-  EXPECT_EQ(numberError(std::string(1000000, '9')),
-            "PARSE_NUMBER_TOO_LARGE 1:1");
+  EXPECT_EQ(numberError(std::string(1000000, '9')), "PARSE_NUMBER_TOO_LARGE 1:1");
   EXPECT_EQ(number("0." + std::string(1000000, '0') + "1"), 0);
   EXPECT_EQ(numberError(std::string(1000000, ' ')), "PARSE_EMPTY number");
-  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')),
-                       "PARSE_UNKNOWN_NAME 1:1"));
-  EXPECT_EQ(matrixError(std::string(1000000, '\n') + "1"),
-            "PARSE_ENTRY_COUNT 1000001:2 1 1");
+  EXPECT_TRUE(contains(numberError(std::string(1000000, 'x')), "PARSE_UNKNOWN_NAME 1:1"));
+  EXPECT_EQ(matrixError(std::string(1000000, '\n') + "1"), "PARSE_ENTRY_COUNT 1000001:2 1 1");
   std::string rows;
   while (rows.size() < 1000000) rows += "1 0 0;";
   EXPECT_TRUE(contains(matrixError(rows), "PARSE_ROW_COUNT 1:19"));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 10);
 }
 
@@ -842,12 +775,11 @@ TEST(ParseHostile, RandomBytesKeepEveryPromiseOfTheFuzzTarget) {
 // Random strings over the grammar's own alphabet reach deep into the parser;
 // whatever they parse to must be finite.
 TEST(ParseHostile, RandomExpressionsKeepEveryPromiseOfTheFuzzTarget) {
-  const std::vector<std::string> pieces = {
-      "1",      "0",      "2.5",       "1e3",   "e",    "pi",  "\u03C0", "+",
-      "-",      "*",      "/",         "^",     "(",    ")",   "[",      "]",
-      ",",      ";",      " ",         "\n",    "deg",  "rad", "\u00B0", "sin(",
-      "cos(",   "atan2(", "sqrt(",     "asin(", "abs(", "30",  "90deg",  "32",
-      "\u2212", "\u00D7", "np.array(", "1e308", "NaN",  "\r\n"};
+  const std::vector<std::string> pieces = {"1",      "0",      "2.5",       "1e3",   "e",    "pi",  "\u03C0", "+",
+                                           "-",      "*",      "/",         "^",     "(",    ")",   "[",      "]",
+                                           ",",      ";",      " ",         "\n",    "deg",  "rad", "\u00B0", "sin(",
+                                           "cos(",   "atan2(", "sqrt(",     "asin(", "abs(", "30",  "90deg",  "32",
+                                           "\u2212", "\u00D7", "np.array(", "1e308", "NaN",  "\r\n"};
   std::mt19937 random(7);
   std::uniform_int_distribution<size_t> pick(0, pieces.size() - 1);
   std::uniform_int_distribution<int> length(0, 30);
@@ -871,16 +803,13 @@ std::string readFile(const std::filesystem::path& path) {
 // The fuzzer's seeds and every finding it made, with the fuzzer's own checks
 // (cpp/fuzz/parse_invariants.hpp): a finding stays fixed.
 TEST(ParseFuzzInputs, KeepEveryPromiseOfTheFuzzTarget) {
-  const std::filesystem::path here =
-      std::filesystem::path(__FILE__).parent_path();
+  const std::filesystem::path here = std::filesystem::path(__FILE__).parent_path();
   size_t count = 0;
   for (const char* folder : {"parse_corpus", "parse_regressions"}) {
-    for (const auto& entry :
-         std::filesystem::directory_iterator(here / folder)) {
+    for (const auto& entry : std::filesystem::directory_iterator(here / folder)) {
       const std::string text = readFile(entry.path());
       const char* problem = fuzz::violatedInvariant(text);
-      EXPECT_EQ(problem, nullptr)
-          << entry.path().filename() << ": " << (problem ? problem : "");
+      EXPECT_EQ(problem, nullptr) << entry.path().filename() << ": " << (problem ? problem : "");
       ++count;
     }
   }

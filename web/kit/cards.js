@@ -31,7 +31,12 @@ export function showCase(el, [kind, text]) {
 }
 
 // A 3 × 3 matrix as a block of numbers, row by row (css/tools.css .mat).
-export const matBlock = (m, decimals = PRECISION.component) => h('div', { class: 'mat' }, m.flat().map((x) => h('code', { text: formatNumber(x, decimals) })));
+export const matBlock = (m, decimals = PRECISION.component) =>
+  h(
+    'div',
+    { class: 'mat' },
+    m.flat().map((x) => h('code', { text: formatNumber(x, decimals) })),
+  );
 
 // What a widget's mount returns to its host (lib/widgets.js, the contract):
 // its element, what it ignored from its settings, getState, destroy.

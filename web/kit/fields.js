@@ -146,7 +146,11 @@ export const textVectorFields = (labelOf, values) => XYZ.map((c, i) => textField
 export const textQuatFields = (labelOf, values) => Object.fromEntries(WXYZ.map((c) => [c, textField(labelOf(c), { value: values[c] })]));
 
 // The row of quaternion fields {w, x, y, z} in the host's order.
-export const quatRow = (fields, comps) => componentRow(comps.map((c) => fields[c]), comps);
+export const quatRow = (fields, comps) =>
+  componentRow(
+    comps.map((c) => fields[c]),
+    comps,
+  );
 
 // Marks a field with an error of the core (or of the page: error.own), in
 // the language of t.

@@ -37,18 +37,28 @@ export const formatVector = (v, decimals = PRECISION.component) => `(${v.map((x)
 
 // A quaternion in the host's component order (comps: ['w','x','y','z'] or
 // ['x','y','z','w'], kit/constants.js quatComps).
-export const formatQuat = (q, comps, decimals = PRECISION.component) => formatVector(comps.map((c) => q[c]), decimals);
+export const formatQuat = (q, comps, decimals = PRECISION.component) =>
+  formatVector(
+    comps.map((c) => q[c]),
+    decimals,
+  );
 
 // An angle (radians from the core) as a number in the widget's unit, as an
 // angle field shows it: 45 or 0.785398.
-export const angleNumber = (radians, degrees) => (degrees ? formatNumber(radians * RAD_TO_DEG, PRECISION.degrees) : formatNumber(radians, PRECISION.radians));
+export const angleNumber = (radians, degrees) =>
+  degrees ? formatNumber(radians * RAD_TO_DEG, PRECISION.degrees) : formatNumber(radians, PRECISION.radians);
 
 // The same with its unit: 45° or 0.785398 rad.
 export const formatAngle = (radians, degrees) => `${angleNumber(radians, degrees)}${degrees ? '°' : ' rad'}`;
 
 // A vector of angles (a rotation vector, an angular velocity): (0, 0, 90)°.
 export function formatAngles(v, degrees) {
-  return degrees ? `${formatVector(v.map((x) => x * RAD_TO_DEG), PRECISION.degrees)}°` : `${formatVector(v, PRECISION.radians)} rad`;
+  return degrees
+    ? `${formatVector(
+        v.map((x) => x * RAD_TO_DEG),
+        PRECISION.degrees,
+      )}°`
+    : `${formatVector(v, PRECISION.radians)} rad`;
 }
 
 // A tolerance or a bound as its power of ten: 1e-7.

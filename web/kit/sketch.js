@@ -45,7 +45,13 @@ export function sketch(rl, t, title, kinds = ['a', 'b', 'c', 'd', 'e', 'f']) {
     const q = rl.quatFromEuler('XYZ', [view.tilt * DEG, view.turn * DEG, 0]);
     const project = projection(rl, q, items, options.extent);
     const axes = options.axes === false ? [] : axisLines(project);
-    el.replaceChildren(svg('title', { id: titleId }, title), arrowHeads(kinds, markers), ...axes, ...triad(rl, q), ...itemNodes(items, project, markers));
+    el.replaceChildren(
+      svg('title', { id: titleId }, title),
+      arrowHeads(kinds, markers),
+      ...axes,
+      ...triad(rl, q),
+      ...itemNodes(items, project, markers),
+    );
   };
   turnable(el, view, () => shown && render());
   const draw = (items, options) => {
@@ -77,7 +83,15 @@ function projection(rl, q, items, extent) {
 function arrowHeads(kinds, markers) {
   const d = svg('defs');
   for (const k of kinds) {
-    const m = svg('marker', { id: markers[k], viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 5, markerHeight: 5, orient: 'auto-start-reverse' });
+    const m = svg('marker', {
+      id: markers[k],
+      viewBox: '0 0 10 10',
+      refX: 9,
+      refY: 5,
+      markerWidth: 5,
+      markerHeight: 5,
+      orient: 'auto-start-reverse',
+    });
     m.append(svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `head c-${k}` }));
     d.append(m);
   }
@@ -119,7 +133,8 @@ function itemNodes(items, project, markers) {
     const cls = `c-${it.cls}`;
     const dashed = it.dashed ? ' dashed' : '';
     if (it.kind === 'arrow' || it.kind === 'line') parts.push(...segment(it, project.at, cls, dashed, markers));
-    else if (it.kind === 'path') parts.push(svg('polyline', { points: it.points.map((p) => project.at(p).join(',')).join(' '), class: `path ${cls}${dashed}` }));
+    else if (it.kind === 'path')
+      parts.push(svg('polyline', { points: it.points.map((p) => project.at(p).join(',')).join(' '), class: `path ${cls}${dashed}` }));
     else if (it.kind === 'dot') {
       const [x, y] = project.at(it.at);
       parts.push(svg('circle', { cx: x, cy: y, r: it.r || 4, class: `dot ${cls}` }));
@@ -137,7 +152,14 @@ function segment(it, at, cls, dashed, markers) {
   const [x2, y2] = at(it.to);
   if (Math.hypot(x2 - x1, y2 - y1) < 0.5) return [];
   const arrow = it.kind === 'arrow';
-  const line = svg('line', { x1, y1, x2, y2, class: `${arrow ? 'vec' : 'seg'} ${cls}${dashed}`, 'marker-end': arrow ? `url(#${markers[it.cls]})` : null });
+  const line = svg('line', {
+    x1,
+    y1,
+    x2,
+    y2,
+    class: `${arrow ? 'vec' : 'seg'} ${cls}${dashed}`,
+    'marker-end': arrow ? `url(#${markers[it.cls]})` : null,
+  });
   return it.label ? [line, label(it.label, [x2, y2], cls)] : [line];
 }
 

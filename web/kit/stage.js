@@ -11,7 +11,10 @@ import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer
 import { h } from '../lib/dom.js';
 import { registerZh, translator } from '../lib/i18n.js';
 
-registerZh({ 'Reset view': '重置视角', 'This view needs WebGL, which this browser does not provide.': '这个视图需要 WebGL，但此浏览器不支持。' });
+registerZh({
+  'Reset view': '重置视角',
+  'This view needs WebGL, which this browser does not provide.': '这个视图需要 WebGL，但此浏览器不支持。',
+});
 
 // Our Mat3 is row-major, and so are the arguments of Matrix4.set.
 function matrix4FromRows(m) {
@@ -59,7 +62,11 @@ const AXES = [
 
 // Three coloured axes x red, y green, z blue, labelled. `materials` maps
 // x, y, z to materials (shared with the caller, which recolours them).
-export function axes(rl, materials, { length = 1, radius = 0.01, head = 0.1, headRadius = 0.032, names = ['x', 'y', 'z'], className = '' } = {}) {
+export function axes(
+  rl,
+  materials,
+  { length = 1, radius = 0.01, head = 0.1, headRadius = 0.032, names = ['x', 'y', 'z'], className = '' } = {},
+) {
   const group = new THREE.Group();
   AXES.forEach(([c, dir], i) => {
     group.add(arrow(rl, dir, { length, radius, head, headRadius, material: materials[c] }));
@@ -150,7 +157,10 @@ function disposeTree(root) {
 // resetLabel: the button's accessible name, translated, which says whose view
 // it resets ("Reset view (gimbal)"): a page may hold several stages, and each
 // control's name must be its own.
-export function createStage(parent, { ariaLabel, resetLabel, colors: names = [], cameraAt = [4.1, 2.8, 3.1], onTheme = () => {}, t = translator('en') }) {
+export function createStage(
+  parent,
+  { ariaLabel, resetLabel, colors: names = [], cameraAt = [4.1, 2.8, 3.1], onTheme = () => {}, t = translator('en') },
+) {
   const canvas = h('canvas', { role: 'img', 'aria-label': ariaLabel });
   const reset = h('button', { type: 'button', class: 'stage-reset', text: t('Reset view'), 'aria-label': resetLabel || null });
   const el = h('div', { class: 'stage3d' }, canvas, reset);

@@ -111,7 +111,10 @@ export function readQuat(text, rl, order, degrees = true) {
 
 // Quaternion entry texts {w, x, y, z} as a setting in the host's order,
 // the order named: a link stays right when the host's order changes.
-export const writeQuat = (texts, order) => `${order}:${quatComps(order).map((c) => String(texts[c]).trim()).join(',')}`;
+export const writeQuat = (texts, order) =>
+  `${order}:${quatComps(order)
+    .map((c) => String(texts[c]).trim())
+    .join(',')}`;
 
 // Quaternion entry texts {w, x, y, z} as a setting that does not depend on
 // the quaternion order at all: the rotation vector, in the unit shown.
@@ -123,4 +126,7 @@ export function rotvecText(rl, texts, degrees) {
 // Readers for read(key, …): vectorSetting(t, parse) is readVector with its
 // entries read by parse; quatSetting(rl, {degrees, order}) is readQuat.
 export const vectorSetting = (t, parse) => (text) => readVector(text, null, t, parse);
-export const quatSetting = (rl, { degrees, order }) => (text) => readQuat(text, rl, order, degrees);
+export const quatSetting =
+  (rl, { degrees, order }) =>
+  (text) =>
+    readQuat(text, rl, order, degrees);

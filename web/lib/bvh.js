@@ -36,7 +36,8 @@ export class BvhError extends Error {
 }
 
 registerZh({
-  'Paste a CHANNELS line, such as CHANNELS 3 Zrotation Xrotation Yrotation.': '请粘贴一行 CHANNELS，例如 CHANNELS 3 Zrotation Xrotation Yrotation。',
+  'Paste a CHANNELS line, such as CHANNELS 3 Zrotation Xrotation Yrotation.':
+    '请粘贴一行 CHANNELS，例如 CHANNELS 3 Zrotation Xrotation Yrotation。',
   'The text is too long for one CHANNELS line ({n} characters).': '文本太长，不像一行 CHANNELS（{n} 个字符）。',
   'CHANNELS must be followed by the number of channels, not "{token}".': 'CHANNELS 后面应是通道数，而不是 “{token}”。',
   'CHANNELS {n} announces {n} channels, but {m} names follow.': 'CHANNELS {n} 声明了 {n} 个通道，但后面有 {m} 个名称。',
@@ -46,7 +47,8 @@ registerZh({
   'There is no rotation channel (Xrotation, Yrotation or Zrotation), so there is no rotation to build.':
     '没有旋转通道（Xrotation、Yrotation 或 Zrotation），因此无法构造旋转。',
   'The text is too long for one joint’s values ({n} characters).': '文本太长，不像一个关节的数值（{n} 个字符）。',
-  '{count} channels need {count} values, one per channel, in the same order; found {found}.': '{count} 个通道需要 {count} 个数值，每个通道一个，顺序相同；实际有 {found} 个。',
+  '{count} channels need {count} values, one per channel, in the same order; found {found}.':
+    '{count} 个通道需要 {count} 个数值，每个通道一个，顺序相同；实际有 {found} 个。',
   'Value {i} ({channel}): {message}': '第 {i} 个数值（{channel}）：{message}',
 });
 
@@ -59,20 +61,26 @@ export function parseChannels(text) {
   if (tokens.length && tokens[0].toUpperCase() === 'CHANNELS') {
     tokens = tokens.slice(1);
     if (!tokens.length) throw new BvhError('channels', 'Paste a CHANNELS line, such as CHANNELS 3 Zrotation Xrotation Yrotation.');
-    if (!/^\d{1,3}$/.test(tokens[0])) throw new BvhError('channels', 'CHANNELS must be followed by the number of channels, not "{token}".', { token: shown(tokens[0]) });
+    if (!/^\d{1,3}$/.test(tokens[0]))
+      throw new BvhError('channels', 'CHANNELS must be followed by the number of channels, not "{token}".', { token: shown(tokens[0]) });
   }
   if (tokens.length && /^\d{1,3}$/.test(tokens[0])) {
     const n = Number(tokens[0]);
     tokens = tokens.slice(1);
-    if (tokens.length !== n) throw new BvhError('channels', 'CHANNELS {n} announces {n} channels, but {m} names follow.', { n, m: tokens.length });
+    if (tokens.length !== n)
+      throw new BvhError('channels', 'CHANNELS {n} announces {n} channels, but {m} names follow.', { n, m: tokens.length });
   }
   if (!tokens.length) throw new BvhError('channels', 'Paste a CHANNELS line, such as CHANNELS 3 Zrotation Xrotation Yrotation.');
   const channels = tokens.map((token) => {
     const name = NAMES.find((c) => c.toLowerCase() === token.toLowerCase());
     if (!name) {
-      throw new BvhError('channels', 'Unknown channel "{name}": a BVH channel is one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation.', {
-        name: shown(token),
-      });
+      throw new BvhError(
+        'channels',
+        'Unknown channel "{name}": a BVH channel is one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation.',
+        {
+          name: shown(token),
+        },
+      );
     }
     return name;
   });
@@ -102,9 +110,15 @@ export function sequenceOf(channels) {
 export function readFrame(rl, channels, text) {
   const s = String(text ?? '');
   if (s.length > MAX_TEXT) throw new BvhError('values', 'The text is too long for one joint’s values ({n} characters).', { n: s.length });
-  const tokens = s.trim().split(/[\s,]+/).filter(Boolean);
+  const tokens = s
+    .trim()
+    .split(/[\s,]+/)
+    .filter(Boolean);
   if (tokens.length !== channels.length) {
-    throw new BvhError('values', '{count} channels need {count} values, one per channel, in the same order; found {found}.', { count: channels.length, found: tokens.length });
+    throw new BvhError('values', '{count} channels need {count} values, one per channel, in the same order; found {found}.', {
+      count: channels.length,
+      found: tokens.length,
+    });
   }
   const seq = sequenceOf(channels);
   const angles = [0, 0, 0];

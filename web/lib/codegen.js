@@ -22,7 +22,8 @@ registerZh({
     "'{seq}' 大写：内旋（坐标轴随物体转动），与 RotLab 相同；小写 '{lower}' 是外旋",
   "'{seq}' in lower case: extrinsic (fixed world axes), as in RotLab; upper case '{upper}' is intrinsic":
     "'{seq}' 小写：外旋（世界坐标轴固定），与 RotLab 相同；大写 '{upper}' 是内旋",
-  'the same rotation from its quaternion: scipy puts the scalar last, [x, y, z, w]': '同一个旋转由它的四元数给出：scipy 把标量放在最后，[x, y, z, w]',
+  'the same rotation from its quaternion: scipy puts the scalar last, [x, y, z, w]':
+    '同一个旋转由它的四元数给出：scipy 把标量放在最后，[x, y, z, w]',
   'three.js quaternions are (x, y, z, w)': 'three.js 的四元数是 (x, y, z, w)',
   "THREE.Euler has no order '{seq}' (proper Euler angles: the first and last axes are the same); use the quaternion":
     "THREE.Euler 没有 '{seq}' 这个顺序（经典欧拉角：第一个轴和最后一个轴相同）；请用四元数",
@@ -34,7 +35,8 @@ registerZh({
   'glm::dmat3 is column-major: each glm::dvec3 is a column of R': 'glm::dmat3 按列存储：每个 glm::dvec3 是 R 的一列',
   "Euler angles '{seq}' (intrinsic): the factors in the sequence's order": "欧拉角 '{seq}'（内旋）：各因子按顺序从左到右相乘",
   "Euler angles '{seq}' (extrinsic): the first rotation is the rightmost factor": "欧拉角 '{seq}'（外旋）：第一个旋转是最右边的因子",
-  "Eigen::Quaterniond's constructor takes w first: (w, x, y, z); q.coeffs() is x, y, z, w": 'Eigen::Quaterniond 的构造函数 w 在前：(w, x, y, z)；q.coeffs() 是 x, y, z, w',
+  "Eigen::Quaterniond's constructor takes w first: (w, x, y, z); q.coeffs() is x, y, z, w":
+    'Eigen::Quaterniond 的构造函数 w 在前：(w, x, y, z)；q.coeffs() 是 x, y, z, w',
   'the comma initializer fills the matrix row by row': '逗号初始化按行填充矩阵',
   'gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined;':
     '万向节死锁：第一个轴和第三个轴落在同一条直线上，方向相同，只有第一个角与第三个角的和是确定的；',
@@ -101,7 +103,8 @@ function factors(seq, angles) {
 function checkAnalysis(analysis, seq) {
   const { quat, matrix, euler } = analysis || {};
   if (!quat || !matrix || !euler) throw new Error('codegen: snippets need an analyze() result');
-  if (euler.seq !== seq) throw new Error(`codegen: the analysis has Euler angles for '${euler.seq}', not '${seq}': analyze with {seq: '${seq}'}`);
+  if (euler.seq !== seq)
+    throw new Error(`codegen: the analysis has Euler angles for '${euler.seq}', not '${seq}': analyze with {seq: '${seq}'}`);
   [quat.w, quat.x, quat.y, quat.z, ...matrix.flat(), ...euler.angles].forEach(finite);
 }
 
@@ -114,11 +117,18 @@ function lockNote(analysis, comment, t) {
   const lines = w.params.exact
     ? [
         sameWay(w)
-          ? t('gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined;')
-          : t('gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;'),
+          ? t(
+              'gimbal lock: the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined;',
+            )
+          : t(
+              'gimbal lock: the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined;',
+            ),
         t('how it is split between them is not unique, and RotLab sets the third to 0 (the quaternion is unique up to sign)'),
       ]
-    : [t('near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:'), t('a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes', { combination: combo })];
+    : [
+        t('near gimbal lock: these angles are the only ones that give this rotation, but ill-conditioned:'),
+        t('a tiny change of the rotation moves the first and third angle a lot while {combination} hardly changes', { combination: combo }),
+      ];
   return lines.map((line) => `${comment} ${line}`);
 }
 
@@ -143,9 +153,16 @@ function scipy(analysis, seq, degrees, t) {
 // (ZXZ, ...) have no THREE.Euler order.
 function three(analysis, seq, degrees, t) {
   const { quat: q, euler } = analysis;
-  const lines = ['import * as THREE from "three";', '', `// ${t('three.js quaternions are (x, y, z, w)')}`, `const q = new THREE.Quaternion(${[q.x, q.y, q.z, q.w].map(exact).join(', ')});`];
+  const lines = [
+    'import * as THREE from "three";',
+    '',
+    `// ${t('three.js quaternions are (x, y, z, w)')}`,
+    `const q = new THREE.Quaternion(${[q.x, q.y, q.z, q.w].map(exact).join(', ')});`,
+  ];
   if (isProper(seq)) {
-    lines.push(`// ${t("THREE.Euler has no order '{seq}' (proper Euler angles: the first and last axes are the same); use the quaternion", { seq })}`);
+    lines.push(
+      `// ${t("THREE.Euler has no order '{seq}' (proper Euler angles: the first and last axes are the same); use the quaternion", { seq })}`,
+    );
     return lines.join('\n');
   }
   const f = factors(seq, euler.angles);

@@ -118,7 +118,15 @@ function readRotationKeys(params, rl, order) {
 // key the widget does not have. A widget without getState() has
 // no state of its own in links yet.
 export function mountWidget(entry, mount, root, rl, opts = {}) {
-  const { lang = 'en', order = 'wxyz', state = new URLSearchParams(), prefix = '', follow = true, unknownText = '{key} (not a setting of this widget)', ...rest } = opts;
+  const {
+    lang = 'en',
+    order = 'wxyz',
+    state = new URLSearchParams(),
+    prefix = '',
+    follow = true,
+    unknownText = '{key} (not a setting of this widget)',
+    ...rest
+  } = opts;
   const t = translator(lang);
   const keys = new Set(entry.keys || (entry.name === 'converter' ? ROTATION_KEYS : []));
   const own = new URLSearchParams();
@@ -214,7 +222,12 @@ export function snippetBlocks(t, title, status) {
   const block = (kind, heading, copyLabel) => {
     const copy = h('button', { type: 'button', class: 'copy-code', text: t('Copy'), 'aria-label': copyLabel });
     copy.addEventListener('click', () => copyText(code[kind].textContent, code[kind], status, t));
-    return h('div', { class: 'snippet-block' }, h('div', { class: 'snippet-head' }, h('h3', { text: heading }), copy), h('pre', { class: 'snippet' }, code[kind]));
+    return h(
+      'div',
+      { class: 'snippet-block' },
+      h('div', { class: 'snippet-head' }, h('h3', { text: heading }), copy),
+      h('pre', { class: 'snippet' }, code[kind]),
+    );
   };
   return {
     code,

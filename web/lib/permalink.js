@@ -63,7 +63,6 @@ export function ignoredText({ key, why, error }, t) {
   return t('{key}: {why}', { key, why: errorText(error, t) });
 }
 
-
 // The fragment for the converter's current state.
 export function writeLink({ seq, angles, matrix, degrees, order }) {
   const parts = [];

@@ -50,8 +50,8 @@ registerZh({
   'RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).':
     'RotLab 用其取值范围内的角度报告同一个旋转（第一、三个角在 (−180°, 180°]，第二个角在 [−90°, 90°]）。',
   'How BVH reads the channels': 'BVH 如何解读通道',
-  'A joint’s rotation is the product of its rotation channels in the order listed: for Zrotation Xrotation Yrotation, R = Rz · Rx · Ry, a vector of the joint turned first by Ry, then Rx, then Rz. That is the intrinsic sequence ZXY of RotLab and of scipy’s R.from_euler(\'ZXY\', …, degrees=True); the order differs from file to file, so read it from each joint.':
-    '关节的旋转是其旋转通道按列出顺序的乘积：对于 Zrotation Xrotation Yrotation，R = Rz · Rx · Ry，关节中的向量先经 Ry、再经 Rx、最后经 Rz 旋转。这就是 RotLab 和 scipy 的 R.from_euler(\'ZXY\', …, degrees=True) 中的内旋顺序 ZXY；不同文件的顺序不同，所以要逐个关节读取。',
+  "A joint’s rotation is the product of its rotation channels in the order listed: for Zrotation Xrotation Yrotation, R = Rz · Rx · Ry, a vector of the joint turned first by Ry, then Rx, then Rz. That is the intrinsic sequence ZXY of RotLab and of scipy’s R.from_euler('ZXY', …, degrees=True); the order differs from file to file, so read it from each joint.":
+    "关节的旋转是其旋转通道按列出顺序的乘积：对于 Zrotation Xrotation Yrotation，R = Rz · Rx · Ry，关节中的向量先经 Ry、再经 Rx、最后经 Rz 旋转。这就是 RotLab 和 scipy 的 R.from_euler('ZXY', …, degrees=True) 中的内旋顺序 ZXY；不同文件的顺序不同，所以要逐个关节读取。",
   'Position channels (usually only at the root) are the joint’s translation in its parent’s frame, in the file’s length unit; they do not change the rotation.':
     '位置通道（通常只在根关节）是关节在父坐标系中的平移，单位为文件的长度单位；它们不影响旋转。',
   'channels: {message}': 'channels：{message}',
@@ -68,13 +68,25 @@ function lockSentence(t, lock) {
   if (lock.params.exact) {
     const second = { second: `${fmt(lock.params.second * RAD_TO_DEG, 4)}°` };
     return same
-      ? t('Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', second)
-      : t('Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.', second);
+      ? t(
+          'Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing the same way, and only the sum of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.',
+          second,
+        )
+      : t(
+          'Gimbal lock: the second angle is at {second}, so the first and third axes lie along one line, pointing opposite ways, and only the difference of the first and third angles is determined. How it is split between them is not unique: RotLab reports the same rotation with the third angle 0.',
+          second,
+        );
   }
   const tolerance = { tolerance: lock.params.tolerance.toExponential(0) };
   return same
-    ? t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing the same way. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their sum hardly changes.', tolerance)
-    : t('Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing opposite ways. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their difference hardly changes.', tolerance);
+    ? t(
+        'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing the same way. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their sum hardly changes.',
+        tolerance,
+      )
+    : t(
+        'Gimbal lock: the second angle is within {tolerance} rad of ±90°, so the first and third axes almost lie along one line, pointing opposite ways. RotLab’s angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves the first and third angle a lot while their difference hardly changes.',
+        tolerance,
+      );
 }
 
 export function mountBvh(root, rl, opts = {}) {
@@ -97,7 +109,11 @@ export function mountBvh(root, rl, opts = {}) {
       start = wanted;
     } catch (e) {
       const text = message(e);
-      ignored.push(e instanceof BvhError && e.field === 'values' ? t('values: {message}', { message: text }) : t('channels: {message}', { message: text }));
+      ignored.push(
+        e instanceof BvhError && e.field === 'values'
+          ? t('values: {message}', { message: text })
+          : t('channels: {message}', { message: text }),
+      );
     }
   }
 
@@ -172,7 +188,9 @@ export function mountBvh(root, rl, opts = {}) {
         }),
         h('p', {
           class: 'note',
-          text: t('Position channels (usually only at the root) are the joint’s translation in its parent’s frame, in the file’s length unit; they do not change the rotation.'),
+          text: t(
+            'Position channels (usually only at the root) are the joint’s translation in its parent’s frame, in the file’s length unit; they do not change the rotation.',
+          ),
         }),
       ),
     ),
@@ -198,15 +216,29 @@ export function mountBvh(root, rl, opts = {}) {
     const codes = new Set(a.warnings.map((w) => w.code));
     out.axis.textContent = codes.has('AXIS_UNDEFINED')
       ? t('no axis (angle 0°)')
-      : t('axis ({axis}), angle {angle}°', { axis: a.axisAngle.axis.map((x) => fmt(x, 4)).join(', '), angle: fmt(a.axisAngle.angle * RAD_TO_DEG, 4) });
+      : t('axis ({axis}), angle {angle}°', {
+          axis: a.axisAngle.axis.map((x) => fmt(x, 4)).join(', '),
+          angle: fmt(a.axisAngle.angle * RAD_TO_DEG, 4),
+        });
     const pos = Object.keys(j.position);
     out.position.textContent = pos.length ? pos.map((c) => `${c} ${fmt(j.position[c], 6)}`).join(', ') : t('none (no position channels)');
     const notes = [];
-    if (given.length < 3) notes.push(t('The missing rotation channels ({axes}) count as 0°.', { axes: j.seq.slice(given.length).split('').map((x) => `${x}rotation`).join(', ') }));
+    if (given.length < 3)
+      notes.push(
+        t('The missing rotation channels ({axes}) count as 0°.', {
+          axes: j.seq
+            .slice(given.length)
+            .split('')
+            .map((x) => `${x}rotation`)
+            .join(', '),
+        }),
+      );
     const lock = lockWarning(a);
     if (lock) notes.push(lockSentence(t, lock));
     else if (a.euler.angles.some((x, i) => Math.abs(x - j.angles[i]) > 1e-9)) {
-      notes.push(t('RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).'));
+      notes.push(
+        t('RotLab reports the same rotation with its angles in its ranges (first and third in (−180°, 180°], second in [−90°, 90°]).'),
+      );
     }
     note.textContent = notes.join(' ');
     note.hidden = notes.length === 0;

@@ -26,7 +26,8 @@ registerZh({
   'extrinsic (lower case)': '外旋（小写）',
   degrees: '角度制',
   radians: '弧度制',
-  'The rotation: quaternion ({order}) = ({q}); Euler angles {seq} = ({angles}).': '当前旋转：四元数（{order}）= ({q})；欧拉角 {seq} = ({angles})。',
+  'The rotation: quaternion ({order}) = ({q}); Euler angles {seq} = ({angles}).':
+    '当前旋转：四元数（{order}）= ({q})；欧拉角 {seq} = ({angles})。',
   'Copy {lib} code': '复制 {lib} 代码',
   '{lib} code to copy': '待复制的 {lib} 代码',
   Copy: '复制',
@@ -55,13 +56,18 @@ registerZh({
 
 // Each library's conventions, said next to its snippet.
 const conventions = (t) => ({
-  scipy:
-    t('from_quat takes [x, y, z, w]: the scalar last. In from_euler, upper case is intrinsic (axes that move with the object) and lower case extrinsic (fixed world axes) — the same as RotLab.'),
-  three:
-    t('Quaternion(x, y, z, w): the scalar last. THREE.Euler(x, y, z, order) takes the angles about x, y and z in that order, whatever the order string, and its orders are intrinsic: an extrinsic sequence is written as the reversed order. It has no proper Euler orders (ZXZ, …).'),
-  glm: t('glm::dquat(w, x, y, z): w first in the constructor. glm::dmat3 is column-major: m[j] is column j, so the constructor lists the columns of R, not its rows.'),
-  eigen:
-    t('Eigen::Quaterniond(w, x, y, z): w first in the constructor, although coeffs() stores x, y, z, w. The comma initializer m << … fills the matrix row by row. Euler angles are a product of AngleAxisd: intrinsic in the sequence’s order, extrinsic reversed.'),
+  scipy: t(
+    'from_quat takes [x, y, z, w]: the scalar last. In from_euler, upper case is intrinsic (axes that move with the object) and lower case extrinsic (fixed world axes) — the same as RotLab.',
+  ),
+  three: t(
+    'Quaternion(x, y, z, w): the scalar last. THREE.Euler(x, y, z, order) takes the angles about x, y and z in that order, whatever the order string, and its orders are intrinsic: an extrinsic sequence is written as the reversed order. It has no proper Euler orders (ZXZ, …).',
+  ),
+  glm: t(
+    'glm::dquat(w, x, y, z): w first in the constructor. glm::dmat3 is column-major: m[j] is column j, so the constructor lists the columns of R, not its rows.',
+  ),
+  eigen: t(
+    'Eigen::Quaterniond(w, x, y, z): w first in the constructor, although coeffs() stores x, y, z, w. The comma initializer m << … fills the matrix row by row. Euler angles are a product of AngleAxisd: intrinsic in the sequence’s order, extrinsic reversed.',
+  ),
 });
 
 const short = (text) => {
@@ -94,19 +100,35 @@ function typedNote(rl, t, typed, an, angle) {
   const p = { typed: typed.angles.map(angle).join(', ') };
   if (kind === 'range') {
     const [min, max] = secondRange(rl, an.euler.seq);
-    return t('These are RotLab’s Euler angles: the same rotation as the angles you entered ({typed}), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].', { ...p, min: angle(min), max: angle(max) });
+    return t(
+      'These are RotLab’s Euler angles: the same rotation as the angles you entered ({typed}), for RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].',
+      { ...p, min: angle(min), max: angle(max) },
+    );
   }
   const lock = lockWarning(an);
   const f = { ...p, formula: formula(lock) };
   return lock.params.exact
-    ? t('These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.', f)
-    : t('These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for this close to gimbal lock only {formula} is well determined.', f);
+    ? t(
+        'These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.',
+        f,
+      )
+    : t(
+        'These are RotLab’s Euler angles: another split of θ1 and θ3 for the same rotation as the angles you entered ({typed}), for this close to gimbal lock only {formula} is well determined.',
+        f,
+      );
 }
 
 function snippetCard(t, lib, onCopy) {
   const code = h('code');
   const status = h('span', { class: 'copy-status', role: 'status' });
-  const fallback = h('textarea', { class: 'copy-fallback', readonly: true, hidden: true, rows: 8, spellcheck: 'false', 'aria-label': t('{lib} code to copy', { lib: TITLES[lib] }) });
+  const fallback = h('textarea', {
+    class: 'copy-fallback',
+    readonly: true,
+    hidden: true,
+    rows: 8,
+    spellcheck: 'false',
+    'aria-label': t('{lib} code to copy', { lib: TITLES[lib] }),
+  });
   const button = h('button', { type: 'button', class: 'copy', text: t('Copy'), 'aria-label': t('Copy {lib} code', { lib: TITLES[lib] }) });
   button.addEventListener('click', () => onCopy(lib));
   const el = h(
@@ -139,8 +161,16 @@ export function mountCode(root, rl, opts = {}) {
     'select',
     { 'aria-label': t('Code Euler sequence') },
     follow,
-    h('optgroup', { label: t('intrinsic (upper case)') }, AXES.map((s) => h('option', { value: s, text: s }))),
-    h('optgroup', { label: t('extrinsic (lower case)') }, AXES.map((s) => h('option', { value: s.toLowerCase(), text: s.toLowerCase() }))),
+    h(
+      'optgroup',
+      { label: t('intrinsic (upper case)') },
+      AXES.map((s) => h('option', { value: s, text: s })),
+    ),
+    h(
+      'optgroup',
+      { label: t('extrinsic (lower case)') },
+      AXES.map((s) => h('option', { value: s.toLowerCase(), text: s.toLowerCase() })),
+    ),
   );
   seqSelect.value = state.seq;
   const unitSelect = h(
@@ -185,7 +215,11 @@ export function mountCode(root, rl, opts = {}) {
     ),
     summary,
     typedLine,
-    h('div', { class: 'code-cards' }, LIBRARIES.map((lib) => cards[lib].el)),
+    h(
+      'div',
+      { class: 'code-cards' },
+      LIBRARIES.map((lib) => cards[lib].el),
+    ),
     h('p', {
       class: 'note',
       text: t(

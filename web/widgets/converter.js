@@ -102,7 +102,15 @@ function readState(params, rl, order, t) {
 export function mountConverter(root, rl, opts = {}) {
   const { onChange = () => {} } = opts;
   const t = translator(opts.lang);
-  const state = { degrees: true, seqAxes: 'ZYX', intrinsic: true, scipyOrder: opts.order === 'xyzw', analysis: null, typed: null, typedEuler: null };
+  const state = {
+    degrees: true,
+    seqAxes: 'ZYX',
+    intrinsic: true,
+    scipyOrder: opts.order === 'xyzw',
+    analysis: null,
+    typed: null,
+    typedEuler: null,
+  };
   let mounted = false; // onState() only for changes after mount()
   const seq = () => (state.intrinsic ? state.seqAxes : state.seqAxes.toLowerCase());
   const unit = () => (state.degrees ? 'deg' : 'rad');
@@ -110,7 +118,11 @@ export function mountConverter(root, rl, opts = {}) {
 
   // Controls.
   const degrees = h('input', { type: 'checkbox', checked: true, 'aria-label': t('Degrees') });
-  const seqSelect = h('select', { 'aria-label': t('Euler sequence') }, SEQUENCES.map((s) => h('option', { value: s, text: s })));
+  const seqSelect = h(
+    'select',
+    { 'aria-label': t('Euler sequence') },
+    SEQUENCES.map((s) => h('option', { value: s, text: s })),
+  );
   const radioName = uniqueId('conv');
   const intrinsic = h('input', { type: 'radio', name: radioName, value: 'intrinsic', checked: true, 'aria-label': t('Intrinsic') });
   const extrinsic = h('input', { type: 'radio', name: radioName, value: 'extrinsic', 'aria-label': t('Extrinsic') });
@@ -123,7 +135,9 @@ export function mountConverter(root, rl, opts = {}) {
   );
 
   // Fields.
-  const matrix = [0, 1, 2].map((i) => [0, 1, 2].map((j) => field(t('Matrix row {i} column {j}', { i: i + 1, j: j + 1 }), { size: 9, className: 'field cell' })));
+  const matrix = [0, 1, 2].map((i) =>
+    [0, 1, 2].map((j) => field(t('Matrix row {i} column {j}', { i: i + 1, j: j + 1 }), { size: 9, className: 'field cell' })),
+  );
   const euler = [1, 2, 3].map((n) => field(t('Euler angle {n}', { n })));
   const axis = ['x', 'y', 'z'].map((c) => field(t('Axis {c}', { c })));
   const angle = field(t('Angle'));
@@ -173,18 +187,44 @@ export function mountConverter(root, rl, opts = {}) {
       { class: 'cards' },
       card(
         t('Rotation matrix R'),
-        h('div', { class: 'matrix-grid' }, matrix.flat().map((f) => f.el)),
+        h(
+          'div',
+          { class: 'matrix-grid' },
+          matrix.flat().map((f) => f.el),
+        ),
         matrixCheck,
         nearestButton,
         beforeAfter,
       ),
-      card(t('Euler angles'), h('div', { class: 'grid3' }, euler.map((f, i) => labelled(`θ${i + 1}`, f)), unitLabel()), eulerNote),
+      card(
+        t('Euler angles'),
+        h(
+          'div',
+          { class: 'grid3' },
+          euler.map((f, i) => labelled(`θ${i + 1}`, f)),
+          unitLabel(),
+        ),
+        eulerNote,
+      ),
       card(
         t('Axis-angle'),
-        h('div', { class: 'grid3' }, axis.map((f, i) => labelled(t('axis {c}', { c: 'xyz'[i] }), f)), h('span')),
+        h(
+          'div',
+          { class: 'grid3' },
+          axis.map((f, i) => labelled(t('axis {c}', { c: 'xyz'[i] }), f)),
+          h('span'),
+        ),
         h('div', { class: 'grid3' }, labelled(t('angle θ'), angle), unitLabel()),
       ),
-      card(t('Rotation vector θu'), h('div', { class: 'grid3' }, rotvec.map((f, i) => labelled('xyz'[i], f)), unitLabel())),
+      card(
+        t('Rotation vector θu'),
+        h(
+          'div',
+          { class: 'grid3' },
+          rotvec.map((f, i) => labelled('xyz'[i], f)),
+          unitLabel(),
+        ),
+      ),
       quatCard(t('Quaternion q'), quatRow, quatNote),
     ),
     warnings,
@@ -269,7 +309,14 @@ export function mountConverter(root, rl, opts = {}) {
 
   function showWarnings(a) {
     warnings.replaceChildren(
-      ...a.warnings.map((w) => h('p', { class: `warning w-${w.code.toLowerCase()}`, 'data-warning': w.code }, h('span', { class: 'warning-icon', 'aria-hidden': 'true', text: '⚠ ' }), translateWarning(w, t))),
+      ...a.warnings.map((w) =>
+        h(
+          'p',
+          { class: `warning w-${w.code.toLowerCase()}`, 'data-warning': w.code },
+          h('span', { class: 'warning-icon', 'aria-hidden': 'true', text: '⚠ ' }),
+          translateWarning(w, t),
+        ),
+      ),
     );
   }
 
@@ -453,7 +500,10 @@ export function mountConverter(root, rl, opts = {}) {
   // The preset: the lecture's example, intrinsic ZYX (72°, 45°, 60°).
   setSequence('ZYX');
   refresh();
-  setEuler('ZYX', [72, 45, 60].map((d) => rl.parseAngle(String(d), 'deg')));
+  setEuler(
+    'ZYX',
+    [72, 45, 60].map((d) => rl.parseAngle(String(d), 'deg')),
+  );
   let ignored = [];
   if (opts.state) {
     const fromLink = readState(opts.state, rl, opts.order, t);

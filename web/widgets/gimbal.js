@@ -66,8 +66,10 @@ registerZh({
     '万向节死锁（相差不到 {tolerance} rad）：外环 {outer} 和中环 {middle} 几乎处在同一平面内，内环的 {inner} 轴几乎与外环的 {outer} 轴落在同一条直线上，方向相反。只有这组角能给出这个旋转，但它们是病态的：旋转稍有变化，θ1 和 θ3 就会变化很大，而 θ1 − θ3 几乎不变。',
   'Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).':
     '接近万向节死锁：外环 {outer} 和中环 {middle} 几乎处在同一平面内（θ2 = {angle}）。',
-  'Intrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.': '内旋 {seq}：外环 {outer}，中环 {middle}，内环 {inner}。',
-  'Extrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.': '外旋 {seq}：外环 {outer}，中环 {middle}，内环 {inner}。',
+  'Intrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.':
+    '内旋 {seq}：外环 {outer}，中环 {middle}，内环 {inner}。',
+  'Extrinsic {seq}: outer ring {outer}, middle ring {middle}, inner ring {inner}.':
+    '外旋 {seq}：外环 {outer}，中环 {middle}，内环 {inner}。',
   'The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}): RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].':
     '各环转过的是你输入的角（{typed}）。同一个旋转用 RotLab 的角表示是（{shown}）：RotLab 把 θ1 和 θ3 限定在 (−180°, 180°]，把 θ2 限定在 [{min}, {max}]。',
   'The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}), another split of θ1 and θ3: at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.':
@@ -83,9 +85,11 @@ registerZh({
   'Gimbal angles': '万向节的角',
   'Gimbal angles in degrees': '万向节角度用度',
   'Gimbal lock': '万向节死锁',
-  'Set the middle angle to where the outer and inner axes line up; press again for the other lock': '把中间的角设为外环轴与内环轴重合的值；再按一次换到另一个死锁位置',
+  'Set the middle angle to where the outer and inner axes line up; press again for the other lock':
+    '把中间的角设为外环轴与内环轴重合的值；再按一次换到另一个死锁位置',
   'Turn θ1, then θ3': '先转 θ1，再转 θ3',
-  'At gimbal lock: turn the ring of θ1, then the ring of θ3, and compare how the airplane moves': '在万向节死锁时：先转 θ1 的环，再转 θ3 的环，比较飞机怎样转动',
+  'At gimbal lock: turn the ring of θ1, then the ring of θ3, and compare how the airplane moves':
+    '在万向节死锁时：先转 θ1 的环，再转 θ3 的环，比较飞机怎样转动',
   'First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by +{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point the same way. Only θ1 + θ3 counts.':
     '先是 {first} 环把 θ1 转 +{amount} 再转回，然后 {third} 环把 θ3 转 +{amount} 再转回：两次飞机的转动完全相同，因为 {first} 轴和 {third} 轴方向相同。只有 θ1 + θ3 起作用。',
   'First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by −{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point opposite ways. Only θ1 − θ3 counts.':
@@ -153,16 +157,33 @@ function lockText(t, plan, pic) {
   const [outer, middle, inner] = plan.map((ring) => ring.axis);
   const { lock } = pic;
   if (pic.state === 'free') return '';
-  if (!lock) return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', { outer, middle, angle: degrees(pic.angles[1]) });
+  if (!lock)
+    return t('Close to gimbal lock: the outer {outer} ring and the middle {middle} ring are nearly in one plane (θ2 = {angle}).', {
+      outer,
+      middle,
+      angle: degrees(pic.angles[1]),
+    });
   const rings = { outer, middle, inner, tolerance: lock.params.tolerance.toExponential(0) };
   const same = sameWay(lock);
   if (!lock.params.exact)
     return same
-      ? t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis, pointing the same way. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.', rings)
-      : t('Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis, pointing the opposite way. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.', rings);
+      ? t(
+          'Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis, pointing the same way. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 + θ3 hardly changes.',
+          rings,
+        )
+      : t(
+          'Gimbal lock, within {tolerance} rad: the outer {outer} ring and the middle {middle} ring are almost in one plane, and the inner {inner} axis almost lies along the outer {outer} axis, pointing the opposite way. These angles are the only ones that give this rotation, but they are ill-conditioned: a tiny change of the rotation moves θ1 and θ3 a lot while θ1 − θ3 hardly changes.',
+          rings,
+        );
   return same
-    ? t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings)
-    : t('Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.', rings);
+    ? t(
+        'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the same way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the sum θ1 + θ3 is determined; how it is split between θ1 and θ3 is not unique.',
+        rings,
+      )
+    : t(
+        'Gimbal lock: the outer {outer} ring and the middle {middle} ring are in one plane, and the inner {inner} axis lies along the same line as the outer {outer} axis, pointing the opposite way. Turning either ring turns the airplane about that one line: one degree of freedom is lost. Only the difference θ1 − θ3 is determined; how it is split between θ1 and θ3 is not unique.',
+        rings,
+      );
 }
 
 // The angles given next to RotLab's, when they differ (lib/typedeuler.js).
@@ -171,12 +192,21 @@ function typedText(t, rl, pic) {
   const p = { typed: degreeList(pic.angles), shown: degreeList(pic.analysis.euler.angles) };
   if (pic.typedCase === 'range') {
     const [min, max] = secondRange(rl, pic.seq);
-    return t('The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}): RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].', { ...p, min: degrees(min), max: degrees(max) });
+    return t(
+      'The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}): RotLab keeps θ1 and θ3 in (−180°, 180°] and θ2 in [{min}, {max}].',
+      { ...p, min: degrees(min), max: degrees(max) },
+    );
   }
   const f = { ...p, formula: formula(pic.lock) };
   return pic.lock.params.exact
-    ? t('The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}), another split of θ1 and θ3: at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.', f)
-    : t('The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}), another split of θ1 and θ3: this close to gimbal lock only {formula} is well determined.', f);
+    ? t(
+        'The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}), another split of θ1 and θ3: at gimbal lock only {formula} is determined, and RotLab sets θ3 to 0.',
+        f,
+      )
+    : t(
+        'The rings show the angles you entered ({typed}). RotLab’s angles for the same rotation are ({shown}), another split of θ1 and θ3: this close to gimbal lock only {formula} is well determined.',
+        f,
+      );
 }
 
 function statusText(t, plan, pic) {
@@ -193,8 +223,14 @@ function demoText(t, plan, lock, amount) {
   const third = plan.find((r) => r.index === 2).axis;
   const p = { first, third, amount: degrees(amount) };
   return sameWay(lock)
-    ? t('First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by +{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point the same way. Only θ1 + θ3 counts.', p)
-    : t('First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by −{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point opposite ways. Only θ1 − θ3 counts.', p);
+    ? t(
+        'First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by +{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point the same way. Only θ1 + θ3 counts.',
+        p,
+      )
+    : t(
+        'First the {first} ring turns θ1 by +{amount} and back, then the {third} ring turns θ3 by −{amount} and back: the airplane makes the same turn both times, because the {first} and {third} axes point opposite ways. Only θ1 − θ3 counts.',
+        p,
+      );
 }
 
 // The middle angle the Gimbal lock button sets: the sequence's lock (90° or
@@ -245,7 +281,9 @@ function gimbalScene(el, rl, t) {
     pinMaterial: new THREE.MeshStandardMaterial({ roughness: 0.5, metalness: 0.3 }),
     tags: RADII.map(() => label('', 'ring')),
   };
-  const worldMaterials = Object.fromEntries(['x', 'y', 'z'].map((c) => [c, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.6 })]));
+  const worldMaterials = Object.fromEntries(
+    ['x', 'y', 'z'].map((c) => [c, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.6 })]),
+  );
   const look = { colors: null, lit: [false, false, false], plan: null };
   const paint = () => {
     if (!look.colors) return;
@@ -325,7 +363,14 @@ function pose(rl, scene, seq, angles) {
 function angleSliders(rl, t, onInput) {
   const outputs = [];
   const sliders = [1, 2, 3].map((n, i) => {
-    const input = h('input', { type: 'range', min: SLIDER.min, max: SLIDER.max, step: 1, value: 0, 'aria-label': t('Gimbal angle {n} slider', { n }) });
+    const input = h('input', {
+      type: 'range',
+      min: SLIDER.min,
+      max: SLIDER.max,
+      step: 1,
+      value: 0,
+      'aria-label': t('Gimbal angle {n} slider', { n }),
+    });
     outputs.push(h('output', { class: 'gimbal-slider-value' }));
     input.addEventListener('input', () => onInput(i, rl.parseAngle(input.value, 'deg'), input.value));
     return input;
@@ -388,7 +433,12 @@ function lockDemoControl(rl, t, el, scene, caption, picture) {
     el.dataset.demo = phase === null ? '' : ['first', 'third'][phase];
     scene.stage.render();
   });
-  const demoButton = h('button', { type: 'button', class: 'gimbal-demo-button', text: t('Turn θ1, then θ3'), title: t('At gimbal lock: turn the ring of θ1, then the ring of θ3, and compare how the airplane moves') });
+  const demoButton = h('button', {
+    type: 'button',
+    class: 'gimbal-demo-button',
+    text: t('Turn θ1, then θ3'),
+    title: t('At gimbal lock: turn the ring of θ1, then the ring of θ3, and compare how the airplane moves'),
+  });
   demoButton.addEventListener('click', () => {
     const pic = picture();
     if (!pic || !pic.lock) return;
@@ -462,7 +512,9 @@ export function mountGimbal(root, rl, opts = {}) {
   };
   if (opts.converter) {
     pageControls(ctx);
-    const ignored = [...new Set(opts.state ? [...opts.state.keys()] : [])].map((key) => t('{key} (on this page the gimbal follows the converter)', { key }));
+    const ignored = [...new Set(opts.state ? [...opts.state.keys()] : [])].map((key) =>
+      t('{key} (on this page the gimbal follows the converter)', { key }),
+    );
     return Object.assign(common, { show, ignored });
   }
   const own = ownControls(ctx, show);
@@ -483,7 +535,12 @@ function pageControls({ el, rl, t, opts, kindOf, demoButton, picture, onShow }) 
     opts.converter.setEuler(pic.seq, angles);
   };
   const sliders = angleSliders(rl, t, (i, x) => set((angles) => (angles[i] = x)));
-  const lockButton = h('button', { type: 'button', class: 'gimbal-lock-button', title: t('Set the middle angle to where the outer and inner axes line up; press again for the other lock'), text: t('Gimbal lock') });
+  const lockButton = h('button', {
+    type: 'button',
+    class: 'gimbal-lock-button',
+    title: t('Set the middle angle to where the outer and inner axes line up; press again for the other lock'),
+    text: t('Gimbal lock'),
+  });
   lockButton.addEventListener('click', () => set((angles, pic) => (angles[1] = lockTarget(kindOf(pic.seq), angles[1]))));
   onShow((pic) => sliders.set(pic.angles));
   el.prepend(h('div', { class: 'gimbal-controls' }, sliders.el, lockButton, demoButton));
@@ -496,7 +553,10 @@ function pageControls({ el, rl, t, opts, kindOf, demoButton, picture, onShow }) 
 // for proper Euler ones, where the outer and inner axes are the same letter).
 function ownControls({ el, rl, t, opts, kindOf, demoButton, onShow }, draw) {
   const cfg = readSettings(opts);
-  const intrinsicAxes = rl.playground.eulerSequences().filter((k) => k.intrinsic).map((k) => k.seq);
+  const intrinsicAxes = rl.playground
+    .eulerSequences()
+    .filter((k) => k.intrinsic)
+    .map((k) => k.seq);
   const { onState = () => {} } = opts;
   const state = { degrees: cfg.degrees, seq: PRESET.seq, texts: null, mounted: false };
   const unit = () => (state.degrees ? 'deg' : 'rad');
@@ -523,7 +583,8 @@ function ownControls({ el, rl, t, opts, kindOf, demoButton, onShow }, draw) {
 
   function getState() {
     const pairs = [];
-    if (state.texts && (state.seq !== PRESET.seq || state.texts.join(',') !== presetTexts().join(','))) pairs.push(['euler', `${state.seq}:${state.texts.join(',')}`]);
+    if (state.texts && (state.seq !== PRESET.seq || state.texts.join(',') !== presetTexts().join(',')))
+      pairs.push(['euler', `${state.seq}:${state.texts.join(',')}`]);
     if (!state.degrees) pairs.push(['rad', '']);
     return pairs;
   }
@@ -570,18 +631,34 @@ function readStart(cfg, rl, state) {
 
 // The alone gimbal's form: sequence, kind, three angle fields, unit, lock.
 function ownWidgets(t, intrinsicAxes, state, texts) {
-  const seqSelect = h('select', { 'aria-label': t('Gimbal Euler sequence') }, intrinsicAxes.map((s) => h('option', { value: s, text: s })));
-  const kind = h('select', { 'aria-label': t('Gimbal intrinsic or extrinsic') }, [h('option', { value: 'intrinsic', text: t('Intrinsic') }), h('option', { value: 'extrinsic', text: t('Extrinsic') })]);
+  const seqSelect = h(
+    'select',
+    { 'aria-label': t('Gimbal Euler sequence') },
+    intrinsicAxes.map((s) => h('option', { value: s, text: s })),
+  );
+  const kind = h('select', { 'aria-label': t('Gimbal intrinsic or extrinsic') }, [
+    h('option', { value: 'intrinsic', text: t('Intrinsic') }),
+    h('option', { value: 'extrinsic', text: t('Extrinsic') }),
+  ]);
   const fields = [1, 2, 3].map((n, i) => field(t('Gimbal angle {n}', { n }), { value: texts[i], size: 7 }));
   const unitLabels = fields.map(() => h('span', { class: 'gimbal-unit', text: state.degrees ? '°' : 'rad' }));
   const degreesBox = h('input', { type: 'checkbox', checked: state.degrees, 'aria-label': t('Gimbal angles in degrees') });
-  const lockButton = h('button', { type: 'button', class: 'gimbal-lock-button', title: t('Set the middle angle to where the outer and inner axes line up; press again for the other lock'), text: t('Gimbal lock') });
+  const lockButton = h('button', {
+    type: 'button',
+    class: 'gimbal-lock-button',
+    title: t('Set the middle angle to where the outer and inner axes line up; press again for the other lock'),
+    text: t('Gimbal lock'),
+  });
   const controls = h(
     'div',
     { class: 'gimbal-controls' },
     h('label', { class: 'gimbal-setting' }, h('span', { text: t('Sequence') }), seqSelect),
     kind,
-    h('span', { class: 'gimbal-angles' }, fields.map((f, i) => h('label', { class: 'gimbal-angle' }, h('span', { class: 'comp', text: `θ${i + 1}` }), f.el, unitLabels[i]))),
+    h(
+      'span',
+      { class: 'gimbal-angles' },
+      fields.map((f, i) => h('label', { class: 'gimbal-angle' }, h('span', { class: 'comp', text: `θ${i + 1}` }), f.el, unitLabels[i])),
+    ),
     h('label', { class: 'gimbal-setting' }, degreesBox, h('span', { text: t('Degrees') })),
     lockButton,
   );

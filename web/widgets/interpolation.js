@@ -47,8 +47,14 @@ const ALL_SEQUENCES = [...SEQUENCES, ...SEQUENCES.map((s) => s.toLowerCase())];
 const PRESET = { t: 0.5, arc: 'shorter', seq: 'XYZ', example: 'lecture' };
 
 const METHODS = [
-  { id: 'matrix-lerp', note: (t) => t('(1 − t) R₀ + t R₁ entry by entry: in between it is no rotation, so the object shears and shrinks.') },
-  { id: 'euler-lerp', note: (t, seq) => t('Each {seq} Euler angle linearly: the path depends on the sequence and on where angles wrap.', { seq }) },
+  {
+    id: 'matrix-lerp',
+    note: (t) => t('(1 − t) R₀ + t R₁ entry by entry: in between it is no rotation, so the object shears and shrinks.'),
+  },
+  {
+    id: 'euler-lerp',
+    note: (t, seq) => t('Each {seq} Euler angle linearly: the path depends on the sequence and on where angles wrap.', { seq }),
+  },
   { id: 'rotvec-lerp', note: (t) => t('The rotation vectors θu linearly: a straight line in that chart, not the shortest turn.') },
   { id: 'rotvec-offset', note: (t) => t('R₀ exp(t log(R₀ᵀR₁)): one fixed axis at constant speed, the same path as slerp.') },
   { id: 'quat-lerp', note: (t) => t('(1 − t) q₀ + t q₁ before normalising: ‖q‖ < 1 in between; as a rotation it equals nlerp.') },
@@ -75,11 +81,14 @@ registerZh({
     '(1 − t) R₀ + t R₁ 逐元素插值：中间的矩阵不是旋转，所以物体会被剪切、压缩。',
   'Each {seq} Euler angle linearly: the path depends on the sequence and on where angles wrap.':
     '{seq} 欧拉角逐个线性插值：路径取决于旋转顺序，也取决于角度在哪里绕回。',
-  'The rotation vectors θu linearly: a straight line in that chart, not the shortest turn.': '旋转向量 θu 线性插值：在旋转向量空间里是直线，但不是最短的转动。',
-  'R₀ exp(t log(R₀ᵀR₁)): one fixed axis at constant speed, the same path as slerp.': 'R₀ exp(t log(R₀ᵀR₁))：绕一根固定的轴匀速转动，路径与 slerp 相同。',
+  'The rotation vectors θu linearly: a straight line in that chart, not the shortest turn.':
+    '旋转向量 θu 线性插值：在旋转向量空间里是直线，但不是最短的转动。',
+  'R₀ exp(t log(R₀ᵀR₁)): one fixed axis at constant speed, the same path as slerp.':
+    'R₀ exp(t log(R₀ᵀR₁))：绕一根固定的轴匀速转动，路径与 slerp 相同。',
   '(1 − t) q₀ + t q₁ before normalising: ‖q‖ < 1 in between; as a rotation it equals nlerp.':
     '(1 − t) q₀ + t q₁，不做归一化：中间 ‖q‖ < 1；作为旋转它与 nlerp 相同。',
-  'Quaternion lerp, normalised: the slerp path, but faster in the middle than at the ends.': '四元数线性插值再归一化：路径与 slerp 相同，但中间比两端转得快。',
+  'Quaternion lerp, normalised: the slerp path, but faster in the middle than at the ends.':
+    '四元数线性插值再归一化：路径与 slerp 相同，但中间比两端转得快。',
   'Along the great arc of unit quaternions: constant angular speed.': '沿单位四元数的大圆弧：角速度恒定。',
   'Ry(−90°) → Ry(+90°), as in the lecture': 'Ry(−90°) → Ry(+90°)，课上的例子',
   'identity → intrinsic ZYX (72°, 45°, 60°)': '不旋转 → 内旋 ZYX (72°, 45°, 60°)',
@@ -133,7 +142,8 @@ registerZh({
     't = {t} 时：det R = {det}，‖RᵀR − I‖ = {err}。实线：det R；虚线：‖RᵀR − I‖。旋转矩阵的 det 为 1（点线），误差为 0。',
   'At t = {t}: ‖q‖ = {norm}. Unit quaternions have ‖q‖ = 1 (dotted).': 't = {t} 时：‖q‖ = {norm}。单位四元数的 ‖q‖ = 1（点线）。',
   'slerp is flat: ': 'slerp 是一条水平线：',
-  'constant at {v}°/t (min {min}, max {max}), the angle from q₀ to q₁ per unit t.': '恒为 {v}°/t（最小 {min}，最大 {max}），即每单位 t 转过 q₀ 到 q₁ 的角度。',
+  'constant at {v}°/t (min {min}, max {max}), the angle from q₀ to q₁ per unit t.':
+    '恒为 {v}°/t（最小 {min}，最大 {max}），即每单位 t 转过 q₀ 到 q₁ 的角度。',
   ' Off the scale: {list}.': '超出刻度：{list}。',
   '{id} (peak {peak}°/t)': '{id}（峰值 {peak}°/t）',
   // Between the items of a list.
@@ -255,7 +265,10 @@ function worldAxes(mats, length) {
 // matrix that flattens it still shows it as lines. Its matrix is set per
 // cell (setMatrix).
 function airplane(mats) {
-  const g = kitAirplane({ body: mats.body, nose: mats.nose, wing: mats.body, leftWing: mats.wingY, tail: mats.body, fin: mats.fin, edges: mats.edge }, { noseTip: 1 });
+  const g = kitAirplane(
+    { body: mats.body, nose: mats.nose, wing: mats.body, leftWing: mats.wingY, tail: mats.body, fin: mats.fin, edges: mats.edge },
+    { noseTip: 1 },
+  );
   g.matrixAutoUpdate = false;
   return g;
 }
@@ -317,7 +330,11 @@ function createGraphics(palette) {
   // A little inside the unit sphere, so the paths on it are drawn in front of
   // its near side and behind it on the far side.
   sphereScene.add(new Mesh(new SphereGeometry(0.985, 48, 24), mats.sphere));
-  sphereScene.add(circle(mats.circle), circle(mats.circle, (g) => g.rotateX(Math.PI / 2)), circle(mats.circle, (g) => g.rotateY(Math.PI / 2)));
+  sphereScene.add(
+    circle(mats.circle),
+    circle(mats.circle, (g) => g.rotateX(Math.PI / 2)),
+    circle(mats.circle, (g) => g.rotateY(Math.PI / 2)),
+  );
   const paths = METHODS.map((m, i) => {
     const line = new Line(new BufferGeometry(), mats.paths[i]);
     const dots = new Points(new BufferGeometry(), mats.dots[i]);
@@ -491,7 +508,14 @@ export function mountInterpolation(root, rl, opts = {}) {
       input.setError('');
       setEnds(qs[0], qs[1], 'custom', texts);
     });
-    const box = h('div', { class: 'interp-end' }, h('h4', { text: k === 0 ? t('Start q₀ (t = 0)') : t('End q₁ (t = 1)') }), input.el, summary, use);
+    const box = h(
+      'div',
+      { class: 'interp-end' },
+      h('h4', { text: k === 0 ? t('Start q₀ (t = 0)') : t('End q₁ (t = 1)') }),
+      input.el,
+      summary,
+      use,
+    );
     return { box, input, summary, use };
   });
 
@@ -518,19 +542,34 @@ export function mountInterpolation(root, rl, opts = {}) {
   const arcNote = h('p', {
     class: 'note',
     hidden: true,
-    text: t('Longer arc: the quaternion methods and rotvec-offset go the long way round; the other methods do not depend on the sign of q₁.'),
+    text: t(
+      'Longer arc: the quaternion methods and rotvec-offset go the long way round; the other methods do not depend on the sign of q₁.',
+    ),
   });
   const status = h('p', { class: 'interp-status', role: 'status' });
 
   // The viewports: one cell per method, then the sphere of nose paths.
   const cells = METHODS.map((m, i) => {
     const badge = h('span', { class: 'interp-badge', hidden: true });
-    const view = h('div', { class: 'interp-view', role: 'img', 'aria-label': t('The object turned by {id} at the current t', { id: m.id }) }, badge);
+    const view = h(
+      'div',
+      { class: 'interp-view', role: 'img', 'aria-label': t('The object turned by {id} at the current t', { id: m.id }) },
+      badge,
+    );
     const note = h('p', { class: 'interp-note' });
-    const cell = h('figure', { class: 'interp-cell' }, view, h('figcaption', {}, h('span', { class: 'interp-name' }, swatch(i), h('code', { text: m.id })), note));
+    const cell = h(
+      'figure',
+      { class: 'interp-cell' },
+      view,
+      h('figcaption', {}, h('span', { class: 'interp-name' }, swatch(i), h('code', { text: m.id })), note),
+    );
     return { cell, view, badge, note };
   });
-  const sphereView = h('div', { class: 'interp-view', role: 'img', 'aria-label': t('The path of the nose on the unit sphere for each method') });
+  const sphereView = h('div', {
+    class: 'interp-view',
+    role: 'img',
+    'aria-label': t('The path of the nose on the unit sphere for each method'),
+  });
   const sphereCell = h(
     'figure',
     { class: 'interp-cell interp-sphere' },
@@ -539,10 +578,18 @@ export function mountInterpolation(root, rl, opts = {}) {
       'figcaption',
       {},
       h('span', { class: 'interp-name', text: t('Nose path on the unit sphere') }),
-      h('p', { class: 'interp-note', text: t('Where the nose [1, 0, 0] goes; dots every 0.1 in t. matrix-lerp’s path leaves the sphere.') }),
+      h('p', {
+        class: 'interp-note',
+        text: t('Where the nose [1, 0, 0] goes; dots every 0.1 in t. matrix-lerp’s path leaves the sphere.'),
+      }),
     ),
   );
-  const views = h('div', { class: 'interp-views' }, cells.map((c) => c.cell), sphereCell);
+  const views = h(
+    'div',
+    { class: 'interp-views' },
+    cells.map((c) => c.cell),
+    sphereCell,
+  );
 
   // Plots.
   const plotCanvas = (label) => h('canvas', { class: 'interp-plot', role: 'img', 'aria-label': label });
@@ -594,7 +641,9 @@ export function mountInterpolation(root, rl, opts = {}) {
     gfx.canvas.setAttribute('aria-hidden', 'true');
     views.append(gfx.canvas);
   } catch (e) {
-    status.textContent = t('The 3D views need WebGL, which this browser did not provide ({reason}). The plots still work.', { reason: errorText(e, t) });
+    status.textContent = t('The 3D views need WebGL, which this browser did not provide ({reason}). The plots still work.', {
+      reason: errorText(e, t),
+    });
   }
   const speedPlot = linePlot(speedCanvas, { yLabel: '°/t' });
   const detPlot = linePlot(detCanvas);
@@ -627,7 +676,10 @@ export function mountInterpolation(root, rl, opts = {}) {
       'At t = {t}: det R = {det}, ‖RᵀR − I‖ = {err}. Solid: det R; dashed: ‖RᵀR − I‖. A rotation has det 1 (dotted) and error 0.',
       { t: fmt(state.t, 3), det: fmt(m.determinant, 4), err: fmt(m.orthogonalityError, 4) },
     );
-    normNote.textContent = t('At t = {t}: ‖q‖ = {norm}. Unit quaternions have ‖q‖ = 1 (dotted).', { t: fmt(state.t, 3), norm: fmt(now[QUAT_LERP].norm, 4) });
+    normNote.textContent = t('At t = {t}: ‖q‖ = {norm}. Unit quaternions have ‖q‖ = 1 (dotted).', {
+      t: fmt(state.t, 3),
+      norm: fmt(now[QUAT_LERP].norm, 4),
+    });
   }
 
   function render() {
@@ -675,7 +727,13 @@ export function mountInterpolation(root, rl, opts = {}) {
     // it; the two that always copy another's speed dashed, so both show.
     const order = [SLERP, ...METHODS.map((m, i) => i).filter((i) => i !== SLERP)];
     speedPlot.setData({
-      series: order.map((i) => ({ xs, ys: speeds[i], color: palette.methods[i], width: i === SLERP ? 4 : 1.5, dash: DASHED.includes(i) ? [6, 4] : [] })),
+      series: order.map((i) => ({
+        xs,
+        ys: speeds[i],
+        color: palette.methods[i],
+        width: i === SLERP ? 4 : 1.5,
+        dash: DASHED.includes(i) ? [6, 4] : [],
+      })),
       yRange,
     });
     const slerp = state.curves[SLERP].map((s) => s.angularSpeed);
@@ -727,7 +785,9 @@ export function mountInterpolation(root, rl, opts = {}) {
     const aa = rl.axisAngleFromQuat(q);
     const angle = (r) => `${fmt(r * RAD_TO_DEG, 2)}°`;
     const turn =
-      fmt(aa.angle * RAD_TO_DEG, 2) === '0' ? t('no turn') : t('{angle} about ({axis})', { angle: angle(aa.angle), axis: aa.axis.map((x) => fmt(x, 3)).join(', ') });
+      fmt(aa.angle * RAD_TO_DEG, 2) === '0'
+        ? t('no turn')
+        : t('{angle} about ({axis})', { angle: angle(aa.angle), axis: aa.axis.map((x) => fmt(x, 3)).join(', ') });
     const xyzw = opts.order === 'xyzw';
     const comps = xyzw ? [q.x, q.y, q.z, q.w] : [q.w, q.x, q.y, q.z];
     return [
@@ -741,7 +801,12 @@ export function mountInterpolation(root, rl, opts = {}) {
   function recompute() {
     try {
       state.curves = METHODS.map((m) =>
-        rl.playground.interpolationCurve(m.id, state.q0, state.q1, { samples: SAMPLES, seq: state.seq, longerArc: state.longerArc, point: NOSE }),
+        rl.playground.interpolationCurve(m.id, state.q0, state.q1, {
+          samples: SAMPLES,
+          seq: state.seq,
+          longerArc: state.longerArc,
+          point: NOSE,
+        }),
       );
       [state.q0, state.q1].forEach((q, k) => ends[k].summary.replaceChildren(...describe(q).map((line) => h('span', { text: line }))));
       status.textContent = '';

@@ -10,8 +10,8 @@ import { registerZh } from '../lib/i18n.js';
 
 registerZh({
   'Paste a rotation': '粘贴一个旋转',
-  'A line from your lab or any form RotLab writes: R.from_euler(\'zyx\', [72, 45, 60], degrees=True), new THREE.Quaternion(x, y, z, w), glm::angleAxis(…), Eigen::AngleAxisd(…), a numpy or MATLAB matrix, ZYX:72,45,60, quat:w,x,y,z. Plain numbers are read in the degree mode and the quaternion order above; code in its own library’s.':
-    '实验代码里的一行，或 RotLab 写出的任何形式：R.from_euler(\'zyx\', [72, 45, 60], degrees=True)、new THREE.Quaternion(x, y, z, w)、glm::angleAxis(…)、Eigen::AngleAxisd(…)、numpy 或 MATLAB 矩阵、ZYX:72,45,60、quat:w,x,y,z。普通数字按上方的角度制开关和四元数分量顺序读取；代码按它所属库的约定读取。',
+  "A line from your lab or any form RotLab writes: R.from_euler('zyx', [72, 45, 60], degrees=True), new THREE.Quaternion(x, y, z, w), glm::angleAxis(…), Eigen::AngleAxisd(…), a numpy or MATLAB matrix, ZYX:72,45,60, quat:w,x,y,z. Plain numbers are read in the degree mode and the quaternion order above; code in its own library’s.":
+    "实验代码里的一行，或 RotLab 写出的任何形式：R.from_euler('zyx', [72, 45, 60], degrees=True)、new THREE.Quaternion(x, y, z, w)、glm::angleAxis(…)、Eigen::AngleAxisd(…)、numpy 或 MATLAB 矩阵、ZYX:72,45,60、quat:w,x,y,z。普通数字按上方的角度制开关和四元数分量顺序读取；代码按它所属库的约定读取。",
   'Read as {form}.': '读作{form}。',
   'Euler angles {seq}': '欧拉角 {seq}',
   'a quaternion': '四元数',
@@ -43,14 +43,24 @@ export function caretLines(text, line, column) {
 // read(): {unit, order} of the converter now; onRotation(input): show it.
 export function pasteField(rl, t, { read, onRotation }) {
   const id = uniqueId('paste');
-  const box = h('textarea', { id, class: 'paste-rotation-text', rows: 2, spellcheck: 'false', autocomplete: 'off', 'aria-label': t('Paste a rotation'), 'aria-describedby': `${id}-msg ${id}-hint` });
+  const box = h('textarea', {
+    id,
+    class: 'paste-rotation-text',
+    rows: 2,
+    spellcheck: 'false',
+    autocomplete: 'off',
+    'aria-label': t('Paste a rotation'),
+    'aria-describedby': `${id}-msg ${id}-hint`,
+  });
   const message = h('span', { id: `${id}-msg`, class: 'field-error', role: 'alert' });
   const caret = h('pre', { class: 'paste-rotation-caret', hidden: true, 'aria-hidden': 'true' });
   const status = h('p', { class: 'note paste-rotation-status', role: 'status' });
   const hint = h('p', {
     id: `${id}-hint`,
     class: 'note',
-    text: t('A line from your lab or any form RotLab writes: R.from_euler(\'zyx\', [72, 45, 60], degrees=True), new THREE.Quaternion(x, y, z, w), glm::angleAxis(…), Eigen::AngleAxisd(…), a numpy or MATLAB matrix, ZYX:72,45,60, quat:w,x,y,z. Plain numbers are read in the degree mode and the quaternion order above; code in its own library’s.'),
+    text: t(
+      "A line from your lab or any form RotLab writes: R.from_euler('zyx', [72, 45, 60], degrees=True), new THREE.Quaternion(x, y, z, w), glm::angleAxis(…), Eigen::AngleAxisd(…), a numpy or MATLAB matrix, ZYX:72,45,60, quat:w,x,y,z. Plain numbers are read in the degree mode and the quaternion order above; code in its own library’s.",
+    ),
   });
 
   const setError = (e, text) => {
@@ -77,6 +87,15 @@ export function pasteField(rl, t, { read, onRotation }) {
   }
   box.addEventListener('input', update);
 
-  const el = h('div', { class: 'paste-rotation' }, h('label', { for: id, class: 'paste-rotation-label', text: t('Paste a rotation') }), box, message, caret, status, hint);
+  const el = h(
+    'div',
+    { class: 'paste-rotation' },
+    h('label', { for: id, class: 'paste-rotation-label', text: t('Paste a rotation') }),
+    box,
+    message,
+    caret,
+    status,
+    hint,
+  );
   return { el };
 }

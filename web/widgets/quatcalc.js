@@ -30,7 +30,8 @@ registerZh({
   Degrees: '角度制',
   'Order': '顺序',
   'q1, q2 and a vector v': 'q1、q2 和向量 v',
-  'q = w + xi + yj + zk; fields take expressions such as sqrt(2)/2 or cos(pi/8).': 'q = w + xi + yj + zk；输入框可以写表达式，例如 sqrt(2)/2 或 cos(pi/8)。',
+  'q = w + xi + yj + zk; fields take expressions such as sqrt(2)/2 or cos(pi/8).':
+    'q = w + xi + yj + zk；输入框可以写表达式，例如 sqrt(2)/2 或 cos(pi/8)。',
   'The order matters': '顺序很重要',
   'Products as rotations': '乘积作为旋转',
   'q2 q1 means q1 first, then q2': 'q2 q1 表示先 q1、后 q2',
@@ -42,7 +43,8 @@ registerZh({
   '(q1 q2) v (q1 q2)⁻¹ (q2 first)': '(q1 q2) v (q1 q2)⁻¹（先 q2）',
   'q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².':
     'q1 或 q2 不是单位四元数，所以这几行用 q⁻¹：q v q⁻¹ 转动 v 的效果和 q / ‖q‖ 相同，而 q v q* 还会把 v 的长度乘以 ‖q‖²。',
-  'As with matrices, (q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*: the factor next to v acts first.': '和矩阵一样，(q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*：紧挨着 v 的因子先起作用。',
+  'As with matrices, (q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*: the factor next to v acts first.':
+    '和矩阵一样，(q2 q1) v (q2 q1)* = q2 (q1 v q1*) q2*：紧挨着 v 的因子先起作用。',
   'q{n} on its own': '单独看 q{n}',
   'as a rotation': '作为旋转',
   'q{n}* (conjugate: negate x, y, z)': 'q{n}*（共轭：x、y、z 取相反数）',
@@ -51,7 +53,8 @@ registerZh({
   '{angle} about {axis}': '绕 {axis} 转 {angle}',
   '{warning} Its inverse is not its conjugate: q{n} v q{n}* turns v and multiplies its length by ‖q{n}‖² = {norm2}, while q{n} v q{n}⁻¹ only turns it, as q{n} / ‖q{n}‖ does.':
     '{warning}它的逆不等于它的共轭：q{n} v q{n}* 既转动 v，又把 v 的长度乘以 ‖q{n}‖² = {norm2}；q{n} v q{n}⁻¹ 只转动 v，作用和 q{n} / ‖q{n}‖ 相同。',
-  'A unit quaternion: ‖q‖ = 1, so q⁻¹ = q*: the conjugate is the rotation that undoes q.': '单位四元数：‖q‖ = 1，所以 q⁻¹ = q*：共轭就是撤销 q 的旋转。',
+  'A unit quaternion: ‖q‖ = 1, so q⁻¹ = q*: the conjugate is the rotation that undoes q.':
+    '单位四元数：‖q‖ = 1，所以 q⁻¹ = q*：共轭就是撤销 q 的旋转。',
   'q1 q2 = q2 q1 here: q1 and q2 turn about the same axis (their vector parts are parallel, or one of them has none). Rotations about one axis commute: their angles just add.':
     '这里 q1 q2 = q2 q1：q1 和 q2 绕同一个轴转动（它们的向量部分平行，或其中一个没有向量部分）。绕同一个轴的旋转可以交换：转角直接相加。',
   'q1 q2 = −q2 q1: different quaternions, yet the same rotation, since q and −q rotate alike. This happens for two half turns about perpendicular axes.':
@@ -70,7 +73,10 @@ export function mountQuatCalc(root, rl, opts = {}) {
   const state = { degrees: cfg.degrees, last: null, texts: null };
   const comps = () => cfg.comps;
   const list = (q) => comps().map((c) => q[c]);
-  const quat = (q) => `(${list(q).map((x) => fmt(x, 4)).join(', ')})`;
+  const quat = (q) =>
+    `(${list(q)
+      .map((x) => fmt(x, 4))
+      .join(', ')})`;
   const showAngle = (r) => (state.degrees ? `${fmt(r * RAD_TO_DEG, 4)}°` : `${fmt(r, 6)} rad`);
 
   // Settings: each as typed, the preset where it does not read. A zero
@@ -89,7 +95,8 @@ export function mountQuatCalc(root, rl, opts = {}) {
     }
   }
 
-  const quatFields = (n, values) => Object.fromEntries(WXYZ.map((c) => [c, field(t('Quaternion {n} {c}', { n, c }), { value: values[c] })]));
+  const quatFields = (n, values) =>
+    Object.fromEntries(WXYZ.map((c) => [c, field(t('Quaternion {n} {c}', { n, c }), { value: values[c] })]));
   const q1 = quatFields(1, start.q1);
   const q2 = quatFields(2, start.q2);
   const v = XYZ.map((c, i) => field(t('Quaternion v {c}', { c }), { value: start.v[i] }));
@@ -200,8 +207,18 @@ export function mountQuatCalc(root, rl, opts = {}) {
 
   function layoutRows() {
     const c = comps();
-    q1Row.replaceChildren(componentRow(c.map((k) => q1[k]), c));
-    q2Row.replaceChildren(componentRow(c.map((k) => q2[k]), c));
+    q1Row.replaceChildren(
+      componentRow(
+        c.map((k) => q1[k]),
+        c,
+      ),
+    );
+    q2Row.replaceChildren(
+      componentRow(
+        c.map((k) => q2[k]),
+        c,
+      ),
+    );
   }
 
   // v as the pure quaternion (0, v), and the vector part of one.
@@ -241,7 +258,9 @@ export function mountQuatCalc(root, rl, opts = {}) {
   }
 
   function showAlone(s, a, n) {
-    s.out.rotation.textContent = a.identity ? t('the identity (no axis)') : t('{angle} about {axis}', { angle: showAngle(a.axisAngle.angle), axis: fmtVec(a.axisAngle.axis) });
+    s.out.rotation.textContent = a.identity
+      ? t('the identity (no axis)')
+      : t('{angle} about {axis}', { angle: showAngle(a.axisAngle.angle), axis: fmtVec(a.axisAngle.axis) });
     s.out.conj.textContent = quat(a.conj);
     s.out.norm2.textContent = fmt(a.norm2);
     s.out.inv.textContent = quat(a.inv);
@@ -250,14 +269,22 @@ export function mountQuatCalc(root, rl, opts = {}) {
     s.out.vStar.textContent = fmtVec(a.vStar);
     s.out.vInv.textContent = fmtVec(a.vInv);
     s.note.textContent = a.notUnit
-      ? t('{warning} Its inverse is not its conjugate: q{n} v q{n}* turns v and multiplies its length by ‖q{n}‖² = {norm2}, while q{n} v q{n}⁻¹ only turns it, as q{n} / ‖q{n}‖ does.', { warning: translateWarning(a.notUnit, t), n, norm2: fmt(a.norm2) })
+      ? t(
+          '{warning} Its inverse is not its conjugate: q{n} v q{n}* turns v and multiplies its length by ‖q{n}‖² = {norm2}, while q{n} v q{n}⁻¹ only turns it, as q{n} / ‖q{n}‖ does.',
+          { warning: translateWarning(a.notUnit, t), n, norm2: fmt(a.norm2) },
+        )
       : t('A unit quaternion: ‖q‖ = 1, so q⁻¹ = q*: the conjugate is the rotation that undoes q.');
   }
 
   function showProduct(p, q, other) {
     p.body.replaceChildren(
       ...comps().map((c) =>
-        h('div', { class: fmt(q[c]) === fmt(other[c]) ? 'comp-row' : 'comp-row differs' }, h('span', { class: 'comp', text: c }), h('code', { text: fmt(q[c]) })),
+        h(
+          'div',
+          { class: fmt(q[c]) === fmt(other[c]) ? 'comp-row' : 'comp-row differs' },
+          h('span', { class: 'comp', text: c }),
+          h('code', { text: fmt(q[c]) }),
+        ),
       ),
     );
   }
@@ -284,7 +311,11 @@ export function mountQuatCalc(root, rl, opts = {}) {
     compLabels.q21v.textContent = unit ? '(q2 q1) v (q2 q1)*' : '(q2 q1) v (q2 q1)⁻¹';
     compLabels.q12v.textContent = unit ? t('(q1 q2) v (q1 q2)* (q2 first)') : t('(q1 q2) v (q1 q2)⁻¹ (q2 first)');
     compInverse.hidden = unit;
-    compInverse.textContent = unit ? '' : t('q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².');
+    compInverse.textContent = unit
+      ? ''
+      : t(
+          'q1 or q2 is not a unit quaternion, so these rows use q⁻¹: q v q⁻¹ turns v as q / ‖q‖ does, while q v q* would also scale it by ‖q‖².',
+        );
   }
 
   function render() {
@@ -309,8 +340,20 @@ export function mountQuatCalc(root, rl, opts = {}) {
 
   function update() {
     const toQuat = (vals) => vals && Object.fromEntries(WXYZ.map((c, i) => [c, vals[i]]));
-    const a = toQuat(readFields(WXYZ.map((c) => q1[c]), rl.parseNumber, t));
-    const b = toQuat(readFields(WXYZ.map((c) => q2[c]), rl.parseNumber, t));
+    const a = toQuat(
+      readFields(
+        WXYZ.map((c) => q1[c]),
+        rl.parseNumber,
+        t,
+      ),
+    );
+    const b = toQuat(
+      readFields(
+        WXYZ.map((c) => q2[c]),
+        rl.parseNumber,
+        t,
+      ),
+    );
     const p = readFields(v, rl.parseNumber, t);
     if (!a || !b || !p) return; // the fields say what is wrong; the last result stays
     // Each step's error goes to the input it comes from: a zero quaternion,

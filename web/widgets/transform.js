@@ -38,8 +38,10 @@ registerZh({
   'The columns of R are the object’s x, y, z axes written in world coordinates, and t is where the object’s origin is. Rᵀ undoes R because R is orthogonal.':
     'R 的三列是物体的 x、y、z 轴在世界坐标中的表示，t 是物体原点所在的位置。因为 R 是正交矩阵，Rᵀ 可以撤销 R。',
   'q is a unit quaternion; R is its rotation matrix.': 'q 是单位四元数；R 是它的旋转矩阵。',
-  'You typed p_o: p_w follows, and changing R or t moves the point with the object.': '你输入的是 p_o：p_w 随之变化，改变 R 或 t 时这个点跟着物体移动。',
-  'You typed p_w: p_o follows, and changing R or t keeps the point where it is in the world.': '你输入的是 p_w：p_o 随之变化，改变 R 或 t 时这个点在世界中保持不动。',
+  'You typed p_o: p_w follows, and changing R or t moves the point with the object.':
+    '你输入的是 p_o：p_w 随之变化，改变 R 或 t 时这个点跟着物体移动。',
+  'You typed p_w: p_o follows, and changing R or t keeps the point where it is in the world.':
+    '你输入的是 p_w：p_o 随之变化，改变 R 或 t 时这个点在世界中保持不动。',
   '{v} = p_o': '{v} = p_o',
   'only one of point and world can be typed': '点只能给出 point 或 world 中的一个',
 });
@@ -131,7 +133,9 @@ export function mountTransform(root, rl, opts = {}) {
         ),
         h('p', {
           class: 'note',
-          text: tr('The columns of R are the object’s x, y, z axes written in world coordinates, and t is where the object’s origin is. Rᵀ undoes R because R is orthogonal.'),
+          text: tr(
+            'The columns of R are the object’s x, y, z axes written in world coordinates, and t is where the object’s origin is. Rᵀ undoes R because R is orthogonal.',
+          ),
         }),
       ),
     ),

@@ -18,7 +18,8 @@ const hasAxis = (a) => a.axisAngle.angle > 1e-7 && !a.warnings.some((w) => w.cod
 registerZh({
   'Thin lines: the world axes x, y, z. Arrows on the airplane: its body axes x′, y′, z′, which turn with it.':
     '细线：世界坐标系的 x、y、z 轴。飞机上的箭头：它的机体坐标轴 x′、y′、z′，随飞机一起转动。',
-  'The rotation in 3D: an airplane, its body axes, the world axes and the rotation axis': '三维中的旋转：飞机、它的机体坐标轴、世界坐标轴和旋转轴',
+  'The rotation in 3D: an airplane, its body axes, the world axes and the rotation axis':
+    '三维中的旋转：飞机、它的机体坐标轴、世界坐标轴和旋转轴',
   'axis ({axis}), angle {deg}° ({rad} rad)': '旋转轴 ({axis})，转角 {deg}°（{rad} rad）',
   'angle 0°: no rotation, so no axis': '转角 0°：没有旋转，也就没有旋转轴',
   'Reset view (3D view)': '重置视角（三维视图）',
@@ -124,7 +125,8 @@ export function mountViewer(root, rl, opts = {}) {
   // Alone (embed.html, <rotlab-widget>), the converter's preset, the
   // lecture's example intrinsic ZYX (72°, 45°, 60°); a host's show() replaces it.
   axisGroup.visible = false;
-  if (!opts.converter) show(rl.analyze({ euler: { seq: 'ZYX', angles: [72, 45, 60].map((d) => rl.parseAngle(String(d), 'deg')) } }, { seq: 'ZYX' }));
+  if (!opts.converter)
+    show(rl.analyze({ euler: { seq: 'ZYX', angles: [72, 45, 60].map((d) => rl.parseAngle(String(d), 'deg')) } }, { seq: 'ZYX' }));
   stage.start();
   return {
     el,

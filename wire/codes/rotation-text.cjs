@@ -12,18 +12,7 @@ const AT = { function: 'text', argument: 'text', line: 'int', column: 'int' };
 module.exports = {
   tokens: {
     rotationSeen: ['end', 'text', 'other'],
-    rotationExpected: [
-      'number',
-      'list',
-      'string',
-      'flag',
-      'rotation',
-      'axis',
-      'axis-angle',
-      'matrix',
-      'statement-end',
-      'argument-end',
-    ],
+    rotationExpected: ['number', 'list', 'string', 'flag', 'rotation', 'axis', 'axis-angle', 'matrix', 'statement-end', 'argument-end'],
     rotationItems: ['angles', 'numbers', 'entries'],
     rotationUnterminated: ['string', 'comment'],
   },

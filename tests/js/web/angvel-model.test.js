@@ -29,7 +29,17 @@ test('the lecture example: 90° about z in 0.5 s, ω = (0, 0, 180°/s), ω_b = R
   close(r.check, r.w.body);
   expect(r.w.angle).toBeCloseTo(90 * DEG, 14);
   expect(r.speed).toBeCloseTo(Math.PI, 14);
-  expect(r.sketch.map((it) => `${it.kind}:${it.cls}`)).toEqual(['arrow:a', 'arrow:b', 'arrow:c', 'dot:d', 'arrow:a', 'arrow:b', 'arrow:c', 'dot:d', 'arrow:i']);
+  expect(r.sketch.map((it) => `${it.kind}:${it.cls}`)).toEqual([
+    'arrow:a',
+    'arrow:b',
+    'arrow:c',
+    'dot:d',
+    'arrow:a',
+    'arrow:b',
+    'arrow:c',
+    'dot:d',
+    'arrow:i',
+  ]);
 });
 
 test('q1 = −q0: the same orientation, ω = 0 exactly, and no ω arrow; next to it, a tiny ω on the short arc', () => {
@@ -50,7 +60,7 @@ test('q1 = −q0: the same orientation, ω = 0 exactly, and no ω arrow; next to
   close(far.w.world, [0, 0, 0.15], 14);
 });
 
-test('a half turn apart: ω has its length, its sign is rounding\'s; next to it, ω follows the shorter way', () => {
+test("a half turn apart: ω has its length, its sign is rounding's; next to it, ω follows the shorter way", () => {
   const r = model.compute(rl, q0, aboutZ(Math.PI), 1);
   expect(r.kind).toBe('half-turn');
   expect(Math.abs(r.w.world[2])).toBeCloseTo(Math.PI, 14);
@@ -75,11 +85,18 @@ test('settings: ends as any rotation, dt positive; getState writes rotation vect
   const start = model.startState(rl, s);
   expect(start.from).toEqual({ w: '0', x: '0', y: '0', z: '1' });
   expect(start.dt).toBe('0.1');
-  close(['w', 'x', 'y', 'z'].map((c) => Number(start.to[c])), [H, 0, H, 0], 15);
+  close(
+    ['w', 'x', 'y', 'z'].map((c) => Number(start.to[c])),
+    [H, 0, H, 0],
+    15,
+  );
   const bad = settings('from=<b>&dt=-1');
   expect(model.startState(rl, bad)).toEqual(model.PRESET);
   expect(bad.ignored[0]).toMatch(/^from: /);
   expect(bad.ignored[1]).toBe('dt: dt must be a positive number of seconds');
   expect(model.stateOf(rl, model.PRESET, true)).toEqual([]);
-  expect(model.stateOf(rl, { ...model.PRESET, from: { w: '0', x: '0', y: '0', z: '1' }, dt: '1' }, true)).toEqual([['from', 'rotvec:0,0,180'], ['dt', '1']]);
+  expect(model.stateOf(rl, { ...model.PRESET, from: { w: '0', x: '0', y: '0', z: '1' }, dt: '1' }, true)).toEqual([
+    ['from', 'rotvec:0,0,180'],
+    ['dt', '1'],
+  ]);
 });

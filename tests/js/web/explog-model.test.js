@@ -21,7 +21,11 @@ test('the lecture example: 90° about z, exp and the log back, the half angle', 
   const r = model.compute(rl, [0, 0, 90 * DEG]);
   expect(r.kind).toBe('same');
   close(r.R.flat(), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
-  expect(r.hat).toEqual([[0, -90 * DEG, 0], [90 * DEG, 0, -0], [-0, 0, 0]]);
+  expect(r.hat).toEqual([
+    [0, -90 * DEG, 0],
+    [90 * DEG, 0, -0],
+    [-0, 0, 0],
+  ]);
   close(r.log.rotvec, [0, 0, 90 * DEG]);
   close(quat(r.q), [Math.SQRT1_2, 0, 0, Math.SQRT1_2]);
   close(r.twoLog, [0, 0, 90 * DEG]);
@@ -44,13 +48,21 @@ test('θ = 180°: the log is two-valued, 2 log q and 2 log(−q) are the two val
   const after = model.compute(rl, [0, 0, Math.PI + 1e-6]);
   expect(after.kind).toBe('wrapped');
   expect(after.log.rotvec[2]).toBeCloseTo(-(Math.PI - 1e-6), 9);
-  close(after.R.flat(), before.R.flat().map((x, i) => (i === 1 || i === 3 ? -x : x)), 12);
+  close(
+    after.R.flat(),
+    before.R.flat().map((x, i) => (i === 1 || i === 3 ? -x : x)),
+    12,
+  );
 });
 
 test('θ = 0: R = I and log R = 0; next to 0 the log still gives the tiny r back', () => {
   const zero = model.compute(rl, [0, 0, 0]);
   expect(zero.kind).toBe('identity');
-  expect(zero.R).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, 1]]);
+  expect(zero.R).toEqual([
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ]);
   expect(zero.log.rotvec.map(Math.abs)).toEqual([0, 0, 0]);
   expect(quat(zero.q).map(Math.abs)).toEqual([1, 0, 0, 0]);
   const tiny = model.compute(rl, [1e-9, -2e-9, 3e-9]);
@@ -73,7 +85,7 @@ test('a vector the core refuses gives its error', () => {
   expect(r.error).toBeInstanceOf(Error);
 });
 
-test('settings: r as typed in the link\'s unit, the preset where it does not read; getState', () => {
+test("settings: r as typed in the link's unit, the preset where it does not read; getState", () => {
   expect(model.startState(rl, settings('r=pi/4,0,pi/4&rad'))).toEqual(['pi/4', '0', 'pi/4']);
   expect(model.startState(rl, settings('r=0,0,180'))).toEqual(['0', '0', '180']);
   const bad = settings('r=1,2');
@@ -81,5 +93,8 @@ test('settings: r as typed in the link\'s unit, the preset where it does not rea
   expect(bad.ignored[0]).toMatch(/^r: /);
   expect(model.stateOf(model.PRESET, true)).toEqual([]);
   expect(model.stateOf(['0', '0', '180'], true)).toEqual([['r', '0,0,180']]);
-  expect(model.stateOf(['0', '0', 'pi/2'], false)).toEqual([['r', '0,0,pi/2'], ['rad', '']]);
+  expect(model.stateOf(['0', '0', 'pi/2'], false)).toEqual([
+    ['r', '0,0,pi/2'],
+    ['rad', ''],
+  ]);
 });

@@ -6,7 +6,9 @@ const { loadWebModule } = require('../web-module.cjs');
 const { tokens, parse } = loadWebModule('web/kit/math.js');
 // A tree as compact markup, for reading the expectations.
 const show = (n) => {
-  const attrs = Object.entries(n.attrs || {}).map(([k, v]) => ` ${k}="${v}"`).join('');
+  const attrs = Object.entries(n.attrs || {})
+    .map(([k, v]) => ` ${k}="${v}"`)
+    .join('');
   return n.children ? `<${n.tag}${attrs}>${n.children.map(show).join('')}</${n.tag}>` : `<${n.tag}${attrs}>${n.text || ''}</${n.tag}>`;
 };
 const mathml = (text, values = []) => show(parse(tokens(text.split('$'), values)));
@@ -36,14 +38,20 @@ test('scripts, fractions, roots, text and primes', () => {
   expect(mathml('Rᵀ')).toBe('<mrow><mi>R</mi><mo lspace="0" rspace="0">ᵀ</mo></mrow>');
 });
 
-test('a space typed between two operands is a thin space; around operators it is MathML\'s', () => {
-  expect(mathml('‖a‖ ‖b‖')).toBe(`<mrow><mrow>${fence('‖')}<mi>a</mi>${fence('‖')}</mrow><mspace width="0.1667em"></mspace><mrow>${fence('‖')}<mi>b</mi>${fence('‖')}</mrow></mrow>`);
+test("a space typed between two operands is a thin space; around operators it is MathML's", () => {
+  expect(mathml('‖a‖ ‖b‖')).toBe(
+    `<mrow><mrow>${fence('‖')}<mi>a</mi>${fence('‖')}</mrow><mspace width="0.1667em"></mspace><mrow>${fence('‖')}<mi>b</mi>${fence('‖')}</mrow></mrow>`,
+  );
   expect(mathml('a + b')).toBe(mathml('a+b'));
 });
 
 test('values put in are data: numbers in the page format, text as text, never notation', () => {
-  expect(mathml('θ = $ rad', [Math.PI])).toBe('<mrow><mi>θ</mi><mo>=</mo><mn>3.141593</mn><mspace width="0.1667em"></mspace><mi>rad</mi></mrow>');
-  expect(mathml('x = $', ['frac{<b>}{1}'])).toBe('<mrow><mi>x</mi><mo>=</mo><mtext>frac{&lt;b&gt;}{1}</mtext></mrow>'.replace('&lt;', '<').replace('&gt;', '>'));
+  expect(mathml('θ = $ rad', [Math.PI])).toBe(
+    '<mrow><mi>θ</mi><mo>=</mo><mn>3.141593</mn><mspace width="0.1667em"></mspace><mi>rad</mi></mrow>',
+  );
+  expect(mathml('x = $', ['frac{<b>}{1}'])).toBe(
+    '<mrow><mi>x</mi><mo>=</mo><mtext>frac{&lt;b&gt;}{1}</mtext></mrow>'.replace('&lt;', '<').replace('&gt;', '>'),
+  );
 });
 
 test('an incomplete formula still gives a tree: a missing place is empty', () => {

@@ -69,8 +69,11 @@ test('widgetState: changed() tells the host only when the pairs differ from the 
   expect(calls).toBe(2);
 });
 
-test('the kit lists the core\'s 12 intrinsic sequences', () => {
-  const core = rl.playground.eulerSequences().filter((s) => s.intrinsic).map((s) => s.seq);
+test("the kit lists the core's 12 intrinsic sequences", () => {
+  const core = rl.playground
+    .eulerSequences()
+    .filter((s) => s.intrinsic)
+    .map((s) => s.seq);
   expect([...constants.SEQUENCES].sort()).toEqual(core.sort());
   expect(constants.quatComps('xyzw')).toEqual(['x', 'y', 'z', 'w']);
   expect(constants.quatComps('anything')).toEqual(['w', 'x', 'y', 'z']);

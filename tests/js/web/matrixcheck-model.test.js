@@ -23,29 +23,51 @@ test('the preset: a rotation by 120° about (1, 1, 1)/√3, read off R − Rᵀ'
   expect(r.r).toEqual(numbers(model.PRESET));
   expect(r.skew.angle).toBeCloseTo((2 * Math.PI) / 3, 14);
   expect(r.axis.kind).toBe('general');
-  close(r.axis.axis, [1, 1, 1].map((x) => x / Math.sqrt(3)), 14);
+  close(
+    r.axis.axis,
+    [1, 1, 1].map((x) => x / Math.sqrt(3)),
+    14,
+  );
   // The axis as a grey line, then M's three columns (no dashed R: M is one).
   expect(r.sketch.map((it) => it.cls)).toEqual(['g', 'a', 'b', 'c']);
   close(r.sketch[1].to, [0, 1, 0], 15);
 });
 
 test('a reflection: orthogonal with det −1; its nearest rotation is drawn dashed', () => {
-  const r = model.compute(rl, [[1, 0, 0], [0, 1, 0], [0, 0, -1]]);
+  const r = model.compute(rl, [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, -1],
+  ]);
   expect(r.kind).toBe('reflection');
   expect(r.check.determinant).toBe(-1);
   expect(r.sketch.filter((it) => it.dashed)).toHaveLength(3);
 });
 
 test('not orthogonal: diag(2, 1, 1) has error 3 and the identity as nearest rotation', () => {
-  const r = model.compute(rl, [[2, 0, 0], [0, 1, 0], [0, 0, 1]]);
+  const r = model.compute(rl, [
+    [2, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ]);
   expect(r.kind).toBe('not-orthogonal');
   expect(r.check.orthogonalityError).toBeCloseTo(3, 12);
-  r.r.forEach((row, i) => close(row, [0, 1, 2].map((j) => (i === j ? 1 : 0)), 14));
+  r.r.forEach((row, i) =>
+    close(
+      row,
+      [0, 1, 2].map((j) => (i === j ? 1 : 0)),
+      14,
+    ),
+  );
   expect(r.axis).toEqual({ kind: 'identity', axis: null });
 });
 
 test('180° exactly: R − Rᵀ = 0, the axis comes from the quaternion route', () => {
-  const r = model.compute(rl, [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]);
+  const r = model.compute(rl, [
+    [-1, 0, 0],
+    [0, -1, 0],
+    [0, 0, 1],
+  ]);
   expect(r.skew.axis).toBeNull();
   expect(r.axis.kind).toBe('half-turn');
   expect(Math.abs(r.axis.axis[2])).toBe(1);
@@ -68,8 +90,16 @@ test('0°: the identity needs no axis; a small turn has one', () => {
 
 test('a matrix far from every rotation (zero, or entries near the largest double) still gets a nearest rotation', () => {
   for (const m of [
-    [[0, 0, 0], [0, 0, 0], [0, 0, 0]],
-    [[1.7e308, 1.7e308, 1.7e308], [1.7e308, 1.7e308, 1.7e308], [1.7e308, 1.7e308, -1.7e308]],
+    [
+      [0, 0, 0],
+      [0, 0, 0],
+      [0, 0, 0],
+    ],
+    [
+      [1.7e308, 1.7e308, 1.7e308],
+      [1.7e308, 1.7e308, 1.7e308],
+      [1.7e308, 1.7e308, -1.7e308],
+    ],
   ]) {
     const r = model.compute(rl, m);
     expect(r.kind).toBe('not-orthogonal');

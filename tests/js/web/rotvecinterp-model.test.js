@@ -39,14 +39,17 @@ test('close rotations agree; a general pair differs, and each way is drawn with 
 
 test('at t = 0 and t = 1 both ways are at the ends', () => {
   const path = model.paths(rl, [0.3, -0.2, 1], [-1, 0.5, 0.4]);
-  for (const [t, end] of [[0, path.v0], [1, path.v1]]) {
+  for (const [t, end] of [
+    [0, path.v0],
+    [1, path.v1],
+  ]) {
     const { lerp, quats } = model.at(rl, path, t);
     close(lerp.componentWise, end, 14);
     close(rl.rotvecFromQuat(quats.off), end, 12);
   }
 });
 
-test('settings: ends as rotation vectors as typed, other rotations as the core\'s vector, t in [0, 1]', () => {
+test("settings: ends as rotation vectors as typed, other rotations as the core's vector, t in [0, 1]", () => {
   let s = settings('from=rotvec:90,0,0&to=ZYX:0,0,120&t=0.3');
   expect(model.startState(rl, s)).toEqual({ from: ['90', '0', '0'], to: ['120', '0', '0'], t: 0.3 });
   s = settings('from=<img>&t=2');

@@ -76,7 +76,10 @@ test('the core names the argument it refuses: q or axis', () => {
 });
 
 test('settings: q as any rotation, the axis as typed and not zero; getState', () => {
-  expect(model.startState(rl, settings('q=quat:0,1,0,0&axis=1,1,0'))).toEqual({ q: { w: '0', x: '1', y: '0', z: '0' }, axis: ['1', '1', '0'] });
+  expect(model.startState(rl, settings('q=quat:0,1,0,0&axis=1,1,0'))).toEqual({
+    q: { w: '0', x: '1', y: '0', z: '0' },
+    axis: ['1', '1', '0'],
+  });
   const bad = settings('q=<b>&axis=0,0,0');
   expect(model.startState(rl, bad)).toEqual(model.PRESET);
   expect(bad.ignored).toHaveLength(2);

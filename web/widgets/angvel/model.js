@@ -33,7 +33,11 @@ const samePreset = (texts, preset) => WXYZ.every((c) => String(texts[c]).trim() 
 // quaternion order), dt, rad.
 export function stateOf(rl, { from, to, dt }, degrees) {
   const pairs = [];
-  for (const [key, texts] of [['from', from], ['to', to]]) if (!samePreset(texts, PRESET[key])) pairs.push([key, rotvecText(rl, texts, degrees)]);
+  for (const [key, texts] of [
+    ['from', from],
+    ['to', to],
+  ])
+    if (!samePreset(texts, PRESET[key])) pairs.push([key, rotvecText(rl, texts, degrees)]);
   if (String(dt).trim() !== PRESET.dt) pairs.push(['dt', String(dt).trim()]);
   if (!degrees) pairs.push(['rad', '']);
   return pairs;
@@ -55,7 +59,16 @@ export function compute(rl, q0, q1, dt) {
   const b = rl.quatNormalize(q1);
   const dqWorld = rl.quatMultiply(b, rl.quatConjugate(a));
   const speed = rl.playground.vectorInfo(w.world, w.world).normA;
-  const result = { ok: true, a, b, w, dqWorld, dqBody: rl.quatMultiply(rl.quatConjugate(a), b), check: rl.rotateVector(rl.quatConjugate(a), w.world), speed };
+  const result = {
+    ok: true,
+    a,
+    b,
+    w,
+    dqWorld,
+    dqBody: rl.quatMultiply(rl.quatConjugate(a), b),
+    check: rl.rotateVector(rl.quatConjugate(a), w.world),
+    speed,
+  };
   return { ...result, kind: kindOf(w, dqWorld), sketch: sketchItems(rl, result) };
 }
 
@@ -75,7 +88,10 @@ const column = (m, j) => [m[0][j], m[1][j], m[2][j]];
 // between them at unit length (its size is printed).
 export function sketchItems(rl, { a, b, w, speed }) {
   const items = [];
-  for (const [q, x, label] of [[a, -1.3, 'R0'], [b, 1.3, 'R1']]) {
+  for (const [q, x, label] of [
+    [a, -1.3, 'R0'],
+    [b, 1.3, 'R1'],
+  ]) {
     const R = rl.matrixFromQuat(q);
     const o = [x, 0, 0];
     ['a', 'b', 'c'].forEach((cls, j) => items.push({ kind: 'arrow', from: o, to: column(R, j).map((v, i) => v + o[i]), cls }));

@@ -13,7 +13,8 @@ import { widgetState } from '../../kit/state.js';
 import { compute, startState, stateOf } from './model.js';
 
 // Four fields {w, x, y, z} that read numbers.
-const quatFields = (rl, labelOf, texts) => Object.fromEntries(WXYZ.map((c) => [c, field(labelOf(c), { parse: (x) => rl.parseNumber(x), text: texts[c] })]));
+const quatFields = (rl, labelOf, texts) =>
+  Object.fromEntries(WXYZ.map((c) => [c, field(labelOf(c), { parse: (x) => rl.parseNumber(x), text: texts[c] })]));
 const quatValue = (values) => values && Object.fromEntries(WXYZ.map((c, i) => [c, values[i]]));
 
 export function mountAngVel(root, rl, opts = {}) {
@@ -34,8 +35,18 @@ export function mountAngVel(root, rl, opts = {}) {
   const texts = (q) => Object.fromEntries(WXYZ.map((c) => [c, q[c].text]));
 
   const update = () => {
-    const a = quatValue(readFields(WXYZ.map((c) => fields.q0[c]), t));
-    const b = quatValue(readFields(WXYZ.map((c) => fields.q1[c]), t));
+    const a = quatValue(
+      readFields(
+        WXYZ.map((c) => fields.q0[c]),
+        t,
+      ),
+    );
+    const b = quatValue(
+      readFields(
+        WXYZ.map((c) => fields.q1[c]),
+        t,
+      ),
+    );
     const dt = readFields([fields.dt], t);
     if (!a || !b || !dt) return; // the fields say what is wrong; the last result stays
     const result = compute(rl, a, b, dt[0]);
@@ -54,7 +65,11 @@ function layout(rl, t, fields, comps, unit) {
   const out = outputs('dqWorld', 'world', 'dqBody', 'body', 'check', 'angle', 'speed');
   const kind = caseNote();
   const drawing = sketch(rl, t, t('The frames and ω'), ['a', 'b', 'c', 'i']);
-  const quatRow = (q) => componentRow(comps.map((c) => q[c]), comps);
+  const quatRow = (q) =>
+    componentRow(
+      comps.map((c) => q[c]),
+      comps,
+    );
   const el = widgetLayout('angvel', unit.el, [
     card(
       t('Two orientations and a time step'),
@@ -68,15 +83,28 @@ function layout(rl, t, fields, comps, unit) {
     ),
     card(
       t('In world axes'),
-      results(pair(t('Δq = q1 q0* (the turn, in world axes)'), out.dqWorld), pair(t('ω = 2 log(q1 q0*) / dt'), out.world), pair(t('angle turned θ'), out.angle), pair(t('speed ‖ω‖ = θ / dt'), out.speed)),
+      results(
+        pair(t('Δq = q1 q0* (the turn, in world axes)'), out.dqWorld),
+        pair(t('ω = 2 log(q1 q0*) / dt'), out.world),
+        pair(t('angle turned θ'), out.angle),
+        pair(t('speed ‖ω‖ = θ / dt'), out.speed),
+      ),
       h('h3', { class: 'spaced', text: t('In the object’s axes') }),
-      results(pair(t('Δq = q0* q1 (the turn, in the object’s axes)'), out.dqBody), pair(t('ω_b = 2 log(q0* q1) / dt'), out.body), pair(t('check: R0ᵀ ω'), out.check)),
+      results(
+        pair(t('Δq = q0* q1 (the turn, in the object’s axes)'), out.dqBody),
+        pair(t('ω_b = 2 log(q0* q1) / dt'), out.body),
+        pair(t('check: R0ᵀ ω'), out.check),
+      ),
       kind,
     ),
     sketchCard(
       drawing,
-      t('The object’s axes at q0 (left) and at q1 (right): x red, y green, z blue; between them ω in world axes (purple), the axis the object turns about.'),
-      t('The same turn, two descriptions: ω is the axis in fixed world axes, ω_b the same axis seen from the object at q0, so ω_b = R0ᵀ ω. They are equal only when R0 leaves ω where it is.'),
+      t(
+        'The object’s axes at q0 (left) and at q1 (right): x red, y green, z blue; between them ω in world axes (purple), the axis the object turns about.',
+      ),
+      t(
+        'The same turn, two descriptions: ω is the axis in fixed world axes, ω_b the same axis seen from the object at q0, so ω_b = R0ᵀ ω. They are equal only when R0 leaves ω where it is.',
+      ),
     ),
   ]);
   return { el, out, kind, drawing };
@@ -84,7 +112,13 @@ function layout(rl, t, fields, comps, unit) {
 
 // An angular velocity (rad/s) in the unit shown, its entries at the digits
 // of a vector's.
-const rate = (v, degrees) => (degrees ? `${formatVector(v.map((x) => x * RAD_TO_DEG), PRECISION.degrees)}°/s` : `${formatVector(v)} rad/s`);
+const rate = (v, degrees) =>
+  degrees
+    ? `${formatVector(
+        v.map((x) => x * RAD_TO_DEG),
+        PRECISION.degrees,
+      )}°/s`
+    : `${formatVector(v)} rad/s`;
 
 // The sentence for each case of the model (./model.js kindOf); none for
 // the general case.
@@ -92,8 +126,12 @@ function explain(t, kind) {
   return {
     general: '',
     still: t('q0 and q1 are the same orientation: ω = 0.'),
-    'far-side': t('q0 · q1 < 0: q1 lies on the far side of the 4D sphere. −q1 is the same orientation, and the shorter arc goes to it, so ω is the smaller turn.'),
-    'half-turn': t('θ = 180°: both ways round are equally short, so the direction of ω is decided by rounding; a smaller dt (more frames) avoids it.'),
+    'far-side': t(
+      'q0 · q1 < 0: q1 lies on the far side of the 4D sphere. −q1 is the same orientation, and the shorter arc goes to it, so ω is the smaller turn.',
+    ),
+    'half-turn': t(
+      'θ = 180°: both ways round are equally short, so the direction of ω is decided by rounding; a smaller dt (more frames) avoids it.',
+    ),
   }[kind];
 }
 

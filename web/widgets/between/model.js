@@ -31,7 +31,11 @@ export function startState(rl, { read, refuse, t }) {
 // What getState() writes: the keys that differ from the preset.
 export function stateOf({ a, b }, degrees) {
   const pairs = [];
-  for (const [key, texts] of [['a', a], ['b', b]]) if (joinList(texts) !== joinList(PRESET[key])) pairs.push([key, joinList(texts)]);
+  for (const [key, texts] of [
+    ['a', a],
+    ['b', b],
+  ])
+    if (joinList(texts) !== joinList(PRESET[key])) pairs.push([key, joinList(texts)]);
   if (!degrees) pairs.push(['rad', '']);
   return pairs;
 }

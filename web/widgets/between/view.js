@@ -69,8 +69,16 @@ function layout(t, comps, fields, unit) {
       formula`u = frac{a × b}{‖a × b‖}
               θ = atan2(‖a × b‖, a · b)
               q = (cos frac{θ}{2}, u sin frac{θ}{2})`,
-      note(t('The axis has to be perpendicular to both a and b, so it lies along a × b; the angle is the angle between them. The lecture writes θ = arccos(a·b / ‖a‖‖b‖); RotLab uses atan2, which keeps full precision near 0° and 180° where arccos loses digits.')),
-      note(t('Many rotations take a to b: a half turn about the bisector of a and b does too, and so does any axis that makes equal angles with them. The one about a × b has the smallest angle: it is the minimal rotation.')),
+      note(
+        t(
+          'The axis has to be perpendicular to both a and b, so it lies along a × b; the angle is the angle between them. The lecture writes θ = arccos(a·b / ‖a‖‖b‖); RotLab uses atan2, which keeps full precision near 0° and 180° where arccos loses digits.',
+        ),
+      ),
+      note(
+        t(
+          'Many rotations take a to b: a half turn about the bisector of a and b does too, and so does any axis that makes equal angles with them. The one about a × b has the smallest angle: it is the minimal rotation.',
+        ),
+      ),
     ),
   ]);
   return { el, out, kind };
@@ -80,7 +88,10 @@ function layout(t, comps, fields, unit) {
 function explain({ q, axisAngle, kind, halfTurnAxis }, { t, comps, degrees }) {
   const angle = formatAngle(axisAngle.angle, degrees);
   if (kind === 'parallel')
-    return t('a and b point the same way: the angle is {angle} and q is the identity (1, 0, 0, 0). a × b ≈ 0 gives no axis, and none is needed: a turn by 0 is the same about every axis, so the axis is undefined.', { angle });
+    return t(
+      'a and b point the same way: the angle is {angle} and q is the identity (1, 0, 0, 0). a × b ≈ 0 gives no axis, and none is needed: a turn by 0 is the same about every axis, so the axis is undefined.',
+      { angle },
+    );
   if (kind === 'opposite')
     return t(
       'a and b point in opposite directions: the angle is {angle}. a × b ≈ 0 gives no axis, and a half turn about any axis perpendicular to a takes a to b: a whole circle of axes, all with the same angle, so the answer is not unique. RotLab chose q = {q}, a half turn about {axis}: when b = −a exactly it takes a × e normalised, with e the coordinate axis least aligned with a, so that cross product never cancels.',

@@ -16,7 +16,12 @@ export const PRESET = ['0', '0', '90'];
 // as typed, read as angles in the unit of the link; the preset where r does
 // not read.
 export function startState(rl, { read, t, degrees }) {
-  return read('r', vectorSetting(t, (p) => rl.parseAngle(p, degrees ? 'deg' : 'rad'))) || PRESET;
+  return (
+    read(
+      'r',
+      vectorSetting(t, (p) => rl.parseAngle(p, degrees ? 'deg' : 'rad')),
+    ) || PRESET
+  );
 }
 
 // What getState() writes: r when it differs from the preset (always in

@@ -29,7 +29,7 @@ export function mountExpLog(root, rl, opts = {}) {
     const v = readFields(r, t);
     if (!v) return false; // the fields say what is wrong; the last result stays
     const result = compute(rl, v);
-    if (!result.ok) return showError(r[0], result.error, t), false;
+    if (!result.ok) return (showError(r[0], result.error, t), false);
     state.last = result;
     state.texts = r.map((f) => f.text);
     render(view, result, state.degrees, cfg.comps, t);
@@ -51,7 +51,11 @@ function layout(t, r, unit) {
       t('A rotation vector r'),
       componentRow(r, XYZ),
       results(pair('θ = ‖r‖', out.theta)),
-      note(t('r = θ u, in the unit of the toggle: its length is the angle, its direction the axis. Try (0, 0, 180) for the half turn and (0, 0, 270) for a vector longer than 180°.')),
+      note(
+        t(
+          'r = θ u, in the unit of the toggle: its length is the angle, its direction the axis. Try (0, 0, 180) for the half turn and (0, 0, 270) for a vector longer than 180°.',
+        ),
+      ),
     ),
     card(
       t('exp: r → [r]× → R'),
@@ -62,7 +66,13 @@ function layout(t, r, unit) {
       formula`exp([r]_×) = I + [r]_× + frac{1}{2} [r]_×^2 + …
               = I + sin θ [u]_× + (1 − cos θ) [u]_×^2`,
     ),
-    card(t('log: R → r'), results(pair(t('log R, as a rotation vector'), out.logR)), h('h4', { class: 'spaced', text: t('as a matrix: [log R]×') }), boxes.logHat, logNote),
+    card(
+      t('log: R → r'),
+      results(pair(t('log R, as a rotation vector'), out.logR)),
+      h('h4', { class: 'spaced', text: t('as a matrix: [log R]×') }),
+      boxes.logHat,
+      logNote,
+    ),
     card(
       t('Quaternions: the half angle'),
       results(
@@ -83,8 +93,13 @@ function explain(t, kind, log, degrees) {
   return {
     same: t('log R gives r back.'),
     identity: t('θ = 0: R = I and log R = 0.'),
-    wrapped: t('log R is not r: log returns the rotation vector of length at most 180°, and r is longer. Both are the same rotation: they differ by a whole turn, 360°, about the axis.'),
-    'half-turn': t('θ = 180°: log is two-valued. r and −r are the same half turn, so log R could return either; RotLab returns {r}, and R alone cannot say which one was typed.', { r: formatAngles(log.rotvec, degrees) }),
+    wrapped: t(
+      'log R is not r: log returns the rotation vector of length at most 180°, and r is longer. Both are the same rotation: they differ by a whole turn, 360°, about the axis.',
+    ),
+    'half-turn': t(
+      'θ = 180°: log is two-valued. r and −r are the same half turn, so log R could return either; RotLab returns {r}, and R alone cannot say which one was typed.',
+      { r: formatAngles(log.rotvec, degrees) },
+    ),
   }[kind];
 }
 
@@ -101,6 +116,12 @@ function render({ el, out, boxes, logNote, quatNote }, last, degrees, comps, t) 
   out.twoLog.textContent = formatAngles(last.twoLog, degrees);
   out.minusQ.textContent = formatQuat(last.minusQ, comps);
   out.twoLogMinus.textContent = formatAngles(last.twoLogMinus, degrees);
-  const halfTurn = last.kind === 'half-turn' ? ` ${t('At 180° q = (0, u) and −q = (0, −u): 2 log q = θ u and 2 log(−q) = −θ u, the two values of the log.')}` : '';
-  quatNote.textContent = t('q = exp(r/2) turns by θ = ‖r‖: a unit quaternion holds the half angle, q = (cos θ/2, u sin θ/2). q and −q are the same rotation; their logs differ by 180° along the axis, so 2 log q and 2 log(−q) differ by a whole turn.') + halfTurn;
+  const halfTurn =
+    last.kind === 'half-turn'
+      ? ` ${t('At 180° q = (0, u) and −q = (0, −u): 2 log q = θ u and 2 log(−q) = −θ u, the two values of the log.')}`
+      : '';
+  quatNote.textContent =
+    t(
+      'q = exp(r/2) turns by θ = ‖r‖: a unit quaternion holds the half angle, q = (cos θ/2, u sin θ/2). q and −q are the same rotation; their logs differ by 180° along the axis, so 2 log q and 2 log(−q) differ by a whole turn.',
+    ) + halfTurn;
 }

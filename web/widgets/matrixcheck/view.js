@@ -20,7 +20,9 @@ export function mountMatrixCheck(root, rl, opts = {}) {
   const start = startState(rl, cfg);
   // texts: the entry texts of the last result shown (what getState writes).
   const state = { degrees: cfg.degrees, last: null, texts: start };
-  const cells = IJ.map(([i, j]) => field(t('Matrix check row {i} column {j}', { i: i + 1, j: j + 1 }), { parse: (x) => rl.parseNumber(x), text: start[i][j] }));
+  const cells = IJ.map(([i, j]) =>
+    field(t('Matrix check row {i} column {j}', { i: i + 1, j: j + 1 }), { parse: (x) => rl.parseNumber(x), text: start[i][j] }),
+  );
   const unit = unitToggle(t, t('Matrix check angles in deg'), state.degrees);
   const view = layout(rl, t, cells, unit);
   root.append(view.el);
@@ -43,13 +45,27 @@ export function mountMatrixCheck(root, rl, opts = {}) {
 // The widget's element and the places its results go.
 function layout(rl, t, cells, unit) {
   const out = outputs('error', 'det', 'vector', 'sin', 'cos', 'angle', 'axis');
-  const parts = { nearest: h('div'), skew: h('div'), verdict: verdictNote(), nearestNote: h('p', { class: 'note' }), axisNote: h('p', { class: 'case' }) };
+  const parts = {
+    nearest: h('div'),
+    skew: h('div'),
+    verdict: verdictNote(),
+    nearestNote: h('p', { class: 'note' }),
+    axisNote: h('p', { class: 'case' }),
+  };
   const drawing = sketch(rl, t, t('Where M takes the basis vectors'), ['a', 'b', 'c', 'g']);
   const el = widgetLayout('matrixcheck', unit.el, [
     card(
       t('The matrix M'),
-      h('div', { class: 'matrix-grid' }, cells.map((c) => c.el)),
-      note(t('One row per line, as M is written: column j is where M takes the basis vector e_j. Fields take expressions: sqrt(3)/2, cos(30°).')),
+      h(
+        'div',
+        { class: 'matrix-grid' },
+        cells.map((c) => c.el),
+      ),
+      note(
+        t(
+          'One row per line, as M is written: column j is where M takes the basis vector e_j. Fields take expressions: sqrt(3)/2, cos(30°).',
+        ),
+      ),
     ),
     card(
       t('Is it a rotation?'),
@@ -71,9 +87,18 @@ function layout(rl, t, cells, unit) {
         pair(t('axis u = (sin θ u) / sin θ'), out.axis),
       ),
       parts.axisNote,
-      note(t('Ru = u, so (R − Rᵀ)u = 0: R − Rᵀ is the cross-product matrix [u′]× of a vector u′ = (r₃₂ − r₂₃, r₁₃ − r₃₁, r₂₁ − r₁₂) along the axis, and by Rodrigues’ formula R − Rᵀ = 2 sin θ [u]×, so u′ = 2 sin θ u.')),
+      note(
+        t(
+          'Ru = u, so (R − Rᵀ)u = 0: R − Rᵀ is the cross-product matrix [u′]× of a vector u′ = (r₃₂ − r₂₃, r₁₃ − r₃₁, r₂₁ − r₁₂) along the axis, and by Rodrigues’ formula R − Rᵀ = 2 sin θ [u]×, so u′ = 2 sin θ u.',
+        ),
+      ),
     ),
-    sketchCard(drawing, t('The columns of M: M e_x (red), M e_y (green), M e_z (blue); dashed, those of the nearest rotation R when M is not one; the grey line is the axis.')),
+    sketchCard(
+      drawing,
+      t(
+        'The columns of M: M e_x (red), M e_y (green), M e_z (blue); dashed, those of the nearest rotation R when M is not one; the grey line is the axis.',
+      ),
+    ),
   ]);
   return { el, out, drawing, ...parts };
 }
@@ -83,16 +108,24 @@ function verdictText(t, kind) {
   return {
     rotation: t('M is a rotation: MᵀM = I within 1e-6 and det M = +1.'),
     reflection: t('M is orthogonal but det M = −1: a reflection (a mirror turns right-handed axes into left-handed ones), not a rotation.'),
-    'not-orthogonal': t('M is not orthogonal: its columns are not unit length or not perpendicular to each other, so it changes lengths or angles.'),
+    'not-orthogonal': t(
+      'M is not orthogonal: its columns are not unit length or not perpendicular to each other, so it changes lengths or angles.',
+    ),
   }[kind];
 }
 
 function axisText(t, { kind, axis, tolerance }) {
   if (kind === 'near-half-turn')
-    return t('θ is within {tolerance} rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.', { axis: formatVector(axis), tolerance: formatPower(tolerance) });
+    return t(
+      'θ is within {tolerance} rad of 180°: R − Rᵀ is nearly zero, so the axis read off it is mostly rounding. The quaternion route (RotLab’s axisAngleFromMatrix) gives u = {axis}.',
+      { axis: formatVector(axis), tolerance: formatPower(tolerance) },
+    );
   if (kind === 'general') return t('sin θ ≠ 0, so R ≠ Rᵀ and its vector points along the axis.');
   if (kind === 'half-turn')
-    return t('θ = 180°: R is symmetric, so R − Rᵀ = 0 and gives no axis, yet the axis is defined (up to its sign). It has to be found another way: from R + I = 2uuᵀ, whose non-zero columns lie along u, or through the quaternion. RotLab’s axisAngleFromMatrix gives u = {axis} (−u is the same half turn).', { axis: formatVector(axis) });
+    return t(
+      'θ = 180°: R is symmetric, so R − Rᵀ = 0 and gives no axis, yet the axis is defined (up to its sign). It has to be found another way: from R + I = 2uuᵀ, whose non-zero columns lie along u, or through the quaternion. RotLab’s axisAngleFromMatrix gives u = {axis} (−u is the same half turn).',
+      { axis: formatVector(axis) },
+    );
   return t('θ = 0: R = I and R − Rᵀ = 0. No axis is needed: a turn by 0 is the same about every axis.');
 }
 
@@ -104,7 +137,8 @@ function render(view, { check, kind, r, skew, axis, sketch: items }, degrees, t)
   view.verdict.classList.toggle('bad', kind !== 'rotation');
   view.verdict.textContent = verdictText(t, kind);
   view.nearest.replaceChildren(matBlock(r));
-  view.nearestNote.textContent = kind === 'rotation' ? t('R is M itself.') : t('R is the rotation closest to M (Frobenius norm): what the axis below is computed from.');
+  view.nearestNote.textContent =
+    kind === 'rotation' ? t('R is M itself.') : t('R is the rotation closest to M (Frobenius norm): what the axis below is computed from.');
   view.skew.replaceChildren(matBlock(skew.skew));
   out.vector.textContent = formatVector(skew.vector);
   out.sin.textContent = formatNumber(skew.sinAngle);

@@ -22,7 +22,11 @@ export function startState(rl, { read, refuse, t, degrees }) {
   const angle = (text) => (rl.parseAngle(text, degrees ? 'deg' : 'rad'), String(text).trim());
   const start = { axis: read('axis', vector) || PRESET.axis, angle: read('angle', angle) || null, v: read('v', vector) || PRESET.v };
   try {
-    rl.playground.rodriguesSteps(start.axis.map((x) => rl.parseNumber(x)), 0, [1, 0, 0]);
+    rl.playground.rodriguesSteps(
+      start.axis.map((x) => rl.parseNumber(x)),
+      0,
+      [1, 0, 0],
+    );
   } catch (e) {
     refuse('axis', e);
     start.axis = PRESET.axis;

@@ -12,7 +12,12 @@ const KINDS = ['perp', 'kxv', 'turned'];
 // The empty diagram: {svg, caption, titleId (of the card's heading), markers}.
 export function planeDiagram() {
   const titleId = uniqueId('rod-title');
-  const el = svg('svg', { viewBox: `${-R - 70} ${-R - 30} ${2 * R + 140} ${2 * R + 60}`, class: 'plane', role: 'img', 'aria-labelledby': titleId });
+  const el = svg('svg', {
+    viewBox: `${-R - 70} ${-R - 30} ${2 * R + 140} ${2 * R + 60}`,
+    class: 'plane',
+    role: 'img',
+    'aria-labelledby': titleId,
+  });
   const markers = Object.fromEntries(KINDS.map((k) => [k, uniqueId('rod-arrow')]));
   return { svg: el, caption: h('p', { class: 'note' }), titleId, markers };
 }
@@ -23,7 +28,15 @@ const onPage = ([x, y], scale = 1) => [x * R * scale, -y * R * scale];
 function heads(markers) {
   const defs = svg('defs');
   for (const [kind, id] of Object.entries(markers)) {
-    const marker = svg('marker', { id, viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: 'auto-start-reverse' });
+    const marker = svg('marker', {
+      id,
+      viewBox: '0 0 10 10',
+      refX: 9,
+      refY: 5,
+      markerWidth: 7,
+      markerHeight: 7,
+      orient: 'auto-start-reverse',
+    });
     marker.append(svg('path', { d: 'M0,0 L10,5 L0,10 z', class: `head ${kind}` }));
     defs.append(marker);
   }
@@ -68,14 +81,22 @@ function turning(markers, { end: endPoint, arc, mid: midPoint }, t) {
 export function drawPlane({ svg: el, caption, markers }, { steps, theta, plane }, degrees, t) {
   const title = svg('title', {}, t('The plane perpendicular to k: v⊥, k × v and the turned part'));
   if (!plane) {
-    el.replaceChildren(title, heads(markers), ...frame(t), svg('text', { x: 0, y: -R / 2, class: 'label', 'text-anchor': 'middle' }, t('v⊥ = 0: nothing turns')));
+    el.replaceChildren(
+      title,
+      heads(markers),
+      ...frame(t),
+      svg('text', { x: 0, y: -R / 2, class: 'label', 'text-anchor': 'middle' }, t('v⊥ = 0: nothing turns')),
+    );
     caption.textContent = t('v lies along the axis: it has no perpendicular part, so v′ = v for every angle.');
     return;
   }
   el.replaceChildren(title, heads(markers), ...frame(t), ...turning(markers, plane, t));
-  caption.textContent = t('Seen from the tip of k: v⊥ {perp} turns by θ = {angle} towards k × v {kxv}. v⊥ turned = v⊥ cos θ + (k × v) sin θ; the dashed lines are its two parts.', {
-    perp: formatVector(steps.perpendicular),
-    angle: `${angleNumber(theta, degrees)}${degrees ? '°' : ' rad'}`,
-    kxv: formatVector(steps.kCrossV),
-  });
+  caption.textContent = t(
+    'Seen from the tip of k: v⊥ {perp} turns by θ = {angle} towards k × v {kxv}. v⊥ turned = v⊥ cos θ + (k × v) sin θ; the dashed lines are its two parts.',
+    {
+      perp: formatVector(steps.perpendicular),
+      angle: `${angleNumber(theta, degrees)}${degrees ? '°' : ' rad'}`,
+      kxv: formatVector(steps.kCrossV),
+    },
+  );
 }

@@ -20,9 +20,17 @@ export function mountRodrigues(root, rl, opts = {}) {
   // texts: the field texts of the last result shown (what getState writes).
   const state = { degrees: cfg.degrees, last: null, texts: null };
   const number = { parse: (x) => rl.parseNumber(x) };
-  const angle = field(t('Rodrigues angle'), { parse: (x) => rl.parseAngle(x, state.degrees ? 'deg' : 'rad'), show: (x) => angleNumber(x, state.degrees), text: start.angle || '' });
+  const angle = field(t('Rodrigues angle'), {
+    parse: (x) => rl.parseAngle(x, state.degrees ? 'deg' : 'rad'),
+    show: (x) => angleNumber(x, state.degrees),
+    text: start.angle || '',
+  });
   if (!start.angle) angle.value = PRESET.angle; // the preset, exactly, shown in the unit
-  const fields = { axis: vectorFields((c) => t('Rodrigues axis {c}', { c }), start.axis, number), angle, v: vectorFields((c) => t('Rodrigues v {c}', { c }), start.v, number) };
+  const fields = {
+    axis: vectorFields((c) => t('Rodrigues axis {c}', { c }), start.axis, number),
+    angle,
+    v: vectorFields((c) => t('Rodrigues v {c}', { c }), start.v, number),
+  };
   const unit = unitToggle(t, t('Rodrigues angles in deg'), state.degrees);
   const view = layout(t, fields, unit);
   root.append(view.el);
@@ -35,7 +43,7 @@ export function mountRodrigues(root, rl, opts = {}) {
     const v = readFields(fields.v, t);
     if (!k || !theta || !v) return false; // the fields say what is wrong; the last result stays
     const result = compute(rl, k, theta[0], v);
-    if (!result.ok) return showError(fields[result.input][0], result.error, t), false;
+    if (!result.ok) return (showError(fields[result.input][0], result.error, t), false);
     state.last = result;
     state.texts = { axis: fields.axis.map((f) => f.text.trim()), angle: angle.text.trim(), v: fields.v.map((f) => f.text.trim()) };
     show();
@@ -68,7 +76,12 @@ function layout(t, fields, unit) {
       groupLabel('v'),
       componentRow(fields.v, XYZ),
       formula`v′ = v_∥ + v_⊥ cos θ + (k × v) sin θ`,
-      h('p', { class: 'note', text: t('The part of v along the axis stays; the part perpendicular to it turns by θ in its plane, where k × v is v⊥ turned by 90°.') }),
+      h('p', {
+        class: 'note',
+        text: t(
+          'The part of v along the axis stays; the part perpendicular to it turns by θ in its plane, where k × v is v⊥ turned by 90°.',
+        ),
+      }),
     ),
     card(
       t('Step by step'),
@@ -93,7 +106,9 @@ function layout(t, fields, unit) {
 function render({ out, plane }, result, degrees, t) {
   for (const k of ['axis', 'parallel', 'perpendicular', 'kCrossV', 'turned', 'result']) out[k].textContent = formatVector(result.steps[k]);
   out.check.textContent = formatVector(result.check);
-  out.verdict.textContent = result.same ? t('✓ The same as v′: Rodrigues’ formula and the quaternion q v q* agree.') : t('✗ Not the same as v′.');
+  out.verdict.textContent = result.same
+    ? t('✓ The same as v′: Rodrigues’ formula and the quaternion q v q* agree.')
+    : t('✗ Not the same as v′.');
   out.verdict.classList.toggle('bad', !result.same);
   drawPlane(plane, result, degrees, t);
 }

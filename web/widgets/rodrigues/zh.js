@@ -21,7 +21,8 @@ registerZh({
   'The plane perpendicular to k: v⊥, k × v and the turned part': '垂直于 k 的平面：v⊥、k × v 和转过的部分',
   '⊙ k points at you': '⊙ k 指向你',
   'v⊥ = 0: nothing turns': 'v⊥ = 0：没有要转的部分',
-  'v lies along the axis: it has no perpendicular part, so v′ = v for every angle.': 'v 沿着转轴：它没有垂直部分，所以对任何转角都有 v′ = v。',
+  'v lies along the axis: it has no perpendicular part, so v′ = v for every angle.':
+    'v 沿着转轴：它没有垂直部分，所以对任何转角都有 v′ = v。',
   'v⊥ turned': 'v⊥ 转后',
   'Seen from the tip of k: v⊥ {perp} turns by θ = {angle} towards k × v {kxv}. v⊥ turned = v⊥ cos θ + (k × v) sin θ; the dashed lines are its two parts.':
     '从 k 的箭头一端看过去：v⊥ {perp} 朝 k × v {kxv} 转过 θ = {angle}。v⊥ 转后 = v⊥ cos θ + (k × v) sin θ；虚线是它的两个分量。',

@@ -36,7 +36,11 @@ export function startState(rl, { read, t, degrees, order }) {
 // degrees), t, rad.
 export function stateOf({ from, to }, t, degrees) {
   const pairs = [];
-  for (const [key, texts] of [['from', from], ['to', to]]) if (!degrees || joinList(texts) !== joinList(PRESET[key])) pairs.push([key, `rotvec:${joinList(texts)}`]);
+  for (const [key, texts] of [
+    ['from', from],
+    ['to', to],
+  ])
+    if (!degrees || joinList(texts) !== joinList(PRESET[key])) pairs.push([key, `rotvec:${joinList(texts)}`]);
   if (t !== PRESET.t) pairs.push(['t', settingText(t)]);
   if (!degrees) pairs.push(['rad', '']);
   return pairs;
@@ -68,7 +72,10 @@ export function at(rl, path, t) {
   const lerp = rl.playground.rotvecLerp(path.v0, path.v1, t);
   const quats = { cw: rl.quatFromRotvec(lerp.componentWise), off: rl.quatFromRotvec(lerp.offset) };
   const sketch = [];
-  for (const [k, p, cls] of [['cw', path.componentWise, 'h'], ['off', path.offset, 'c']]) {
+  for (const [k, p, cls] of [
+    ['cw', path.componentWise, 'h'],
+    ['off', path.offset, 'c'],
+  ]) {
     sketch.push({ kind: 'path', points: p.points, cls });
     sketch.push({ kind: 'dot', at: rl.rotateVector(quats[k], path.probe), cls });
   }

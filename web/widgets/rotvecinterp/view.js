@@ -21,7 +21,10 @@ export function mountRotvecInterp(root, rl, opts = {}) {
   const state = { degrees: cfg.degrees, path: null, texts: { from: start.from, to: start.to } };
   // Angles read in the unit shown; written again with all their digits.
   const angle = { parse: (x) => rl.parseAngle(x, state.degrees ? 'deg' : 'rad'), show: (x) => angleSettingText(x, state.degrees) };
-  const fields = { r0: vectorFields((c) => t('Rotvec interpolation r0 {c}', { c }), start.from, angle), r1: vectorFields((c) => t('Rotvec interpolation r1 {c}', { c }), start.to, angle) };
+  const fields = {
+    r0: vectorFields((c) => t('Rotvec interpolation r0 {c}', { c }), start.from, angle),
+    r1: vectorFields((c) => t('Rotvec interpolation r1 {c}', { c }), start.to, angle),
+  };
   const unit = unitToggle(t, t('Rotvec interpolation angles in deg'), state.degrees);
   const getState = () => stateOf(state.texts, control.value, state.degrees);
   const showT = (x) => state.path && renderAt(view, at(rl, state.path, x), x, state.degrees, t, rl);
@@ -38,7 +41,7 @@ export function mountRotvecInterp(root, rl, opts = {}) {
     const v1 = readFields(fields.r1, t);
     if (!v0 || !v1) return false; // the fields say what is wrong; the last result stays
     const path = paths(rl, v0, v1);
-    if (!path.ok) return showError(fields.r0[0], path.error, t), false;
+    if (!path.ok) return (showError(fields.r0[0], path.error, t), false);
     state.path = path;
     state.texts = { from: fields.r0.map((f) => f.text), to: fields.r1.map((f) => f.text) };
     show();
@@ -62,7 +65,11 @@ function layout(rl, t, fields, controls) {
       componentRow(fields.r0, XYZ),
       groupLabel('r1'),
       componentRow(fields.r1, XYZ),
-      note(t('r = θ u: the axis u scaled by the angle θ, in the unit of the toggle. r0 = (0, 0, 170°) and r1 = (0, 0, −170°) are 20° apart, across 180°.')),
+      note(
+        t(
+          'r = θ u: the axis u scaled by the angle θ, in the unit of the toggle. r0 = (0, 0, 170°) and r1 = (0, 0, −170°) are 20° apart, across 180°.',
+        ),
+      ),
     ),
     card(
       t('At t'),
@@ -79,10 +86,20 @@ function layout(rl, t, fields, controls) {
     ),
     card(
       t('The whole path, t from 0 to 1'),
-      results(pair(t('component-wise: turned in total'), out.cwTotal), pair(t('offset: turned in total'), out.offTotal), pair(t('component-wise: angular speed'), out.cwSpeed), pair(t('offset: angular speed'), out.offSpeed)),
+      results(
+        pair(t('component-wise: turned in total'), out.cwTotal),
+        pair(t('offset: turned in total'), out.offTotal),
+        pair(t('component-wise: angular speed'), out.cwSpeed),
+        pair(t('offset: angular speed'), out.offSpeed),
+      ),
       kind,
     ),
-    sketchCard(drawing, t('Where R_t takes a unit vector p (perpendicular to the axis of R1 R0ᵀ) as t goes from 0 to 1: component-wise in orange, offset in blue; the large dots are the current t.')),
+    sketchCard(
+      drawing,
+      t(
+        'Where R_t takes a unit vector p (perpendicular to the axis of R1 R0ᵀ) as t goes from 0 to 1: component-wise in orange, offset in blue; the large dots are the current t.',
+      ),
+    ),
   ]);
   return { el, out, kind, drawing };
 }
@@ -101,9 +118,17 @@ function renderPath({ el, out, kind }, path, degrees, t) {
   out.offSpeed.textContent = speedText(t, path.offset, degrees);
   const k = pathKind(path, degrees);
   const text = {
-    same: t('The two methods agree here: r0 and r1 are close enough (and on the same side of 180°) that the straight line between the vectors follows the rotation.'),
-    'long-way': t('Component-wise interpolation takes the long way: it turns through {cw} where the shorter arc is {off}. The vectors r0 and r1 lie near opposite ends of the ball of radius 180°, and the straight line between them passes near 0, the identity, instead of across 180°.', { cw, off }),
-    differ: t('The two methods differ: component-wise turns through {cw} at a varying speed, the offset path turns through {off} at a constant speed.', { cw, off }),
+    same: t(
+      'The two methods agree here: r0 and r1 are close enough (and on the same side of 180°) that the straight line between the vectors follows the rotation.',
+    ),
+    'long-way': t(
+      'Component-wise interpolation takes the long way: it turns through {cw} where the shorter arc is {off}. The vectors r0 and r1 lie near opposite ends of the ball of radius 180°, and the straight line between them passes near 0, the identity, instead of across 180°.',
+      { cw, off },
+    ),
+    differ: t(
+      'The two methods differ: component-wise turns through {cw} at a varying speed, the offset path turns through {off} at a constant speed.',
+      { cw, off },
+    ),
   }[k];
   showCase(kind, [k, text]);
   el.dataset.case = k;

@@ -19,7 +19,10 @@ export function startState(rl, settings) {
   const { read, t } = settings;
   const axis = (text) => {
     const parts = vectorSetting(t, (p) => rl.parseNumber(p))(text);
-    rl.quatFromAxisAngle(parts.map((p) => rl.parseNumber(p)), 0); // a zero axis throws the core's message
+    rl.quatFromAxisAngle(
+      parts.map((p) => rl.parseNumber(p)),
+      0,
+    ); // a zero axis throws the core's message
     return parts;
   };
   return { q: read('q', quatSetting(rl, settings)) || PRESET.q, axis: read('axis', axis) || PRESET.axis };
@@ -76,7 +79,8 @@ export function sketchItems(rl, s, d, qn, kind) {
   const ue = unit(e);
   const qd = rl.rotateVector(qn, ud);
   const se = rl.rotateVector(s.swing, ue);
-  const arc = (about, angle, from, r) => Array.from({ length: 25 }, (_, i) => rl.rodrigues(about, (angle * i) / 24, from).map((x) => x * r));
+  const arc = (about, angle, from, r) =>
+    Array.from({ length: 25 }, (_, i) => rl.rodrigues(about, (angle * i) / 24, from).map((x) => x * r));
   const items = [
     { kind: 'arrow', to: ud, cls: 'g', label: 'd' },
     { kind: 'arrow', to: qd, cls: 'i', label: 'q d' },

@@ -28,7 +28,10 @@ export function mountSwingTwist(root, rl, opts = {}) {
   const getState = () => stateOf(rl, state.texts, state.degrees);
 
   const update = () => {
-    const v = readFields(WXYZ.map((c) => fields.q[c]), t);
+    const v = readFields(
+      WXYZ.map((c) => fields.q[c]),
+      t,
+    );
     const d = readFields(fields.axis, t);
     if (!v || !d) return; // the fields say what is wrong; the last result stays
     const result = compute(rl, Object.fromEntries(WXYZ.map((c, i) => [c, v[i]])), d);
@@ -51,7 +54,10 @@ function layout(rl, t, fields, comps, unit) {
     card(
       t('A rotation and an axis'),
       groupLabel(t('q (normalised first)')),
-      componentRow(comps.map((c) => fields.q[c]), comps),
+      componentRow(
+        comps.map((c) => fields.q[c]),
+        comps,
+      ),
       groupLabel(t('twist axis d (any non-zero length)')),
       componentRow(fields.axis, XYZ),
       note(t('q = (½, ½, −½, ½) is a turn by 90° about z followed by 90° about x; with d = z the split finds those two again.')),
@@ -67,11 +73,17 @@ function layout(rl, t, fields, comps, unit) {
         pair(t('check: swing · twist'), out.check),
       ),
       kind,
-      note(t('The twist keeps the part of q that turns about d: the component of v along d. What is left, q twist*, turns about an axis perpendicular to d: it moves d to q d without spinning about it.')),
+      note(
+        t(
+          'The twist keeps the part of q that turns about d: the component of v along d. What is left, q twist*, turns about an axis perpendicular to d: it moves d to q d without spinning about it.',
+        ),
+      ),
     ),
     sketchCard(
       drawing,
-      t('d (grey) and q d (purple): the swing alone takes d there (purple arc). A vector e perpendicular to d, turned by the swing alone (dashed red) and by all of q (solid red): the red arc between them, about q d, is the twist.'),
+      t(
+        'd (grey) and q d (purple): the swing alone takes d there (purple arc). A vector e perpendicular to d, turned by the swing alone (dashed red) and by all of q (solid red): the red arc between them, about q d, is the twist.',
+      ),
     ),
   ]);
   return { el, out, kind, drawing };
@@ -82,8 +94,12 @@ function layout(rl, t, fields, comps, unit) {
 function explain(t, kind) {
   return {
     general: '',
-    'half-swing': t('The swing is a half turn: q has no part that turns about d (w = 0 and v · d = 0), so every twist fits and the split is not unique. RotLab returns the identity as the twist and q as the swing.'),
-    'near-half-swing': t('The swing is within 1e-7 rad of a half turn: the twist is still determined, but by numbers as small as the distance to the singularity, so it changes fast as q changes.'),
+    'half-swing': t(
+      'The swing is a half turn: q has no part that turns about d (w = 0 and v · d = 0), so every twist fits and the split is not unique. RotLab returns the identity as the twist and q as the swing.',
+    ),
+    'near-half-swing': t(
+      'The swing is within 1e-7 rad of a half turn: the twist is still determined, but by numbers as small as the distance to the singularity, so it changes fast as q changes.',
+    ),
     'twist-only': t('q turns about d only: the swing is the identity.'),
     'swing-only': t('q has no twist about d: it is all swing.'),
   }[kind];

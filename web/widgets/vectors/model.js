@@ -19,7 +19,11 @@ export function startState(rl, { read, t }) {
 // What getState() writes: the keys that differ from the preset.
 export function stateOf({ a, b }, degrees) {
   const pairs = [];
-  for (const [key, texts] of [['a', a], ['b', b]]) if (joinList(texts) !== joinList(PRESET[key])) pairs.push([key, joinList(texts)]);
+  for (const [key, texts] of [
+    ['a', a],
+    ['b', b],
+  ])
+    if (joinList(texts) !== joinList(PRESET[key])) pairs.push([key, joinList(texts)]);
   if (!degrees) pairs.push(['rad', '']);
   return pairs;
 }
@@ -58,7 +62,9 @@ export function sketchItems(rl, info, a, b) {
     items.push({ kind: 'arrow', to: info.cross.map((x) => (x * longest) / info.crossNorm), cls: 'c', label: 'a × b' });
     const steps = 24;
     const r = 0.3 * Math.min(info.normA, info.normB);
-    const arc = Array.from({ length: steps + 1 }, (_, i) => rl.rodrigues(info.cross, (info.angle * i) / steps, a).map((x) => (x * r) / info.normA));
+    const arc = Array.from({ length: steps + 1 }, (_, i) =>
+      rl.rodrigues(info.cross, (info.angle * i) / steps, a).map((x) => (x * r) / info.normA),
+    );
     items.push({ kind: 'path', points: arc, cls: 'f' });
   }
   items.push({ kind: 'arrow', to: b, cls: 'b', label: 'b' });

@@ -48,7 +48,14 @@ function layout(rl, t, fields, unit) {
   const kind = caseNote();
   const drawing = sketch(rl, t, t('The vectors in 3D'));
   const el = widgetLayout('vectors', unit.el, [
-    card(t('Two vectors'), groupLabel('a'), componentRow(fields.a, XYZ), groupLabel('b'), componentRow(fields.b, XYZ), note(t('Fields take expressions: sqrt(2), 1/3, cos(30°).'))),
+    card(
+      t('Two vectors'),
+      groupLabel('a'),
+      componentRow(fields.a, XYZ),
+      groupLabel('b'),
+      componentRow(fields.b, XYZ),
+      note(t('Fields take expressions: sqrt(2), 1/3, cos(30°).')),
+    ),
     card(
       t('Products and the angle'),
       results(
@@ -67,10 +74,23 @@ function layout(rl, t, fields, unit) {
       formula`a · b = ‖a‖ ‖b‖ cos θ
               ‖a × b‖ = ‖a‖ ‖b‖ sin θ
               θ = atan2(‖a × b‖, a · b)`,
-      note(t('The lecture writes θ = arccos(a · b / (‖a‖ ‖b‖)). Near 0° and 180° the cosine is flat: a rounding error of 1e-16 in the quotient moves arccos by about 1e-8, and rounding can even push the quotient past ±1, where arccos is undefined. atan2 takes the sine part ‖a × b‖ and the cosine part a · b together and keeps full precision at every angle.')),
-      note(t('a × b is perpendicular to both a and b, with length ‖a‖ ‖b‖ sin θ: the area of the parallelogram they span. Two unit vectors need not have a unit cross product: normalise after crossing.')),
+      note(
+        t(
+          'The lecture writes θ = arccos(a · b / (‖a‖ ‖b‖)). Near 0° and 180° the cosine is flat: a rounding error of 1e-16 in the quotient moves arccos by about 1e-8, and rounding can even push the quotient past ±1, where arccos is undefined. atan2 takes the sine part ‖a × b‖ and the cosine part a · b together and keeps full precision at every angle.',
+        ),
+      ),
+      note(
+        t(
+          'a × b is perpendicular to both a and b, with length ‖a‖ ‖b‖ sin θ: the area of the parallelogram they span. Two unit vectors need not have a unit cross product: normalise after crossing.',
+        ),
+      ),
     ),
-    sketchCard(drawing, t('a (red), b (green), a × b (blue), the projection of a onto b (dark) and the rejection (dashed, from the projection to the tip of a); the arc is θ.')),
+    sketchCard(
+      drawing,
+      t(
+        'a (red), b (green), a × b (blue), the projection of a onto b (dark) and the rejection (dashed, from the projection to the tip of a); the arc is θ.',
+      ),
+    ),
   ]);
   return { el, out, kind, drawing };
 }
@@ -81,8 +101,14 @@ function explain(t, kind) {
   return {
     'zero-a': ['zero', t('a is the zero vector: its projection and rejection are zero, and the angle is undefined.')],
     'zero-b': ['zero', t('b is the zero vector: it has no direction, so there is nothing to project onto and no angle.')],
-    parallel: ['parallel', t('a and b point the same way: a × b = 0 and θ = 0. The projection of a onto b is a itself and the rejection is zero.')],
-    opposite: ['opposite', t('a and b point in opposite directions: a × b = 0 and θ = 180°. The projection of a onto b is a itself and the rejection is zero.')],
+    parallel: [
+      'parallel',
+      t('a and b point the same way: a × b = 0 and θ = 0. The projection of a onto b is a itself and the rejection is zero.'),
+    ],
+    opposite: [
+      'opposite',
+      t('a and b point in opposite directions: a × b = 0 and θ = 180°. The projection of a onto b is a itself and the rejection is zero.'),
+    ],
     perpendicular: ['perpendicular', t('a and b are perpendicular: a · b = 0, so the projection is zero and the rejection is a itself.')],
     general: ['general', t('a = projection + rejection: the part along b and the part perpendicular to b.')],
   }[kind];

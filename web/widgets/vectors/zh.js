@@ -32,7 +32,9 @@ registerZh({
   'a and b are perpendicular: a · b = 0, so the projection is zero and the rejection is a itself.':
     'a 和 b 互相垂直：a · b = 0，所以投影为零，垂直分量就是 a 本身。',
   'a = projection + rejection: the part along b and the part perpendicular to b.': 'a = 投影 + 垂直分量：沿 b 的部分与垂直于 b 的部分。',
-  'b is the zero vector: it has no direction, so there is nothing to project onto and no angle.': 'b 是零向量：没有方向，因此无从投影，也没有夹角。',
-  'a is the zero vector: its projection and rejection are zero, and the angle is undefined.': 'a 是零向量：投影和垂直分量都为零，夹角没有定义。',
+  'b is the zero vector: it has no direction, so there is nothing to project onto and no angle.':
+    'b 是零向量：没有方向，因此无从投影，也没有夹角。',
+  'a is the zero vector: its projection and rejection are zero, and the angle is undefined.':
+    'a 是零向量：投影和垂直分量都为零，夹角没有定义。',
   'undefined': '未定义',
 });
