@@ -8,6 +8,7 @@
 // typed are RotLab's.
 const { loadRotLab } = require('../..');
 const { useSite, screenshot } = require('./site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 let rl;
@@ -74,6 +75,7 @@ const SAID = {
 describe.each(['en', 'zh'])('%s', (lang) => {
   test('θ2 = 100° typed for ZYX: the gimbal turns by it and names RotLab’s (−108°, 80°, −120°); the code says why its angles differ', async () => {
     const page = await site.open(`index.html#lang=${lang}`);
+    await mountEverySection(page); // lazy sections: the gimbal and the code are below the fold
     await typeAngles(page, lang, [72, 100, 60]);
     expect(rotlabAngles('ZYX', [72, 100, 60])).toEqual([-108, 80, -120]);
     let s = await notes(page);
@@ -93,6 +95,7 @@ describe.each(['en', 'zh'])('%s', (lang) => {
     const hash = await page.evaluate(() => location.hash);
     expect(hash).toBe(lang === 'zh' ? '#euler=ZYX:72,100,60&lang=zh' : '#euler=ZYX:72,100,60');
     const again = await site.open(`index.html${hash}`);
+    await mountEverySection(again); // lazy sections: the gimbal and the code are below the fold
     expect(await again.getByLabel(NAMES[lang].angle(2), { exact: true }).inputValue()).toBe('100');
     expect((await notes(again)).code).toBe(SAID[lang].codeRange);
     await again.close();
@@ -143,6 +146,7 @@ test('Copy as code alone reads the angles from its link and says the same', asyn
 test('screenshots: the gimbal’s and the code’s notes at 400 px, light and dark', async () => {
   for (const lang of ['en', 'zh']) {
     const page = await site.open(`index.html#euler=ZYX:72,100,60&lang=${lang}`);
+    await mountEverySection(page); // lazy sections: the gimbal and the code are below the fold
     for (const theme of ['light', 'dark']) {
       await page.evaluate((v) => (document.documentElement.dataset.theme = v), theme);
       await page.setViewportSize({ width: 400, height: 1000 });

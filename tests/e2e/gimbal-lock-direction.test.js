@@ -12,6 +12,7 @@
 // where they point opposite ways).
 const { loadRotLab } = require('../..');
 const { useSite, screenshot } = require('./site.cjs');
+const { mountEverySection } = require('./sections.cjs');
 
 const site = useSite();
 let rl;
@@ -82,6 +83,7 @@ async function lockTexts(page, seq, angles) {
 describe.each(['en', 'zh'])('%s', (lang) => {
   test('all 24 sequences at both locks: the page says "same way" exactly where the first and third world axes have dot product +1', async () => {
     const page = await site.open(`index.html#lang=${lang}`);
+    await mountEverySection(page); // lazy sections: the gimbal and the code are below the fold
     const wrong = [];
     let same = 0;
     for (const { seq, second } of locks()) {
@@ -152,6 +154,7 @@ async function playDemo(page, lang) {
 describe.each(['en', 'zh'])('the page’s gimbal (%s)', (lang) => {
   test('its sliders and Gimbal lock button set the converter; the lock demo turns θ1, then θ3, the way the message says', async () => {
     const page = await site.open(`index.html#lang=${lang}`);
+    await mountEverySection(page); // lazy sections: the gimbal and the code are below the fold
     const names = gimbalNames[lang];
     const demoButton = page.getByRole('button', { name: names.demo, exact: true });
     expect(await demoButton.isDisabled()).toBe(true); // the preset is no lock
@@ -225,6 +228,7 @@ test('alone, the gimbal’s sliders write its fields, and the lock and the demo 
 test('screenshots: the gimbal at lock with the demo’s sentence, 1400 px and 400 px, light and dark, both languages', async () => {
   for (const lang of ['en', 'zh']) {
     const page = await site.open(`index.html#euler=ZYX:30,90,60&lang=${lang}`);
+    await mountEverySection(page); // lazy sections: the gimbal and the code are below the fold
     for (const theme of ['light', 'dark'])
       for (const width of [1400, 400]) {
         await page.evaluate((v) => (document.documentElement.dataset.theme = v), theme);

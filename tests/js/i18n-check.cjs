@@ -54,13 +54,16 @@ function literals(code, fn = 't', arg = 0) {
 }
 
 // The title and blurb of a WIDGETS entry, read from lib/widgets.js.
+// An entry is one object literal, on one line or (as Prettier writes a long
+// one) on several, up to its closing brace.
 function entryTexts(name) {
-  const line = read('web/lib/widgets.js')
-    .split('\n')
-    .find((l) => l.includes(`name: '${name}'`));
-  expect(line).toBeDefined();
+  const lines = read('web/lib/widgets.js').split('\n');
+  const start = lines.findIndex((l) => l.includes(`name: '${name}'`));
+  expect(start).toBeGreaterThanOrEqual(0);
+  const end = lines.findIndex((l, i) => i >= start && /\}\s*,?\s*$/.test(l));
+  const line = lines.slice(start, end + 1).join(' ');
   return ['title', 'blurb'].map((key) => {
-    const m = new RegExp(`${key}: ${LITERAL}`).exec(line);
+    const m = new RegExp(`${key}:\\s*${LITERAL}`).exec(line);
     expect(m).not.toBeNull();
     return value(m[1]);
   });
